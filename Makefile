@@ -1,0 +1,36 @@
+# frontpile: `make test` runs the test suite, `make demo` simulates one trajectory.
+# Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11).
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.frontpile-installed
+DEMO   := results/demo
+
+.PHONY: help venv test demo readme clean
+
+help:  ## list the targets
+	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+
+$(STAMP): pyproject.toml | $(PY)
+	$(PY) -m pip install --quiet -e '.[test,workflow]'
+	@touch $@
+
+venv: $(STAMP)  ## create .venv and install frontpile with its test and workflow extras
+
+test: $(STAMP)  ## run the test suite (fails if no test ran)
+	$(PY) -m pytest -q
+
+demo: $(STAMP)  ## one trajectory of the thin default (L = 150 d, H = 10 d) -> results/demo/
+	@mkdir -p $(DEMO)
+	$(VENV)/bin/frontpile simulate --set L=1500 --set H=100 --json \
+		--out $(DEMO)/traj.parquet --plot $(DEMO)/traj.png
+
+readme: $(STAMP)  ## regenerate the parameter table in README.md from frontpile.params
+	$(PY) -c "from frontpile.cli import update_readme_table as u; u('README.md')"
+
+clean:  ## remove results/demo (never .venv)
+	rm -rf $(DEMO)

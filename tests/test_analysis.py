@@ -1,0 +1,540 @@
+"""Tests of frontpile.analysis: curve averages, Phase 4, stick-slip peaks, F_S, fronts, size fit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from frontpile.analysis import (
+    PEAK_COLUMNS,
+    count_fronts,
+    default_prominence,
+    find_fronts,
+    find_peaks_F,
+    fit_shear_off_vs_L,
+    mean_over_u,
+    phase4_onset,
+    phase4_peak_summary,
+    shear_off,
+    trajectory_stats,
+)
+
+FAST = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+# --------------------------------------------------------------------------------------------------
+# mean_over_u
+# --------------------------------------------------------------------------------------------------
+def test_mean_over_u_hand_example_with_jump_and_partial_segments():
+    u = [0.0, 1.0, 1.0, 3.0]
+    F = [0.0, 2.0, 5.0, 1.0]
+    # whole: ramp 0->2 on [0, 1] (area 1), jump, ramp 5->1 on [1, 3] (area 6)
+    assert mean_over_u(u, F) == pytest.approx(7.0 / 3.0, rel=1e-14)
+    # [0.5, 2]: F(0.5) = 1, F(1-) = 2 -> 0.75; F(1+) = 5, F(2) = 3 -> 4
+    assert mean_over_u(u, F, 0.5, 2.0) == pytest.approx(4.75 / 1.5, rel=1e-14)
+    # window inside one segment: linear -> value at the midpoint
+    assert mean_over_u(u, F, 1.5, 2.5) == pytest.approx(3.0, rel=1e-14)
+    # window ending exactly at the jump only sees the left branch
+    assert mean_over_u(u, F, 0.0, 1.0) == pytest.approx(1.0, rel=1e-14)
+    assert mean_over_u(u, F, 1.0, 3.0) == pytest.approx(3.0, rel=1e-14)
+
+
+def test_mean_over_u_degenerate_and_errors():
+    u, F = [0.0, 1.0, 2.0], [1.0, 3.0, 1.0]
+    assert np.isnan(mean_over_u(u, F, 1.0, 1.0))
+    assert np.isnan(mean_over_u(u, F, np.nan, 2.0))
+    with pytest.raises(ValueError):
+        mean_over_u(u, F, -0.1, 1.0)
+    with pytest.raises(ValueError):
+        mean_over_u(u, F, 0.0, 2.5)
+    with pytest.raises(ValueError):
+        mean_over_u(u, F, 1.5, 1.0)
+    with pytest.raises(ValueError):
+        mean_over_u([0.0, 2.0, 1.0], F)
+
+
+@st.composite
+def step_curves(draw):
+    """Piecewise-constant F with jumps (two samples per jump) and a window [a, b]."""
+    n = draw(st.integers(1, 8))
+    widths = np.array(draw(st.lists(st.floats(0.1, 5.0), min_size=n, max_size=n)))
+    levels = np.array(draw(st.lists(st.floats(-50.0, 50.0), min_size=n, max_size=n)))
+    edges = np.concatenate([[0.0], np.cumsum(widths)])
+    u = np.repeat(edges, 2)[1:-1]  # e0, e1, e1, e2, e2, ..., en
+    F = np.repeat(levels, 2)
+    ta, tb = sorted(draw(st.tuples(st.floats(0, 1), st.floats(0, 1))))
+    a, b = edges[-1] * ta, edges[-1] * tb
+    return u, F, edges, levels, a, b
+
+
+@FAST
+@given(step_curves())
+def test_mean_over_u_exact_for_step_functions(curve):
+    u, F, edges, levels, a, b = curve
+    if b - a < 1e-9:
+        return
+    overlap = np.clip(np.minimum(edges[1:], b) - np.maximum(edges[:-1], a), 0.0, None)
+    expected = np.sum(levels * overlap) / (b - a)
+    assert mean_over_u(u, F, a, b) == pytest.approx(expected, rel=1e-9, abs=1e-9)
+
+
+@FAST
+@given(
+    st.floats(-10, 10),
+    st.floats(-10, 10),
+    st.lists(st.floats(0.0, 10.0), min_size=2, max_size=12),
+    st.floats(0, 1),
+    st.floats(0, 1),
+)
+def test_mean_over_u_exact_for_linear_function(alpha, beta, pts, ta, tb):
+    u = np.sort(np.array(pts))
+    if u[-1] - u[0] < 1e-6:
+        return
+    a, b = sorted((u[0] + ta * (u[-1] - u[0]), u[0] + tb * (u[-1] - u[0])))
+    if b - a < 1e-9:
+        return
+    F = alpha * u + beta
+    assert mean_over_u(u, F, a, b) == pytest.approx(alpha * (a + b) / 2 + beta, rel=1e-9, abs=1e-8)
+
+
+@FAST
+@given(step_curves(), st.floats(0, 1))
+def test_mean_over_u_is_additive(curve, tc):
+    u, F, _, _, a, b = curve
+    F = F + np.linspace(0.0, 3.0, F.size)  # make it genuinely piecewise linear
+    c = a + tc * (b - a)
+    if min(c - a, b - c) < 1e-9:
+        return
+    whole = mean_over_u(u, F, a, b) * (b - a)
+    parts = mean_over_u(u, F, a, c) * (c - a) + mean_over_u(u, F, c, b) * (b - c)
+    assert whole == pytest.approx(parts, rel=1e-9, abs=1e-9)
+
+
+# --------------------------------------------------------------------------------------------------
+# phase4_onset
+# --------------------------------------------------------------------------------------------------
+def test_phase4_onset_examples():
+    ev_u = [1.0, 2.0, 2.5, 3.0, 4.0]
+    assert phase4_onset(ev_u, ["break", "attach", "break", "break", "break"], [0, 0, 1, 0, 2], [0, 1]) == 2.5
+    assert phase4_onset(ev_u, [1, 2, 1, 1, 1], [0, 0, 1, 0, 2], [0, 1, 2]) == 4.0
+    # attachments never count, a spring not in `original` never matters
+    assert np.isnan(phase4_onset(ev_u, [1, 2, 2, 1, 1], [0, 1, 1, 0, 2], [0, 1]))
+    assert np.isnan(phase4_onset([], [], [], [0]))
+    assert phase4_onset([], [], [], []) == 0.0
+    with pytest.raises(ValueError):
+        phase4_onset([1.0], ["snap"], [0], [0])
+
+
+@st.composite
+def event_logs(draw):
+    n = draw(st.integers(1, 8))
+    original = draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True))
+    m = draw(st.integers(0, 40))
+    du = draw(st.lists(st.sampled_from([0.0, 0.1, 0.5, 1.0, 2.3]), min_size=m, max_size=m))
+    ev_u = np.cumsum(du)
+    kinds = draw(st.lists(st.sampled_from([1, 2]), min_size=m, max_size=m))
+    springs = draw(st.lists(st.integers(0, n - 1), min_size=m, max_size=m))
+    as_str = draw(st.booleans())
+    ev_kind = [{1: "break", 2: "attach"}[k] for k in kinds] if as_str else kinds
+    return ev_u, ev_kind, np.array(springs, dtype=int), original, kinds
+
+
+@FAST
+@given(event_logs())
+def test_phase4_onset_is_first_u_with_all_original_broken(log):
+    ev_u, ev_kind, springs, original, kinds = log
+    # reference: walk the log in time order
+    broken, expected = set(), np.nan
+    for u, k, s in zip(ev_u, kinds, springs):
+        if k == 1:
+            broken.add(int(s))
+        if set(original) <= broken:
+            expected = u
+            break
+    got = phase4_onset(ev_u, ev_kind, springs, np.array(original))
+    if np.isnan(expected):
+        assert np.isnan(got)
+    else:
+        assert got == expected
+        # equivalently: max over original springs of the first break time
+        firsts = [min(u for u, k, s in zip(ev_u, kinds, springs) if k == 1 and s == i) for i in original]
+        assert got == max(firsts)
+
+
+# --------------------------------------------------------------------------------------------------
+# find_peaks_F
+# --------------------------------------------------------------------------------------------------
+def test_find_peaks_saw_tooth_with_vertical_slips():
+    u = [0.0, 1.0, 1.0, 2.0, 2.0, 3.5, 3.5, 4.0]
+    F = [0.0, 10.0, 2.0, 8.0, 1.0, 9.0, 0.0, 1.0]
+    t = find_peaks_F(u, F, prominence=1.0, u_phase4=2.0)
+    assert tuple(t.columns) == PEAK_COLUMNS
+    np.testing.assert_array_equal(t["u_peak"], [1.0, 2.0, 3.5])
+    np.testing.assert_array_equal(t["F_peak"], [10.0, 8.0, 9.0])
+    np.testing.assert_array_equal(t["drop"], [8.0, 7.0, 9.0])
+    np.testing.assert_array_equal(t["stick_length"], [1.0, 1.0, 1.5])
+    np.testing.assert_array_equal(t["recurrence"], [np.nan, 1.0, 1.5])
+    np.testing.assert_array_equal(t["phase4"], [False, True, True])
+
+
+def test_find_peaks_stick_starts_at_end_of_zero_force_plateau():
+    # slip to 0 at u = 1, slides at F = 0 until u = 3, loads again to 6 at u = 5
+    u = [0.0, 1.0, 1.0, 3.0, 5.0, 5.0, 6.0]
+    F = [0.0, 7.0, 0.0, 0.0, 6.0, 0.0, 0.0]
+    t = find_peaks_F(u, F, prominence=1.0)
+    np.testing.assert_array_equal(t["u_peak"], [1.0, 5.0])
+    np.testing.assert_array_equal(t["stick_length"], [1.0, 2.0])
+    np.testing.assert_array_equal(t["recurrence"], [np.nan, 4.0])
+    assert not t["phase4"].any()  # u_phase4 = NaN by default
+
+
+def test_find_peaks_at_upper_sample_of_upward_jump():
+    # an attachment jump 2 -> 10 at u = 1, then unloading to 0
+    t = find_peaks_F([0.0, 1.0, 1.0, 2.0, 3.0], [0.0, 2.0, 10.0, 4.0, 0.0], prominence=1.0)
+    assert t[["u_peak", "F_peak", "drop", "stick_length"]].values.tolist() == [[1.0, 10.0, 10.0, 1.0]]
+
+
+def test_find_peaks_duplicate_samples_and_plateau():
+    # exact duplicate sample at the top (an event that did not change F) -> one peak
+    t = find_peaks_F([0.0, 2.0, 2.0, 2.0, 3.0], [0.0, 6.0, 6.0, 1.0, 1.5], prominence=1.0)
+    assert t[["u_peak", "F_peak", "drop"]].values.tolist() == [[2.0, 6.0, 5.0]]
+    # flat top held from u = 1 to u = 2, then a vertical slip: one peak at the left edge
+    t = find_peaks_F([0.0, 1.0, 1.5, 2.0, 2.0, 3.0], [0.0, 5.0, 5.0, 5.0, 0.0, 1.0], prominence=1.0)
+    assert t[["u_peak", "F_peak", "drop", "stick_length"]].values.tolist() == [[1.0, 5.0, 5.0, 1.0]]
+    # the same plateau made of a kink sample and a jump sample at the same value
+    t = find_peaks_F([0.0, 1.0, 1.0, 2.0, 2.0, 3.0], [0.0, 5.0, 5.0, 5.0, 0.0, 1.0], prominence=1.0)
+    assert t["u_peak"].tolist() == [1.0]
+
+
+def test_find_peaks_small_slips_are_not_peaks():
+    # peak 10 at u = 1 is followed by a slip of only 0.5 before the curve rises to 12
+    u = [0.0, 1.0, 1.0, 2.0, 2.0, 3.0]
+    F = [0.0, 10.0, 9.5, 12.0, 0.0, 0.2]
+    t = find_peaks_F(u, F, prominence=1.0)
+    assert t["u_peak"].tolist() == [2.0]
+    assert t["stick_length"].tolist() == [2.0]
+    # the same slip counts with a smaller threshold
+    t = find_peaks_F(u, F, prominence=0.4)
+    assert t["u_peak"].tolist() == [1.0, 2.0]
+    np.testing.assert_allclose(t["drop"], [0.5, 12.0])
+    # no peak: monotone curve, and the last sample is never a peak
+    assert len(find_peaks_F([0.0, 1.0, 2.0], [0.0, 1.0, 5.0], prominence=1.0)) == 0
+    assert list(find_peaks_F([0.0, 1.0], [0.0, 5.0], 1.0).columns) == list(PEAK_COLUMNS)
+    with pytest.raises(ValueError):
+        find_peaks_F([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], prominence=0.0)
+
+
+def test_default_prominence():
+    assert default_prominence(130.0) == pytest.approx(13.0)
+
+
+@st.composite
+def saw_tooth(draw):
+    """Stick-slip curve with known peaks: rises with small wiggles and upward jumps (< p/5), slips
+    (vertical, two-step avalanche or steep) of >> p, optional zero-slope holds after slips."""
+    p = draw(st.sampled_from([0.5, 1.0, 3.0]))
+    n_teeth = draw(st.integers(1, 7))
+    fl = lambda lo, hi: draw(st.floats(lo, hi, allow_nan=False))  # noqa: E731
+    u_list, F_list = [0.0], [0.0]
+    expect = []
+    F_min, u_start, first = 0.0, 0.0, True
+    for _ in range(n_teeth):
+        rise, stick = fl(10, 30) * p, fl(0.5, 5.0)
+        F_peak, u_peak = F_min + rise, u_start + stick
+        m = draw(st.integers(0, 4))
+        ts = sorted(draw(st.lists(st.floats(0.05, 0.95), min_size=m, max_size=m, unique=True)))
+        for t in ts:
+            Fi = F_min + rise * t + fl(-0.2, 0.2) * p
+            u_list.append(u_start + stick * t)
+            F_list.append(Fi)
+            if draw(st.booleans()):  # small upward jump (an attachment)
+                u_list.append(u_start + stick * t)
+                F_list.append(Fi + fl(0.0, 0.2) * p)
+        u_list.append(u_peak)
+        F_list.append(F_peak)
+        if draw(st.booleans()):  # event at the peak that does not change F
+            u_list.append(u_peak)
+            F_list.append(F_peak)
+        drop = fl(10, 30) * p
+        F_min = F_peak - drop
+        kind = draw(st.sampled_from(["vertical", "avalanche", "steep"]))
+        if kind == "vertical":
+            u_end = u_peak
+            u_list.append(u_peak)
+            F_list.append(F_min)
+        elif kind == "avalanche":
+            e = fl(0.01, 0.1)
+            u_end = u_peak + e
+            mid = F_peak - 0.5 * drop
+            u_list += [u_peak, u_end, u_end]
+            F_list += [mid, mid - 0.1 * drop, F_min]
+        else:
+            u_end = u_peak + fl(0.01, 0.1)
+            u_list.append(u_end)
+            F_list.append(F_min)
+        hold = draw(st.sampled_from([0.0, 0.0, 0.7, 2.0]))
+        if hold:
+            u_list.append(u_end + hold)
+            F_list.append(F_min)
+        expect.append(
+            dict(u_peak=u_peak, F_peak=F_peak, drop=drop, stick=(u_peak if first else u_peak - u_stick0))
+        )
+        first = False
+        u_stick0 = u_end + hold
+        u_start = u_stick0
+    u_list.append(u_start + 1.0)
+    F_list.append(F_min + fl(0.0, 0.5) * p)
+    u4 = fl(0.0, 1.0) * u_list[-1]
+    return np.array(u_list), np.array(F_list), p, pd.DataFrame(expect), u4
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(saw_tooth())
+def test_find_peaks_recovers_generated_saw_tooth(curve):
+    u, F, p, expect, u4 = curve
+    t = find_peaks_F(u, F, prominence=p, u_phase4=u4)
+    assert len(t) == len(expect)
+    np.testing.assert_allclose(t["u_peak"], expect["u_peak"], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(t["F_peak"], expect["F_peak"], rtol=1e-12)
+    np.testing.assert_allclose(t["drop"], expect["drop"], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(t["stick_length"], expect["stick"], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(t["recurrence"].iloc[1:], np.diff(expect["u_peak"]), atol=1e-12)
+    np.testing.assert_array_equal(t["phase4"], expect["u_peak"] >= u4)
+    assert (t["drop"] >= p).all() and (t["prominence"] >= p).all()
+
+
+def test_trajectory_stats():
+    u = np.array([0.0, 1.0, 1.0, 2.0, 2.0, 3.5, 3.5, 4.0])
+    F = np.array([0.0, 10.0, 2.0, 8.0, 1.0, 9.0, 0.0, 1.0])
+    s = trajectory_stats(u, F, prominence=1.0, u_phase4=2.0)
+    assert s["F_s"] == 9.0 and s["F_S_traj"] == 8.5 and s["n_peaks_phase4"] == 2
+    assert s["n_peaks"] == 3 and s["F_max"] == 10.0
+    # Phase 4 is [2, 4]: ramp 1 -> 9 over 1.5 (area 7.5), ramp 0 -> 1 over 0.5 (area 0.25)
+    assert s["F_mean"] == pytest.approx((7.5 + 0.25) / 2.0, rel=1e-14)
+    assert s["F_mean_all"] == pytest.approx(mean_over_u(u, F), rel=1e-14)
+    s = trajectory_stats(u, F, prominence=1.0, u_phase4=np.nan)
+    assert np.isnan(s["F_s"]) and np.isnan(s["F_S_traj"]) and np.isnan(s["F_mean"])
+    assert s["n_peaks_phase4"] == 0 and s["F_max"] == 10.0
+
+
+# --------------------------------------------------------------------------------------------------
+# shear_off
+# --------------------------------------------------------------------------------------------------
+def synthetic_peaks(seed: int, n_traj: int = 100, mu: float = 300.0, sigma: float = 40.0):
+    rng = np.random.default_rng(seed)
+    rows = []
+    for tr in range(n_traj):
+        n4 = rng.integers(1, 11)
+        rows += [dict(traj=tr, F_peak=400.0 + 50 * tr / n_traj, phase4=False)]  # a Phase-2 peak
+        rows += [dict(traj=tr, F_peak=v, phase4=True) for v in rng.normal(mu, sigma, n4)]
+    return pd.DataFrame(rows)
+
+
+def test_shear_off_pooled_mean_ci_and_per_trajectory_max():
+    peaks = synthetic_peaks(seed=0)
+    peaks = pd.concat([peaks, pd.DataFrame([dict(traj=999, F_peak=500.0, phase4=False)])])
+    res = shear_off(peaks, rng=1)
+    p4 = peaks[peaks["phase4"]]
+    assert res["F_S"] == pytest.approx(p4["F_peak"].mean(), rel=1e-12)
+    assert res["n_traj"] == 100 and res["n_traj_excluded"] == 1 and res["n_peaks"] == len(p4)
+    assert res["F_S_lo"] < 300.0 < res["F_S_hi"]
+    per = phase4_peak_summary(peaks)
+    np.testing.assert_allclose(per["F_s"], p4.groupby("traj")["F_peak"].max().to_numpy())
+    assert res["F_s_mean"] == pytest.approx(per["F_s"].mean(), rel=1e-12)
+    assert res["F_s_lo"] < res["F_s_mean"] < res["F_s_hi"]
+    # reproducible with a seed
+    again = shear_off(peaks, rng=1)
+    assert again["F_S_lo"] == res["F_S_lo"] and again["F_s_hi"] == res["F_s_hi"]
+
+
+def test_shear_off_ci_coverage():
+    # nominal 95 %: over 40 independent samples expect about 38 hits; 33 is ~3 sigma below
+    hits = 0
+    for seed in range(100, 140):
+        res = shear_off(synthetic_peaks(seed=seed, n_traj=40), rng=seed, n_resamples=999)
+        hits += res["F_S_lo"] < 300.0 < res["F_S_hi"]
+    assert hits >= 33
+
+
+def test_shear_off_resamples_trajectories_not_peaks():
+    # 30 trajectories, each 40 identical peaks: the spread is between trajectories only
+    rng = np.random.default_rng(3)
+    levels = rng.normal(100.0, 10.0, 30)
+    peaks = pd.DataFrame(
+        [dict(traj=t, F_peak=v, phase4=True) for t, v in enumerate(levels) for _ in range(40)]
+    )
+    res = shear_off(peaks, rng=0, n_resamples=2000)
+    width = res["F_S_hi"] - res["F_S_lo"]
+    by_traj = 2 * 1.96 * levels.std(ddof=1) / np.sqrt(30)  # ~7
+    assert 0.6 * by_traj < width < 1.5 * by_traj  # resampling peaks would give ~by_traj / 6
+
+
+def test_shear_off_by_groups_and_degenerate_cases():
+    a = synthetic_peaks(seed=1, n_traj=20, mu=200.0).assign(L=300.0)
+    b = synthetic_peaks(seed=2, n_traj=20, mu=400.0).assign(L=600.0)
+    res = shear_off(pd.concat([a, b]), by="L", rng=0, n_resamples=999)
+    assert list(res["L"]) == [300.0, 600.0]
+    assert res["F_S"].tolist() == pytest.approx(
+        [a.loc[a.phase4, "F_peak"].mean(), b.loc[b.phase4, "F_peak"].mean()], rel=1e-12
+    )
+    assert (res["F_S_lo"] < res["F_S"]).all() and (res["F_S"] < res["F_S_hi"]).all()
+    one = shear_off(pd.DataFrame(dict(traj=[0, 0], F_peak=[5.0, 7.0], phase4=[True, True])))
+    assert one["F_S"] == 6.0 and one["F_s_mean"] == 7.0 and np.isnan(one["F_S_lo"])
+    const = shear_off(pd.DataFrame(dict(traj=[0, 1, 2], F_peak=[5.0] * 3, phase4=[True] * 3)))
+    assert const["F_S_lo"] == const["F_S_hi"] == 5.0
+
+
+# --------------------------------------------------------------------------------------------------
+# fit_shear_off_vs_L
+# --------------------------------------------------------------------------------------------------
+def test_fit_recovers_exact_line():
+    d, F0T = 10.0, 129.0
+    L = np.array([300.0, 600.0, 900.0, 1200.0, 1500.0])
+    F_S = F0T * (0.0073 * L / d + 0.8)
+    fit = fit_shear_off_vs_L(L, F_S, F0T, d)
+    assert fit["slope"] == pytest.approx(0.0073, rel=1e-10)
+    assert fit["intercept"] == pytest.approx(0.8, rel=1e-10)
+    assert fit["r"] == pytest.approx(1.0) and fit["stderr"] == pytest.approx(0.0, abs=1e-12)
+    assert fit["front_size_d"] == pytest.approx(1 / 0.0073, rel=1e-10)
+    assert fit["n"] == 5
+
+
+def test_fit_noisy_line_within_stderr_and_drops_nan():
+    rng = np.random.default_rng(11)
+    d, F0T = 10.0, 129.0
+    L = np.repeat([300.0, 600.0, 900.0, 1200.0, 1500.0], 4)
+    F_S = F0T * (0.0037 * L / d + 1.1 + rng.normal(0, 0.02, L.size))
+    F_S[0] = np.nan
+    fit = fit_shear_off_vs_L(L, F_S, F0T, d)
+    assert fit["n"] == L.size - 1
+    assert abs(fit["slope"] - 0.0037) < 4 * fit["stderr"]
+    assert abs(fit["intercept"] - 1.1) < 4 * fit["intercept_stderr"]
+    with pytest.raises(ValueError):
+        fit_shear_off_vs_L([300.0, 300.0], [1.0, 2.0], F0T, d)
+
+
+# --------------------------------------------------------------------------------------------------
+# fronts
+# --------------------------------------------------------------------------------------------------
+F_B = 10.0
+D = 10.0
+
+
+def kendall(n=151, tip=100, l=13.0):
+    """Single Kendall-like front: f = f_b exp(-(x_tip - x) / l) behind the tip, detached ahead."""
+    x = D * np.arange(n)
+    x_tip = D * tip
+    f = np.where(x <= x_tip, F_B * np.exp(-(x_tip - x) / (l * D)), 0.0)
+    return x, f, x <= x_tip
+
+
+def piled(widths, gaps, ls, tips=None, lead=5, noise=0.0, seed=0):
+    """Fronts facing +x, each a block of w springs with an exponential tail (decay length l springs)
+    and its tip at the right end, followed by a gap of detached springs."""
+    rng = np.random.default_rng(seed)
+    tips = [1.0] * len(widths) if tips is None else tips
+    f = [np.zeros(lead)]
+    att = [np.zeros(lead, bool)]
+    for w, g, l, ft in zip(widths, gaps, ls, tips):
+        f.append(F_B * ft * np.exp(-(w - 1 - np.arange(w)) / l))
+        att.append(np.ones(w, bool))
+        f.append(np.zeros(g))
+        att.append(np.zeros(g, bool))
+    f = np.concatenate(f)
+    att = np.concatenate(att)
+    f = f + noise * F_B * rng.uniform(-1, 1, f.size) * att
+    return D * np.arange(f.size), f, att
+
+
+def test_single_kendall_front():
+    x, f, att = kendall()
+    fr = find_fronts(x, f, att, F_B)
+    assert len(fr) == 1
+    row = fr.iloc[0]
+    assert row["x_tip"] == 1000.0 and row["direction"] == 1 and row["f_tip"] == F_B
+    assert row["n_tail"] == int(np.floor(13.0 * np.log(5.0)))  # springs with f >= 0.2 f_b
+    assert row["i_last"] == 100 and row["i_first"] == 100 - int(np.floor(13.0 * np.log(20.0)))
+    assert row["force_sum"] == pytest.approx(f[int(row["i_first"]) : 101].sum())
+    # ahead zone attached but unloaded, signed (negative) forces, reversed and shuffled order
+    assert count_fronts(x, f, None, F_B) == 1
+    assert count_fronts(x, -f, att, F_B) == 1
+    mirrored = find_fronts(-x, f, att, F_B)
+    assert len(mirrored) == 1 and mirrored["direction"].iloc[0] == -1
+    perm = np.random.default_rng(0).permutation(x.size)
+    assert count_fronts(x[perm], f[perm], att[perm], F_B) == 1
+
+
+def test_front_at_interface_end():
+    x, f, att = kendall(n=101, tip=100)
+    assert count_fronts(x, f, att, F_B) == 1
+    assert count_fronts(x, f, att, F_B, ends_detached=False) == 0
+
+
+@pytest.mark.parametrize("gap", [0, 2])
+@pytest.mark.parametrize("sep", [8, 12, 20, 40, 80])
+def test_two_fronts_at_varying_separation(gap, sep):
+    l = 5.0
+    x, f, att = piled([60, sep - gap], [gap, 10], [l, l])
+    fr = find_fronts(x, f, att, F_B)
+    assert len(fr) == 2
+    np.testing.assert_array_equal(fr["i_tip"], [5 + 59, 5 + 59 + sep])
+    assert (fr["direction"] == 1).all()
+
+
+def test_three_fronts_with_noise_and_unequal_tips():
+    x, f, att = piled([40, 25, 60], [3, 0, 4], [6.0, 4.0, 12.0], tips=[0.95, 0.8, 1.0], noise=0.02)
+    assert count_fronts(x, f, att, F_B) == 3
+
+
+def test_no_fronts():
+    x = D * np.arange(120)
+    assert count_fronts(x, np.zeros(120), np.zeros(120, bool), F_B) == 0  # all detached
+    assert count_fronts(x, F_B * np.ones(120), np.zeros(120, bool), F_B) == 0  # detached -> unloaded
+    assert count_fronts(x, 0.6 * F_B * np.ones(120), None, F_B) == 0  # uniform, below tip level
+    assert count_fronts(x, 0.9 * F_B * np.ones(120), None, F_B) == 0  # uniform: no decay
+    rng = np.random.default_rng(5)
+    assert count_fronts(x, F_B * (0.3 + 0.02 * rng.standard_normal(120)), None, F_B) == 0
+    lone = np.zeros(120)
+    lone[60] = F_B
+    assert count_fronts(x, lone, lone > 0, F_B) == 0  # a lone loaded spring
+
+
+def test_close_tips_without_gap_read_as_one_front_and_merging():
+    # tips 2 springs apart, no detached spring between: one front with a notch
+    x, f, att = piled([60, 2], [0, 10], [5.0, 5.0])
+    assert count_fronts(x, f, att, F_B) == 1
+    # two resolved fronts 12 springs apart merge under min_separation
+    x, f, att = piled([60, 12], [2, 10], [5.0, 5.0])
+    assert count_fronts(x, f, att, F_B) == 2
+    fr = find_fronts(x, f, att, F_B, min_separation=15 * D)
+    assert len(fr) == 1 and fr["i_first"].iloc[0] < 64 < fr["i_last"].iloc[0]
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(3.0, 15.0),  # decay length l (springs)
+            st.integers(0, 4),  # detached gap ahead of the tip
+            st.floats(0.8, 1.0),  # tip load / f_b
+            st.floats(1.6, 4.0),  # block width / l
+        ),
+        min_size=1,
+        max_size=5,
+    ),
+    st.floats(0.0, 0.02),
+    st.booleans(),
+    st.integers(0, 2**16),
+)
+def test_k_separated_fronts_are_counted(spec, noise, mirror, seed):
+    ls = [s[0] for s in spec]
+    gaps = [s[1] for s in spec]
+    tips = [s[2] for s in spec]
+    widths = [max(5, int(np.ceil(s[3] * s[0])) + 1) for s in spec]
+    x, f, att = piled(widths, gaps, ls, tips=tips, noise=noise, seed=seed)
+    if mirror:
+        x = -x
+    assert count_fronts(x, f, att, F_B) == len(spec)
