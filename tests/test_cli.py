@@ -408,3 +408,16 @@ def test_real_same_seed_gives_bit_identical_parquet(tmp_path, capsys):
     for name in ("a", "b"):
         assert cli.main([*args, "--json", "--out", str(tmp_path / f"{name}.parquet")]) == 0
     assert (tmp_path / "a.parquet").read_bytes() == (tmp_path / "b.parquet").read_bytes()
+
+
+def test_real_unsolvable_state_is_one_line_and_leaves_output_untouched(tmp_path, capsys):
+    """A roller grip with nothing attached has no solution: one line naming it, exit 2, old file kept."""
+    out = tmp_path / "t.parquet"
+    out.write_bytes(b"previous run")
+    argv = ["simulate", *TINY, "--set", "grip=roller", "--out", str(out), "--json"]
+    assert cli.main(argv) == 2
+    std = capsys.readouterr()
+    assert "roller" in one_error_line(std.err)
+    assert std.out == ""
+    assert out.read_bytes() == b"previous run"
+    assert [p.name for p in tmp_path.iterdir()] == ["t.parquet"]

@@ -178,7 +178,7 @@ def _jsonable(value: Any) -> Any:
     return str(value)
 
 
-def plot_trajectory(traj, path: str | os.PathLike) -> Path:
+def plot_trajectory(traj, path: str | os.PathLike, summary: dict | None = None) -> Path:
     """Quick-look figure: F(u) above A(u), Kendall's F_0T dashed; written atomically (.png/.pdf)."""
     import seaborn as sns
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -196,7 +196,7 @@ def plot_trajectory(traj, path: str | os.PathLike) -> Path:
         ax_f.plot(curve["u_nm"], curve["F_pN"], lw=1.0, color="C0")
         ax_f.axhline(p.F0T, ls="--", lw=1.0, color="C3", label=f"Kendall $F_{{0T}}$ = {p.F0T:.0f} pN")
         ax_f.set_ylabel("F (pN)")
-        u4 = traj.summary().get("u_phase4_nm")
+        u4 = (traj.summary() if summary is None else summary).get("u_phase4_nm")
         if u4 is not None and math.isfinite(u4):
             for ax in (ax_f, ax_a):
                 ax.axvline(u4, ls=":", lw=1.0, color="0.4", label="Phase 4 onset" if ax is ax_f else None)
@@ -237,7 +237,7 @@ def run_simulate(req: SimulateRequest) -> int:
 
         write_parquet_atomic(traj.curve(), req.out, traj.metadata())
     if req.plot is not None:
-        plot_trajectory(traj, req.plot)
+        plot_trajectory(traj, req.plot, summary)
     if req.json:
         print(json.dumps(summary, allow_nan=False, separators=(",", ":")), flush=True)
     else:

@@ -238,6 +238,20 @@ def ext2(i, att, site, X, wa, wb, d, u):
 
 
 @njit(cache=True)
+def most_loaded(att, site, X, wa, wb, d, u):
+    """Index of the most loaded attached spring (-1 if none) and its squared extension."""
+    best = -1
+    vmax = 0.0
+    for q in range(att.shape[0]):
+        if att[q]:
+            v = ext2(q, att, site, X, wa, wb, d, u)
+            if v > vmax:
+                vmax = v
+                best = q
+    return best, vmax
+
+
+@njit(cache=True)
 def compliance_block(i, cidx, cval, P0, Xs, gam, m):
     """2x2 block C_i P C_i^T of the current compliance at spring i."""
     G = np.zeros((2, 2))
@@ -368,14 +382,7 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
         if flg[F_BELL] == 1:
             return True
         # avalanche: the most loaded spring at or above f_b breaks next, one at a time
-        best = -1
-        vmax = 0.0
-        for q in range(att.shape[0]):
-            if att[q]:
-                v = ext2(q, att, site, X, wa, wb, d, u)
-                if v > vmax:
-                    vmax = v
-                    best = q
+        best, vmax = most_loaded(att, site, X, wa, wb, d, u)
         evf[sti[I_NEV] - 1, 5] = k * math.sqrt(vmax)  # largest attached force after this event
         if vmax < rho2:
             return True
@@ -387,15 +394,9 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
 
 @njit(cache=True)
 def pending_avalanche(att, site, X, wa, wb, d, u, rho2):
-    best = -1
-    bestv = rho2
-    for q in range(att.shape[0]):
-        if att[q]:
-            v = ext2(q, att, site, X, wa, wb, d, u)
-            if v >= bestv:
-                bestv = v
-                best = q
-    return best
+    """The spring that breaks next at u (most loaded at or above f_b), or -1."""
+    best, vmax = most_loaded(att, site, X, wa, wb, d, u)
+    return best if vmax >= rho2 else -1
 
 
 # ----------------------------------------------------------------------------- exact engine

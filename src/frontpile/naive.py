@@ -122,7 +122,7 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
     dummyg = np.zeros(1)
     js = np.empty(4096, np.int64)
     rs = np.empty(4096)
-    ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n)
+    ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n, f_max)
     st = {"u_p4": math.nan, "nbroken": 0, "pk": -math.inf, "upk": 0.0, "peaks": 0}
     n_orig = int(orig.sum())
 
@@ -153,7 +153,8 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
                 occ[j + off] = i
             wa, wb, R0, R1 = state()
             Fa, sa, na = kr.friction(att, site, S.X, wa, wb, d, k, u)
-            ev.append((u, kind, i, j, Fb, Fa, sa, R0 + R1 * u, na))
+            q, vmax = kr.most_loaded(att, site, S.X, wa, wb, d, u)
+            ev.append((u, kind, i, j, Fb, Fa, sa, R0 + R1 * u, na, k * math.sqrt(vmax)))
             if Fb > st["pk"]:
                 st["pk"], st["upk"] = Fb, u
             if Fa < st["pk"] - prominence:
@@ -162,8 +163,7 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
                 st["pk"], st["upk"] = Fa, u
             if bell:
                 return
-            q = kr.pending_avalanche(att, site, S.X, wa, wb, d, u, rho2)
-            if q < 0:
+            if vmax < rho2:
                 return
             kind, i = kr.EV_BREAK, q
 
@@ -226,13 +226,13 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
             last_report = time.perf_counter()
     if progress is not None:
         progress(1.0)
-    ev = np.array(ev, dtype=float).reshape(-1, 9)
+    ev = np.array(ev, dtype=float).reshape(-1, 10)
     ns = int(sti[kr.I_SNAP])
     return Trajectory(
         params=p, engine="naive", seed=int(seed), dt=dt, u_max=u_max, u_end=float(u),
         ev_u=ev[:, 0].copy(), ev_kind=ev[:, 1].astype(np.int8), ev_spring=ev[:, 2].astype(np.int64),
         ev_site=ev[:, 3].astype(np.int64), ev_F_before=ev[:, 4].copy(), ev_F_after=ev[:, 5].copy(),
-        ev_slope=ev[:, 6].copy(), ev_F_reaction=ev[:, 7].copy(), ev_n_attached=ev[:, 8].astype(np.int64),
+        ev_slope=ev[:, 6].copy(), ev_F_reaction=ev[:, 7].copy(), ev_f_max=ev[:, 9].copy(), ev_n_attached=ev[:, 8].astype(np.int64),
         F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(st["u_p4"]),
         snap_u=snap_u[:ns], snap_label=snap_label[:ns], snap=snap[:ns], n_original=n_orig, drift=0.0,
         n_refactor=0, setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,

@@ -23,7 +23,7 @@ from . import kernel as kr
 from .operator import Operator, get_operator
 from .params import ModelStateError, ParameterError, Params
 
-__all__ = ["Record", "Trajectory", "simulate", "trajectory_seed", "default_dt", "ENGINES"]
+__all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_seed", "default_dt", "ENGINES"]
 
 ENGINES = ("exact", "stepped", "naive")
 
@@ -378,8 +378,8 @@ def _drive(loop, p, op, u_max, progress, exists, att, site, occ, orig, broken, P
             continue
         if status == kr.ST_SINGULAR:
             raise ModelStateError(
-                f"state not solvable: grip={p.grip} with no spring holding the body (u = {stv[kr.S_U]:.6g} nm, "
-                f"{int(att.sum())} attached); use grip=clamped"
+                f"state not solvable: grip={p.grip} with no spring attached (the body is free to move "
+                f"vertically once the last spring breaks at u = {stv[kr.S_U]:.6g} nm); use grip=clamped"
             )
         if status == kr.ST_PEAKS:
             stop_reason = "peaks"
@@ -400,3 +400,9 @@ def _snapshot_grid(p: Params, record: Record, u_max: float):
     us = [x for x in us if 0.0 <= x[0] <= u_max * (1 + 1e-12)]
     us.sort(key=lambda x: x[0])
     return np.array([x[0] for x in us], float), np.array([x[1] for x in us], dtype=object)
+
+
+def simulate_batch(p: Params, seeds, operator: Operator | None = None, **kw) -> list[Trajectory]:
+    """Trajectories ``seeds`` of point p, sharing one operator; trajectory i is the same in any batch."""
+    op = operator if operator is not None else get_operator(p)
+    return [simulate(p, seed=int(i), operator=op, **kw) for i in seeds]

@@ -1,0 +1,291 @@
+"""The simulator: condensation, the three engines, invariants, paper numbers, seeds, variants."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from frontpile import ModelStateError, ParameterError, make_params
+from frontpile import kernel as kr
+from frontpile.naive import FullSolver
+from frontpile.operator import build_operator, load_operator
+from frontpile.simulate import Record, simulate, simulate_batch, trajectory_seed
+
+SMALL = {"L": 300, "H": 100, "k_on0": 0}  # 31 springs, thin
+
+
+def condensed_solution(op, p, att, site):
+    """Fresh dense solve of the condensed system: spring-point displacements wa + wb u."""
+    K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+    r = np.zeros((2, op.n_b))
+    r[1] = op.rb
+    for i in np.flatnonzero(att):
+        for a in range(op.cidx.shape[2]):
+            j = op.cidx[i, 0, a]
+            if j >= 0:
+                r[0, j] -= p.k * op.cval[i, 0, a] * (op.X[i] - site[i] * p.d)
+                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    z = np.linalg.solve(K, r.T).T
+    wa = np.zeros((len(att), 2))
+    wb = np.zeros((len(att), 2))
+    kr.affine(np.ascontiguousarray(z), op.cidx, op.cval, op.cp, wa, wb)
+    return wa, wb
+
+
+@pytest.mark.parametrize(
+    "over",
+    [
+        {},
+        {"coupling": "patch", "refine": 2},
+        {"element": "Q9", "plane": "strain", "nu": 0.45},
+        {"element": "Q8", "grip": "roller", "refine": 2, "grading": 1.5},
+    ],
+)
+def test_condensed_equals_full_solve(over):
+    p = make_params({**SMALL, **over})
+    op = build_operator(p)
+    full = FullSolver(p)
+    rng = np.random.default_rng(1)
+    N = p.n_springs
+    for _ in range(3):
+        att = rng.random(N) < 0.6
+        att[0] = True
+        site = np.where(att, np.arange(N) + rng.integers(-2, 3, N), -(1 << 40)).astype(np.int64)
+        wa_c, wb_c = condensed_solution(op, p, att, site)
+        wa_f, wb_f, _, _ = full.solve(att, site)
+        scale = np.abs(wa_f).max() + np.abs(wb_f).max()
+        assert np.abs(wa_c - wa_f).max() <= 1e-9 * scale
+        assert np.abs(wb_c - wb_f).max() <= 1e-9 * scale
+
+
+def test_operator_save_load_roundtrip(tmp_path):
+    p = make_params(SMALL)
+    op = build_operator(p)
+    op.save(tmp_path / "op.npz")
+    op2 = load_operator(tmp_path / "op.npz", p)
+    assert np.array_equal(op.Sc, op2.Sc) and np.array_equal(op.rb, op2.rb) and op.tu == op2.tu
+    with pytest.raises(ValueError, match="another geometry"):
+        load_operator(tmp_path / "op.npz", make_params({**SMALL, "H": 200}))
+    a = simulate(p, operator=op)
+    b = simulate(p, operator=op2)
+    assert np.array_equal(a.ev_u, b.ev_u)
+
+
+def test_condensed_operator_is_spd():
+    op = build_operator(make_params(SMALL))
+    assert np.allclose(op.Sc, op.Sc.T, rtol=0, atol=1e-12 * np.abs(op.Sc).max())
+    assert np.linalg.eigvalsh(op.Sc).min() > 0
+
+
+# ----------------------------------------------------------------------------- engines agree
+def test_engines_same_deterministic_curve():
+    p = make_params(SMALL)
+    ex = simulate(p, engine="exact")
+    dt = 0.002
+    st = simulate(p, engine="stepped", dt=dt)
+    nv = simulate(p, engine="naive", dt=dt)
+    # naive and stepped take identical decisions: same events, same forces to round-off
+    assert np.array_equal(st.ev_spring, nv.ev_spring)
+    assert np.allclose(st.ev_u, nv.ev_u, rtol=0, atol=1e-9)
+    assert np.allclose(st.ev_F_after, nv.ev_F_after, rtol=1e-9, atol=1e-9 * p.F0T)
+    # exact: every spring breaks once, in the same order, within one grip step of stepped
+    assert len(ex.ev_u) == p.n_springs == len(st.ev_u)
+    du = p.V * dt
+    assert np.all(st.ev_u - ex.ev_u >= -1e-9) and np.all(st.ev_u - ex.ev_u <= du + 1e-9)
+    assert abs(st.summary()["F_max_pN"] - ex.summary()["F_max_pN"]) <= 0.01 * ex.summary()["F_max_pN"]
+
+
+def _curve_l1(a, b, ug):
+    return float(np.trapezoid(np.abs(a.F_at(ug)[0] - b.F_at(ug)[0]), ug))
+
+
+def test_stepped_converges_to_exact_first_order():
+    p = make_params(SMALL)
+    ex = simulate(p, engine="exact")
+    ug = np.linspace(0, ex.u_end, 200001)
+    dts = np.array([0.04, 0.02, 0.01, 0.005])
+    err = np.array([_curve_l1(simulate(p, engine="stepped", dt=dt), ex, ug) for dt in dts])
+    slope = np.polyfit(np.log(dts), np.log(err), 1)[0]
+    assert 0.8 <= slope <= 1.2, (slope, err)
+
+
+# ----------------------------------------------------------------------------- invariants
+@pytest.fixture(scope="module")
+def long_run():
+    p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
+    return p, simulate(p, seed=7, u_max=3 * p.L, refactor_every=500)
+
+
+def test_force_balance_every_event(long_run):
+    p, tr = long_run
+    assert tr.summary()["n_events"] > 3000
+    scale = np.maximum(np.abs(tr.ev_F_after), p.f_b)
+    assert np.all(np.abs(tr.ev_F_after - tr.ev_F_reaction) <= 1e-9 * scale)
+    assert np.all(np.isfinite(tr.ev_F_after))
+
+
+def test_no_attached_spring_above_fb_after_avalanche(long_run):
+    p, tr = long_run
+    last_of_u = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
+    assert np.all(tr.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))
+    # and the avalanche really happens: some events are multi-break avalanches
+    assert np.sum(~last_of_u) > 10
+
+
+def test_lowrank_updates_do_not_drift(long_run):
+    p, tr = long_run
+    assert tr.n_refactor >= 5
+    assert tr.drift < 1e-9
+
+
+def test_attached_count_and_area_consistent(long_run):
+    p, tr = long_run
+    n = tr.ev_n_attached
+    assert n.min() >= 0 and n.max() <= p.n_springs
+    dn = np.diff(np.r_[tr.n0, n])
+    assert np.array_equal(dn, np.where(tr.ev_kind == kr.EV_BREAK, -1, 1))
+
+
+# ----------------------------------------------------------------------------- the paper's numbers
+def test_thin_default_peak_near_paper_140pN():
+    p = make_params({"k_on0": 0})  # L = 150 d, H = 10 d
+    F = simulate(p, u_max=600).summary()["F_max_pN"]
+    assert abs(F - 140.0) <= 0.05 * 140.0
+    assert F > p.F0T  # Kendall (129 pN) underestimates the FE peak
+
+
+def test_node_coupling_creeps_patch_converges():
+    def peak(c, r):
+        p = make_params({"L": 600, "H": 100, "k_on0": 0, "coupling": c, "refine": r})
+        return simulate(p, u_max=300).summary()["F_max_pN"]
+
+    node = np.array([peak("node", r) for r in (1, 2, 4)])
+    patch = np.array([peak("patch", r) for r in (1, 2, 4)])
+    dn, dp = np.diff(node), np.diff(patch)
+    assert np.all(dn > 0) and dn[1] / dn[0] > 0.8  # log creep: increments do not shrink
+    assert np.all(dp > 0) and dp[1] / dp[0] < 0.75  # converging: increments shrink
+    assert np.all(patch < node)
+
+
+def test_reattachment_raises_friction_over_kendall():
+    p = make_params({})  # k_on0 d / V = 0.6
+    tr = simulate(p, seed=0)
+    assert tr.summary()["F_max_pN"] > 2.0 * p.F0T
+    assert tr.summary()["n_attachments"] > 500
+    assert math.isfinite(tr.u_phase4)
+
+
+# ----------------------------------------------------------------------------- seeds
+def test_same_seed_bit_identical_parquet(tmp_path):
+    from frontpile.io import write_parquet_atomic
+
+    p = make_params({"L": 500, "H": 100})
+    a = simulate(p, seed=3)
+    b = simulate(p, seed=3)
+    write_parquet_atomic(a.curve(), tmp_path / "a.parquet", a.metadata())
+    write_parquet_atomic(b.curve(), tmp_path / "b.parquet", b.metadata())
+    assert (tmp_path / "a.parquet").read_bytes() == (tmp_path / "b.parquet").read_bytes()
+    c = simulate(p, seed=4)
+    assert not np.array_equal(a.ev_u, c.ev_u)
+
+
+def test_trajectory_identical_in_batches():
+    p = make_params({"L": 500, "H": 100})
+    batch = simulate_batch(p, range(10))
+    for i in (0, 3, 9):
+        one = simulate(p, seed=i)
+        assert np.array_equal(batch[i].ev_u, one.ev_u)
+        assert np.array_equal(batch[i].ev_F_after, one.ev_F_after)
+    assert trajectory_seed(p, 3) != trajectory_seed(p, 4)
+    assert trajectory_seed(p, 3) == trajectory_seed(make_params({"L": 500.0, "H": 100}), 3)
+
+
+# ----------------------------------------------------------------------------- variants
+@pytest.mark.parametrize(
+    "over",
+    [
+        {"breaking": "bell", "k_off0": 1.0},
+        {"dU": "relaxed"},
+        {"dU": "total"},
+        {"coupling": "patch"},
+        {"plane": "strain"},
+        {"grip": "roller"},
+        {"defects": "3,7,12"},
+        {"defect_fraction": 0.2, "defect_seed": 5},
+        {"element": "Q9"},
+        {"refine": 2, "grading": 1.5},
+    ],
+)
+def test_variants_run_with_invariants(over):
+    p = make_params({"L": 400, "H": 100, **over})
+    # a roller grip is solvable only while something holds the body: stop before Phase 3 ends
+    tr = simulate(p, seed=1, u_max=100 if p.grip == "roller" else 300)
+    s = tr.summary()
+    assert s["n_events"] > 20
+    scale = np.maximum(np.abs(tr.ev_F_after), p.f_b)
+    assert np.all(np.abs(tr.ev_F_after - tr.ev_F_reaction) <= 1e-9 * scale)
+    if p.breaking == "threshold":
+        last_of_u = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
+        assert np.all(tr.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))
+    missing = p.missing_springs()
+    if len(missing):
+        assert not np.isin(tr.ev_spring, missing).any()
+        assert tr.n0 == p.n_springs - len(missing)
+
+
+def test_dU_choices_order_rates():
+    # relaxed and total energies are below the bare spring energy: more attachments
+    base = {"L": 400, "H": 100}
+    n = {m: simulate(make_params({**base, "dU": m}), seed=2, u_max=400).summary()["n_attachments"] for m in
+         ("spring", "total", "relaxed")}
+    assert n["relaxed"] >= n["total"] >= n["spring"]
+
+
+def test_profiles_recorded_only_when_asked():
+    p = make_params({"L": 400, "H": 100})
+    tr = simulate(p, seed=0)
+    assert tr.profiles().empty
+    tr = simulate(p, seed=0, record=Record(profiles_at=(0.5, 1.4), kymograph=5))
+    prof = tr.profiles()
+    assert sorted(prof["snapshot"].unique()) == list(range(7))
+    snap = prof[prof.label == "profile"]
+    assert np.allclose(sorted(snap.u_over_L.unique()), [0.5, 1.4])
+    # the profile satisfies force balance with F at that u: F = -sum fx
+    for u, g in snap.groupby("u_nm"):
+        F = tr.F_at([u])[0][0]
+        assert abs(F + g.fx_pN.sum()) <= 1e-8 * max(abs(F), 1)
+
+
+def test_stop_after_peaks():
+    p = make_params({"L": 500, "H": 100})
+    tr = simulate(p, seed=0, stop_after_peaks=2)
+    assert tr.stop_reason == "peaks" and tr.u_end < 1.4 * p.L
+
+
+def test_roller_grip_with_nothing_attached_is_a_clear_error():
+    p = make_params({"L": 200, "H": 100, "k_on0": 0, "grip": "roller"})
+    with pytest.raises(ModelStateError, match="roller"):
+        simulate(p, u_max=2000)
+
+
+@pytest.mark.parametrize(
+    "kw, name",
+    [({"engine": "fast"}, "engine"), ({"dt": 0.0}, "dt"), ({"dt": -1.0, "engine": "stepped"}, "dt"),
+     ({"u_max": -5.0}, "u_max"), ({"seed": -1}, "seed")],
+)
+def test_bad_run_arguments(kw, name):
+    with pytest.raises(ParameterError, match=name):
+        simulate(make_params(SMALL), **kw)
+
+
+@pytest.mark.parametrize(
+    "over, name",
+    [({"k": 0}, "k"), ({"k": -1}, "k"), ({"L": 305}, "L"), ({"E": -5}, "E"), ({"nu": 0.5}, "nu"),
+     ({"bogus": 1}, "bogus"), ({"k": "soft"}, "k"), ({"refine": 1.5}, "refine"), ({"plane": "3d"}, "plane"),
+     ({"defects": "1,x"}, "defects"), ({"defects": "99"}, "defects"), ({"V": 0}, "V")],
+)
+def test_bad_parameters(over, name):
+    with pytest.raises(ParameterError, match=name):
+        make_params({**SMALL, **over})
