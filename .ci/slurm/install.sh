@@ -25,18 +25,18 @@ if [ "$need_apt" = 1 ]; then
     export DEBIAN_FRONTEND=noninteractive
     log "apt-get install slurm-wlm munge"
     apt_install() {
-        apt-get install -y -qq --no-install-recommends \
+        apt-get install -y -qq --no-install-recommends -o DPkg::Lock::Timeout=300 \
             -o Dpkg::Options::=--force-confdef -o Dpkg::Options::=--force-confold \
             slurm-wlm munge >/dev/null
     }
     # 'apt-get update' first if the package lists do not know slurm-wlm yet; if the lists are
     # stale (install fails, e.g. a 404 for a superseded .deb), update and try once more.
     if ! apt-cache show slurm-wlm >/dev/null 2>&1; then
-        apt-get update -qq
+        apt-get update -qq -o DPkg::Lock::Timeout=300
     fi
     if ! apt_install; then
         log "apt-get install failed; apt-get update and retry"
-        apt-get update -qq
+        apt-get update -qq -o DPkg::Lock::Timeout=300
         apt_install
     fi
 else
@@ -54,5 +54,6 @@ else
     "$PY" -m pip install -q "$SLURM_PLUGIN_SPEC"
 fi
 
-log "slurm: $(sinfo --version 2>/dev/null || /usr/bin/sinfo --version)"
+# (not `sinfo --version`: without a slurm.conf it tries a DNS SRV lookup and fails)
+log "slurm: $(dpkg-query -W -f='${Version}' slurm-wlm), munge: $(dpkg-query -W -f='${Version}' munge)"
 log "plugin: $("$PY" -c 'import importlib.metadata as m; print(m.version("snakemake-executor-plugin-slurm"))')"

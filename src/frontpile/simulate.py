@@ -284,7 +284,7 @@ def simulate(
         return run_naive(p, dt, seed, u_max, record, stop_after_peaks, progress, prominence)
     op = operator if operator is not None else get_operator(p)
     exists, P0 = initial_state(op, p)
-    setup_s = time.perf_counter() - t0 + (op.setup_s if operator is None else 0.0)
+    setup_s = time.perf_counter() - t0  # mesh + condensation (or loading them) + initial factorisation
     t1 = time.perf_counter()
     N = p.n_springs
     n = op.n_b
