@@ -127,7 +127,25 @@ def scaling(Ls_d, Hs_d, peaks: int) -> dict:
     return {"rows": res, "fits": fits}
 
 
-def markdown(m: dict, eng: dict, sc: dict) -> str:
+def numba_vs_interpreted() -> dict:
+    """The same event loop compiled and interpreted (NUMBA_DISABLE_JIT=1), on a small problem."""
+    import subprocess
+
+    code = ("import json,time;from frontpile import make_params;from frontpile.simulate import simulate;"
+            "p=make_params({'L':300,'H':100});simulate(p,u_max=20);t=simulate(p,u_max=150);"
+            "print(json.dumps({'wall_s':t.wall_s,'events':len(t.ev_u)}))")
+    out = {}
+    for name, env in (("compiled", {}), ("interpreted", {"NUMBA_DISABLE_JIT": "1"})):
+        r = subprocess.run([sys.executable, "-c", code], env={**os.environ, **env}, capture_output=True, text=True,
+                           check=True)
+        out[name] = json.loads(r.stdout.strip().splitlines()[-1])
+    out["ratio"] = out["interpreted"]["wall_s"] / out["compiled"]["wall_s"]
+    print(f"  numba: compiled {out['compiled']['wall_s']:.4f} s, interpreted {out['interpreted']['wall_s']:.2f} s "
+          f"({out['ratio']:.0f}x)", file=sys.stderr, flush=True)
+    return out
+
+
+def markdown(m: dict, eng: dict, sc: dict, nb: dict) -> str:
     L = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores; load average at start {m['load_avg_at_start']:.2f}), "
          f"one core per trajectory, frontpile {m['frontpile']}, numpy {m['numpy']}, numba {m['numba']}.", ""]
     L += [f"**Engines side by side** ({eng['point']}, {eng['engines']['exact']['seeds']} seeds each):", "",
@@ -149,6 +167,9 @@ def markdown(m: dict, eng: dict, sc: dict) -> str:
     for H_d, f in sc["fits"].items():
         L.append(f"- H = {H_d} d: per-event cost grows as N^{f['exponent_all']:.2f} ± {f['exponent_all_se']:.2f} over the "
                  f"whole range, N^{f['exponent_top3']:.2f} over the three largest sizes.")
+    L += ["", f"**numba**: the same exact-engine loop (L = 30 d, H = 10 d, u_max = 150 nm, "
+          f"{nb['compiled']['events']} events) takes {nb['compiled']['wall_s']:.4f} s compiled and "
+          f"{nb['interpreted']['wall_s']:.2f} s interpreted (NUMBA_DISABLE_JIT=1): {nb['ratio']:.0f}x."]
     return "\n".join(L) + "\n"
 
 
@@ -178,11 +199,12 @@ def main(argv=None):
     else:
         eng = engines_side_by_side(a.seeds, a.naive_dt, not a.no_naive)
         sc = scaling([150, 300, 600, 1000, 1500], [10, 100], peaks=3)
+    nb = numba_vs_interpreted()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    md = markdown(m, eng, sc)
+    md = markdown(m, eng, sc, nb)
     suffix = "-quick" if a.quick else ""
-    (out / f"engines{suffix}.json").write_text(json.dumps({"machine": m, "engines": eng, "scaling": sc}, indent=1))
+    (out / f"engines{suffix}.json").write_text(json.dumps({"machine": m, "engines": eng, "scaling": sc, "numba": nb}, indent=1))
     (out / f"engines{suffix}.md").write_text(md)
     if not a.no_readme and not a.quick:
         update_readme(md)

@@ -26,6 +26,7 @@ from .params import ModelStateError, ParameterError, Params
 __all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_seed", "default_dt", "ENGINES"]
 
 ENGINES = ("exact", "stepped", "naive")
+MAX_STEPS = 5e7  # stepped/naive: refuse a dt that could not finish
 
 
 @dataclasses.dataclass(frozen=True)
@@ -275,6 +276,11 @@ def simulate(
     u_max = 1.4 * p.L if u_max is None else float(u_max)
     if engine != "exact" and dt is None:
         dt = default_dt(p)
+    if engine != "exact" and u_max / (p.V * dt) > MAX_STEPS:
+        raise ParameterError(
+            f"dt: {dt:g} s would take {u_max / (p.V * dt):.3g} steps to reach u_max = {u_max:g} nm "
+            f"(limit {MAX_STEPS:.0e}); use a larger dt or the exact engine"
+        )
     if prominence is None:
         prominence = 0.1 * p.F0T
     t0 = time.perf_counter()
