@@ -34,10 +34,12 @@ def peak(over: dict, u_max: float) -> tuple[float, float]:
 def richardson(r, F):
     """Observed order from three refinements (ratio 2) and the extrapolated limit."""
     d1, d2 = F[1] - F[0], F[2] - F[1]
-    if d1 == 0 or d2 / d1 <= 0 or d2 / d1 >= 1:
+    if d1 == 0 or d2 / d1 <= 0:
         return float("nan"), float("nan")
-    q = np.log2(d1 / d2)
-    return float(q), float(F[2] + d2 / (2**q - 1))
+    q = float(np.log2(d1 / d2))
+    if q < 0.25:  # increments do not shrink: no limit to extrapolate to (log creep)
+        return q, float("nan")
+    return q, float(F[2] + d2 / (2**q - 1))
 
 
 def main():
@@ -65,6 +67,9 @@ def main():
         L_d, coupling = key.split("-")
         lim = "no limit (creeps)" if not np.isfinite(f["limit"]) else f"{f['limit']:.2f}"
         order = "-" if not np.isfinite(f["order"]) else f"{f['order']:.2f}"
+        if not np.isfinite(f["limit"]):
+            inc = np.diff(f["F"])
+            lim = f"none: +{inc[0]:.2f}, +{inc[1]:.2f} pN per doubling (log creep)"
         lines.append(f"| {L_d} | {coupling} | " + " | ".join(f"{x:.2f}" for x in f["F"]) + f" | {order} | {lim} |")
     pl = fits["150-patch"]["limit"]
     if np.isfinite(pl):

@@ -148,7 +148,12 @@ def numba_vs_interpreted() -> dict:
 def markdown(m: dict, eng: dict, sc: dict, nb: dict) -> str:
     L = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores; load average at start {m['load_avg_at_start']:.2f}), "
          f"one core per trajectory, frontpile {m['frontpile']}, numpy {m['numpy']}, numba {m['numba']}.", ""]
-    L += [f"**Engines side by side** ({eng['point']}, {eng['engines']['exact']['seeds']} seeds each):", "",
+    if eng is None or sc is None:
+        missing = "engines" if eng is None else "scaling"
+        eng = eng or {"point": "-", "engines": {}}
+        sc = sc or {"rows": [], "fits": {}}
+        L += [f"(part '{missing}' not measured yet)", ""]
+    L += [f"**Engines side by side** ({eng['point']}, {eng['engines'].get('exact', {}).get('seeds', 0)} seeds each):", "",
           "| engine | dt (s) | wall / trajectory (s) | us / event | mean F (pN) | F_max (pN) | z (mean F, F_max) vs exact | exact is faster by |",
           "|---|---|---|---|---|---|---|---|"]
     for name, r in eng["engines"].items():
@@ -189,6 +194,8 @@ def main(argv=None):
     ap.add_argument("--naive-dt", type=float, default=0.02, help="dt of stepped/naive (s); 0.02 s = grip step d/10")
     ap.add_argument("--no-naive", action="store_true")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--parts", default="engines,scaling",
+                    help="parts to measure (engines, scaling); the others are taken from the last engines.json")
     ap.add_argument("--no-readme", action="store_true")
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results"))
     a = ap.parse_args(argv)
@@ -197,8 +204,11 @@ def main(argv=None):
         eng = engines_side_by_side(3, a.naive_dt, not a.no_naive)
         sc = scaling([50, 100, 150], [10], peaks=2)
     else:
-        eng = engines_side_by_side(a.seeds, a.naive_dt, not a.no_naive)
-        sc = scaling([150, 300, 600, 1000, 1500], [10, 100], peaks=3)
+        parts = set(a.parts.split(","))
+        f = Path(a.out) / "engines.json"
+        prev = json.loads(f.read_text()) if f.exists() else {}
+        eng = engines_side_by_side(a.seeds, a.naive_dt, not a.no_naive) if "engines" in parts else prev.get("engines")
+        sc = scaling([150, 300, 600, 1000, 1500], [10, 100], peaks=3) if "scaling" in parts else prev.get("scaling")
     nb = numba_vs_interpreted()
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)

@@ -289,3 +289,13 @@ def test_bad_run_arguments(kw, name):
 def test_bad_parameters(over, name):
     with pytest.raises(ParameterError, match=name):
         make_params({**SMALL, **over})
+
+
+@pytest.mark.parametrize("engine", ["exact", "stepped"])
+def test_progress_reporting_does_not_change_the_trajectory(engine):
+    p = make_params({"L": 400, "H": 100})
+    seen = []
+    a = simulate(p, engine=engine, seed=5, progress=seen.append)
+    b = simulate(p, engine=engine, seed=5)
+    assert np.array_equal(a.ev_u, b.ev_u) and np.array_equal(a.ev_F_after, b.ev_F_after)
+    assert len(seen) >= 10 and seen[-1] == 1.0 and seen == sorted(seen)

@@ -27,6 +27,7 @@ __all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_see
 
 ENGINES = ("exact", "stepped", "naive")
 MAX_STEPS = 5e7  # stepped/naive: refuse a dt that could not finish
+N_CHUNKS = 50  # the compiled loop returns to Python (progress, buffers) at 50 fixed points of u
 
 
 @dataclasses.dataclass(frozen=True)
@@ -368,8 +369,17 @@ def _drive(loop, p, op, u_max, progress, exists, att, site, occ, orig, broken, P
     pool_n = N * (2 * off + 8) + N + 16
     pool_f = np.zeros((pool_n, 5))
     pool_i = np.zeros((pool_n, 3), np.int64)
-    chunk = u_max / 50 if progress is not None else u_max
-    u_stop = min(chunk, u_max)
+    # The loop always pauses at the same 50 points (progress or not), so a trajectory never depends on
+    # whether a progress bar was shown; stepped pauses on whole steps.
+    du = cst[kr.C_V] * cst[kr.C_DT]
+    if loop is kr.run_stepped:
+        spc = max(1, math.ceil(u_max / N_CHUNKS / du))
+        stops = [min((c * spc) * du, u_max) for c in range(1, math.ceil(u_max / (spc * du)) + 1)]
+    else:
+        stops = [u_max * c / N_CHUNKS for c in range(1, N_CHUNKS + 1)]
+    stops[-1] = u_max
+    ci = 0
+    u_stop = stops[0]
     stop_reason = "u_max"
     while True:
         status = loop(u_stop, op.Sc, op.rb, op.tu, op.cidx, op.cval, op.cp, op.X, exists, att, site, occ, orig, broken,
@@ -394,7 +404,8 @@ def _drive(loop, p, op, u_max, progress, exists, att, site, occ, orig, broken, P
             progress(u_stop / u_max)
         if u_stop >= u_max:
             break
-        u_stop = min(u_stop + chunk, u_max)
+        ci += 1
+        u_stop = stops[ci]
     _BUF["evf"], _BUF["evi"] = evf, evi
     return stop_reason
 
