@@ -16,7 +16,7 @@ log() { echo "[slurm-stop] $*" >&2; }
 
 # stop_pid PIDFILE NAME: TERM the process if it is alive and called NAME, wait, then KILL.
 stop_pid() {
-    local pf="$1" name="$2" pid i
+    local pf="$1" name="$2" pid
     if [ ! -s "$pf" ]; then log "$name: no pid file"; return 0; fi
     pid="$(cat "$pf" 2>/dev/null)"
     if ! [[ "$pid" =~ ^[0-9]+$ ]] || ! kill -0 "$pid" 2>/dev/null \
@@ -25,11 +25,11 @@ stop_pid() {
     fi
     log "stopping $name (pid $pid)"
     kill -TERM "$pid" 2>/dev/null
-    for i in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    for _ in $(seq 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     if kill -0 "$pid" 2>/dev/null; then
         log "$name (pid $pid) still alive after 10 s: SIGKILL"
         kill -KILL "$pid" 2>/dev/null
-        for i in $(seq 20); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+        for _ in $(seq 20); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     fi
     rm -f "$pf"
 }
@@ -40,7 +40,7 @@ if [ -s "$STATE/run/slurmctld.pid" ] && command -v scancel >/dev/null 2>&1 \
     if [ -n "$(squeue -h -o %i 2>/dev/null)" ]; then
         log "cancelling remaining jobs"
         scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
-        for i in $(seq 50); do [ -z "$(squeue -h -o %i -t R,CG,PD 2>/dev/null)" ] && break; sleep 0.2; done
+        for _ in $(seq 50); do [ -z "$(squeue -h -o %i -t R,CG,PD 2>/dev/null)" ] && break; sleep 0.2; done
     fi
 fi
 
@@ -49,13 +49,31 @@ stop_pid "$STATE/run/slurmctld.pid" slurmctld
 # munged: its pid file lives in /run/munge (start.sh symlinks it into the state dir)
 stop_pid /run/munge/munged.pid munged
 
+# kill_tree PID: SIGKILL PID and all its descendants (found through the ppid in /proc/*/stat)
+kill_tree() {
+    local parent="$1" q child
+    for q in /proc/[0-9]*; do
+        child="${q#/proc/}"
+        # field 4 of /proc/PID/stat is the ppid (field 2, the name, has no spaces for these)
+        if [ "$(awk '{print $4}' "$q/stat" 2>/dev/null)" = "$parent" ]; then
+            kill_tree "$child"
+        fi
+    done
+    kill -KILL "$parent" 2>/dev/null || true
+}
+
 # slurmstepd processes of killed jobs: none should be left after the scancel above, but one
 # that hung would keep the spool dir busy. Kill only those holding a file in our state dir.
 for p in /proc/[0-9]*; do
     [ "$(cat "$p/comm" 2>/dev/null)" = slurmstepd ] || continue
-    if ls -l "$p/fd" 2>/dev/null | grep -qF "$STATE/"; then
-        log "killing leftover slurmstepd (pid ${p#/proc/})"
-        kill -KILL "${p#/proc/}" 2>/dev/null || true
+    held=0
+    for fd in "$p"/fd/*; do
+        case "$(readlink "$fd" 2>/dev/null)" in "$STATE"/*) held=1; break ;; esac
+    done
+    if [ "$held" = 1 ]; then
+        log "killing leftover slurmstepd (pid ${p#/proc/}) and the job processes under it"
+        kill_tree "${p#/proc/}"
+        for _ in $(seq 30); do kill -0 "${p#/proc/}" 2>/dev/null || break; sleep 0.1; done
     else
         log "warning: slurmstepd pid ${p#/proc/} left running (not ours?)"
     fi
