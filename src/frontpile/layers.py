@@ -13,11 +13,14 @@ and once its top line is traction-free (eliminated), a form in (bottom, u) only 
 size n + 1).  One element row gives the first two-sided block (its own little mesh; Q8/Q9 mid-row
 nodes are eliminated with a banded Cholesky factorisation).  Two blocks stacked share a line, which
 is eliminated (dense Cholesky; ``u`` is summed, never eliminated), so a block of ``2^k`` identical
-rows costs ``k`` doublings.  The strip is assembled from the top: the top row with its free top line
-eliminated, then blocks of rows stacked beneath it one-sidedly.  Consecutive rows of equal height
-(mesh grading, :func:`frontpile.fe.row_heights`) form a group; each group's rows come from the
-doublings of its single-row block, with the number of doublings chosen to minimise the flop count.
+rows costs ``k`` doublings.  A block of identical rows is mirror-symmetric about its mid-height
+(y -> -y), so only ``A_bb``, ``A_bt``, ``a_bu``, ``a_uu`` are stored, and in a doubling the shared
+line's x and y DOFs decouple (two half-size factorisations, one triangular solve for both sides).
 
+The strip is assembled from the top: the top block with its free top line eliminated, then blocks
+stacked beneath it one-sidedly (the line between them eliminated).  Consecutive rows of equal
+height (mesh grading, :func:`frontpile.fe.row_heights`) form a group; a group of m rows is made of
+blocks of 2^j rows (binary digits of m, plus m >> k blocks of 2^k rows), k chosen to minimise the cost.
 Every factorised block is the stiffness of a set of lines with the line beneath held fixed, so it is
 symmetric positive definite for either grip (a Cholesky failure raises ``LinAlgError``); only the
 final bottom-edge operator is semi-definite for the roller grip (u_y translation).
@@ -29,8 +32,9 @@ The result, on the free bottom DOFs ``b`` (grip prescribed with u = 0 except thr
     tu = g^T (K_pp - K_pi K_ii^-1 K_ip) g
 
 is exactly that of :func:`frontpile.operator.schur_complement` with ``b`` all free bottom DOFs.
-Cost: about ``(6.3 log2(ny) + 2.3 popcount) n^3`` flops for ``n`` free DOFs per line, independent of
-the total number of DOFs otherwise.
+Cost: about ``1.6 n^3`` flops per doubling and ``2.3 n^3`` per one-sided stack, for ``n`` free DOFs
+per line; their number grows like log2(rows) (100 uniform rows: 6 doublings + 3 stacks).
+Memory: a few dense n x n arrays.
 """
 
 from __future__ import annotations
@@ -68,13 +72,7 @@ def _eliminate(Mrr: np.ndarray, Msr: np.ndarray, Mss: np.ndarray, what: str) -> 
     """
     if Mss.shape[0] == 0:
         return _symmetrise_from_lower(Mrr)
-    # Mss is symmetric: its transpose is the same matrix, Fortran-ordered if Mss is C-ordered.
-    A = Mss.T if Mss.flags.c_contiguous else Mss
-    Lc, info = lapack.dpotrf(A, lower=1, clean=0, overwrite_a=1)
-    if info != 0:
-        raise np.linalg.LinAlgError(
-            f"layered condensation: the {what} block is not positive definite (dpotrf info = {info})"
-        )
+    Lc = _cholesky(Mss, what)
     W, info = lapack.dtrtrs(Lc, Msr, lower=1, overwrite_b=1)
     if info != 0:
         raise np.linalg.LinAlgError(f"layered condensation: triangular solve failed ({what}, info = {info})")
@@ -82,37 +80,123 @@ def _eliminate(Mrr: np.ndarray, Msr: np.ndarray, Mss: np.ndarray, what: str) -> 
     return _symmetrise_from_lower(C)
 
 
-def _double(A: np.ndarray, n: int) -> np.ndarray:
-    """Two-sided block of two copies of A stacked (the shared line eliminated)."""
-    b, t, u = slice(0, n), slice(n, 2 * n), 2 * n
-    r = 2 * n + 1
-    Mss = A[t, t] + A[b, b]  # lower copy's top + upper copy's bottom
-    Msr = np.empty((n, r), order="F")
-    Msr[:, b] = A[t, b]  # shared line (= lower copy's top) with the lower copy's bottom
-    Msr[:, t] = A[b, t]  # shared line (= upper copy's bottom) with the upper copy's top
-    Msr[:, u] = A[t, u] + A[b, u]
-    Mrr = np.zeros((r, r), order="F")
-    Mrr[b, b] = A[b, b]
-    Mrr[t, t] = A[t, t]
-    Mrr[u, b] = A[u, b]
-    Mrr[u, t] = A[u, t]
-    Mrr[u, u] = 2.0 * A[u, u]
-    del A
-    return _eliminate(Mrr, Msr, Mss, "shared-line (doubling)")
+@dataclasses.dataclass
+class _Block:
+    """A two-sided block of identical rows, mirror-symmetric about its mid-height.
+
+    Line DOFs are ordered x DOFs first (``nx`` of them), then y DOFs.  The mirror y -> -y maps the
+    bottom line onto the top line with the y DOFs negated (``P = diag(s)``, s = +1 on x, -1 on y), so
+    ``A_tt = P A_bb P``, ``A_tb = P A_bt P`` and ``a_tu = P a_bu``: only bb, bt, bu, uu are stored.
+    """
+
+    bb: np.ndarray  # (n, n) symmetric
+    bt: np.ndarray  # (n, n), bt.T == P bt P
+    bu: np.ndarray  # (n,)
+    uu: float
+    nx: int
+    rows: int = 1
+
+    @property
+    def n(self) -> int:
+        return len(self.bu)
+
+    @property
+    def s(self) -> np.ndarray:
+        s = np.ones(self.n)
+        s[self.nx :] = -1.0
+        return s
+
+    @classmethod
+    def from_full(cls, A: np.ndarray, nx: int) -> "_Block":
+        """From a full (2n+1) form on (bottom, top, u), enforcing the mirror symmetry (averaging)."""
+        n = (A.shape[0] - 1) // 2
+        b, t, u = slice(0, n), slice(n, 2 * n), 2 * n
+        s = np.ones(n)
+        s[nx:] = -1.0
+        ss = s[:, None] * s[None, :]
+        bb = 0.5 * (A[b, b] + ss * A[t, t])
+        bb = 0.5 * (bb + bb.T)
+        bt = 0.5 * (A[b, t] + ss * A[t, b])  # then bt.T == P bt P exactly
+        bu = 0.5 * (A[b, u] + s * A[t, u])
+        return cls(np.asfortranarray(bb), np.asfortranarray(bt), np.array(bu), float(A[u, u]), nx)
+
+    def full(self) -> np.ndarray:
+        """The full (2n+1) form (for testing)."""
+        n, s = self.n, self.s
+        ss = s[:, None] * s[None, :]
+        A = np.empty((2 * n + 1, 2 * n + 1))
+        A[:n, :n], A[n : 2 * n, n : 2 * n] = self.bb, ss * self.bb
+        A[:n, n : 2 * n], A[n : 2 * n, :n] = self.bt, self.bt.T
+        A[:n, 2 * n], A[n : 2 * n, 2 * n] = self.bu, s * self.bu
+        A[2 * n, :n], A[2 * n, n : 2 * n] = self.bu, s * self.bu
+        A[2 * n, 2 * n] = self.uu
+        return A
 
 
-def _stack_under(A: np.ndarray, F: np.ndarray | None, n: int) -> np.ndarray:
-    """One-sided block of the two-sided block A with the one-sided block F on top (F None: free top)."""
-    b, t, u = slice(0, n), slice(n, 2 * n), 2 * n
-    Mss = A[t, t].copy()
+def _flip_xy(A: np.ndarray, nx: int, out: np.ndarray | None = None) -> np.ndarray:
+    """``P A P`` (the x-y blocks negated); in place if ``out is A``."""
+    out = np.array(A, order="F") if out is None else out
+    if out is not A:
+        out[...] = A
+    out[:nx, nx:] *= -1.0
+    out[nx:, :nx] *= -1.0
+    return out
+
+
+def _cholesky(M: np.ndarray, what: str) -> np.ndarray:
+    A = M.T if M.flags.c_contiguous else M  # symmetric: the transpose is the same matrix
+    Lc, info = lapack.dpotrf(A, lower=1, clean=0, overwrite_a=1)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"layered condensation: the {what} block is not positive definite (dpotrf info = {info})")
+    return Lc
+
+
+def _double(A: _Block) -> _Block:
+    """Two copies of A stacked, the shared line eliminated.
+
+    The pair is mirror-symmetric about the shared line, so its stiffness there,
+    ``A_bb + P A_bb P``, has no x-y coupling: the x and y DOFs are factorised separately, and the
+    couplings to the lower and upper lines are mirror images (one triangular solve serves both).
+    """
+    nx, n = A.nx, A.n
+    X, Y = slice(0, nx), slice(nx, n)
+    Lx = _cholesky(2.0 * A.bb[X, X], "shared-line x")
+    Ly = _cholesky(2.0 * A.bb[Y, Y], "shared-line y")
+    # shared line (rows) with the upper copy's top (columns) is A_bt; with u: (1 + P) a_bu = [2 a_bu_x, 0]
+    Wx = np.empty((nx, n + 1), order="F")
+    Wx[:, :n] = A.bt[X, :]
+    Wx[:, n] = 2.0 * A.bu[X]
+    Wx, info = lapack.dtrtrs(Lx, Wx, lower=1, overwrite_b=1)
+    Wy, info2 = lapack.dtrtrs(Ly, np.asfortranarray(A.bt[Y, :]), lower=1, overwrite_b=1)
+    if info or info2:
+        raise np.linalg.LinAlgError("layered condensation: triangular solve failed (doubling)")
+    wu = Wx[:, n].copy()
+    Gx = _symmetrise_from_lower(blas.dsyrk(1.0, Wx[:, :n], trans=1, lower=1))  # Wx^T Wx
+    Gy = _symmetrise_from_lower(blas.dsyrk(1.0, Wy, trans=1, lower=1))
+    # lower copy's coupling W_b = P W_t P  =>  new bb = bb - P (Gx + Gy) P, new bt = -P (Gx - Gy)
+    bt = np.subtract(Gy, Gx, order="F")
+    bt[Y, :] *= -1.0
+    Gx += Gy
+    del Gy
+    bb = np.subtract(A.bb, _flip_xy(Gx, nx, out=Gx), order="F")
+    del Gx
+    bu = A.bu - A.s * (Wx[:, :n].T @ wu)
+    uu = 2.0 * A.uu - float(wu @ wu)
+    return _Block(bb, bt, bu, uu, nx, 2 * A.rows)
+
+
+def _stack_under(A: _Block, F: np.ndarray | None) -> np.ndarray:
+    """One-sided block (bottom, u) of block A with the one-sided block F on top (None: free top)."""
+    n, nx = A.n, A.nx
+    Mss = _flip_xy(A.bb, nx)  # A_tt = P A_bb P
     Msr = np.empty((n, n + 1), order="F")
-    Msr[:, :n] = A[t, b]
-    Msr[:, n] = A[t, u]
+    _flip_xy(A.bt, nx, out=Msr[:, :n])  # A_tb = P A_bt P: top line (rows) with the bottom line
+    Msr[:, n] = A.s * A.bu  # a_tu
     Mrr = np.empty((n + 1, n + 1), order="F")
-    Mrr[:n, :n] = A[b, b]
-    Mrr[n, :n] = A[u, b]
-    Mrr[:n, n] = A[b, u]
-    Mrr[n, n] = A[u, u]
+    Mrr[:n, :n] = A.bb
+    Mrr[:n, n] = A.bu
+    Mrr[n, :n] = A.bu
+    Mrr[n, n] = A.uu
     if F is not None:
         Mss += F[:n, :n]
         Msr[:, n] += F[:n, n]
@@ -146,8 +230,13 @@ def _banded_solve(Kmm: sp.spmatrix, R: np.ndarray) -> np.ndarray:
     return sla.cho_solve_banded((cb, False), R, check_finite=False)
 
 
-def _row_block(L, h, d, refine, element, E, nu, plane, grip):
-    """Two-sided block (bottom line, top line, u) of one element row of height h, and n."""
+def _x_first(dofs: np.ndarray) -> np.ndarray:
+    """Permutation putting the x DOFs (even) first, then the y DOFs, each in their original order."""
+    return np.concatenate([np.flatnonzero(dofs % 2 == 0), np.flatnonzero(dofs % 2 == 1)])
+
+
+def _row_block(L, h, d, refine, element, E, nu, plane, grip) -> _Block:
+    """Mirror-symmetric two-sided block (bottom line, top line, u) of one element row of height h."""
     from .fe import assemble_stiffness, structured_mesh
 
     h0 = d / refine
@@ -159,13 +248,13 @@ def _row_block(L, h, d, refine, element, E, nu, plane, grip):
 
     bot = line_free_dofs(_sorted_by_x(m, m.bottom), grip)
     top = line_free_dofs(_sorted_by_x(m, m.top), grip)
-    n = len(bot)
-    assert len(top) == n
+    bot, top = bot[_x_first(bot)], top[_x_first(top)]
+    n, nx = len(bot), int(np.sum(bot % 2 == 0))
     px = 2 * np.asarray(m.right, np.int64)
-    is_line = np.zeros(m.n_nodes, bool)
-    is_line[m.bottom] = True
-    is_line[m.top] = True
-    mid = line_free_dofs(_sorted_by_x(m, np.flatnonzero(~is_line)), grip) if (~is_line).any() else np.zeros(0, np.int64)
+    inner = np.ones(m.n_nodes, bool)
+    inner[m.bottom] = False
+    inner[m.top] = False
+    mid = line_free_dofs(_sorted_by_x(m, np.flatnonzero(inner)), grip) if inner.any() else np.zeros(0, np.int64)
 
     r = np.concatenate([bot, top])
     Kr = K[r]
@@ -175,47 +264,45 @@ def _row_block(L, h, d, refine, element, E, nu, plane, grip):
     A[: 2 * n, 2 * n] = kru
     A[2 * n, : 2 * n] = kru
     A[2 * n, 2 * n] = float(K[px][:, px].sum())
-    if len(mid):
+    if len(mid):  # Q8/Q9 mid-row nodes; with both lines fixed their stiffness is SPD and banded
         Km = K[mid]
-        Kmr = Km[:, r]
         R = np.empty((len(mid), 2 * n + 1), order="F")
-        R[:, : 2 * n] = Kmr.toarray()
+        R[:, : 2 * n] = Km[:, r].toarray()
         R[:, 2 * n] = np.asarray(Km[:, px].sum(axis=1)).ravel()
-        X = _banded_solve(Km[:, mid], R)  # mid-row line with both lines fixed: SPD
-        A -= R.T @ X
-        A = 0.5 * (A + A.T)
-    return np.asfortranarray(A), n
+        A -= R.T @ _banded_solve(Km[:, mid], R)
+    return _Block.from_full(A, nx)
 
 
 # ----------------------------------------------------------------------------- stacking plan
-_COST_DOUBLE, _COST_STACK = 6.33, 2.33  # flops / n^3 of a doubling and of a one-sided stack
+# Relative costs (in n^3 GEMM-equivalent flops; dsyrk and dpotrf run at about half the GEMM rate) of a
+# mirror doubling (two half-size Cholesky factors, triangular solves with n + 1 columns, two
+# half-inner-size rank updates) and of a one-sided stack (Cholesky, solve with n + 1 columns, rank update).
+_COST_DOUBLE, _COST_STACK = 1.7, 3.7
 
 
-def _plan(m: int) -> tuple[int, int]:
-    """Doublings k and one-sided stacks for m identical rows, blocks of 2^j rows (j <= k): min flops."""
+def _plan(m: int) -> int:
+    """Doublings k for m identical rows built from blocks of 2^j rows (j <= k), minimising the cost."""
     best = None
     for k in range(max(1, m.bit_length())):
         stacks = (m >> k) + bin(m & ((1 << k) - 1)).count("1")
         cost = k * _COST_DOUBLE + stacks * _COST_STACK
         if best is None or cost < best[0] - 1e-12:
-            best = (cost, k, stacks)
-    return best[1], best[2]
+            best = (cost, k)
+    return best[1]
 
 
-def _add_group(F, A1, n, m):
-    """Stack m identical rows (two-sided single-row block A1) under the one-sided block F (None: free top)."""
+def _add_group(F, A1: _Block, m: int):
+    """Stack m identical rows (single-row block A1) under the one-sided block F (None: free top)."""
     if m <= 0:
         return F
-    k, _ = _plan(m)
+    k = _plan(m)
     A = A1
-    for j in range(k + 1):
-        if j == k:
-            for _ in range(m >> k):
-                F = _stack_under(A, F, n)
-            break
+    for j in range(k):
         if (m >> j) & 1:
-            F = _stack_under(A, F, n)
-        A = _double(A, n)
+            F = _stack_under(A, F)
+        A = _double(A)
+    for _ in range(m >> k):
+        F = _stack_under(A, F)
     return F
 
 
@@ -244,25 +331,20 @@ def layered_condensation(L, H, d, refine=1, element="Q4", grading=1.0, E=5.0, nu
 
     if grip not in ("clamped", "roller"):
         raise ValueError(f"grip must be 'clamped' or 'roller', got {grip!r}")
-    heights = row_heights(H, d, refine, grading)
     F = None
-    n = None
-    for h, count in reversed(_groups(heights)):  # from the top
-        A1, n = _row_block(L, h, d, refine, element, E, nu, plane, grip)
-        if F is None:  # top row: eliminate its free top line
-            F = _stack_under(A1, None, n)
-            count -= 1
-        F = _add_group(F, A1, n, count)
-        del A1
+    for h, count in reversed(_groups(row_heights(H, d, refine, grading))):  # from the top
+        F = _add_group(F, _row_block(L, h, d, refine, element, E, nu, plane, grip), count)
     mesh = structured_mesh(L, H, d, refine=refine, element=element, grading=grading)
     dofs = line_free_dofs(_sorted_by_x(mesh, mesh.bottom), grip)
-    assert len(dofs) == n
+    n = len(dofs)
+    if F.shape[0] != n + 1:
+        raise AssertionError("layered condensation: line size mismatch with the global mesh")
+    dofs = dofs[_x_first(dofs)]  # the internal order of F's rows
     order = np.argsort(dofs, kind="stable")
-    S = np.ascontiguousarray(F[:n, :n])
-    rb = -np.array(F[:n, n])
+    dofs = dofs[order]
+    S = np.ascontiguousarray(F[np.ix_(order, order)])
+    rb = -F[order, n]
     tu = float(F[n, n])
-    if not np.array_equal(order, np.arange(n)):
-        dofs, S, rb = dofs[order], S[np.ix_(order, order)], rb[order]
     return dofs, S, rb, tu
 
 

@@ -177,7 +177,11 @@ def dof_partition(n_dof: int, pres: np.ndarray, rows):
 
 # ----------------------------------------------------------------------------- condensation
 def schur_complement(K: sp.csr_matrix, b, i, p, g, block: int = 256):
-    """Dense Schur complement of K onto b (interior i eliminated, p prescribed with u_p = g u)."""
+    """Dense Schur complement of K onto b (interior i eliminated, p prescribed with u_p = g u).
+
+    The direct route (sparse LU of the interior, one solve per interface DOF): the reference that
+    the layered condensation used by :func:`build_operator` is tested against.
+    """
     K = K.tocsc()
     Kbb = K[b][:, b].toarray()
     Kbi = K[b][:, i]
@@ -200,16 +204,19 @@ def schur_complement(K: sp.csr_matrix, b, i, p, g, block: int = 256):
 
 
 def build_operator(p: Params, progress=None) -> Operator:
-    """Mesh, assemble and condense the strip for the geometry of ``p``."""
-    from .fe import assemble_stiffness
+    """Mesh and condense the strip for the geometry of ``p`` (see :mod:`frontpile.layers`)."""
+    from .layers import condense_to, layered_condensation
 
     t0 = time.perf_counter()
     mesh = build_mesh(p)
-    K = assemble_stiffness(mesh, p.E, p.nu, plane=p.plane, thickness=1.0)
     pres, g = prescribed_dofs(mesh, p.grip)
     X, rows = coupling_rows(mesh, p)
     b, i = dof_partition(mesh.n_dof, pres, rows)
-    Sc, rb, tu = schur_complement(K, b, i, pres, g)
+    # layered (doubling) condensation onto the free bottom DOFs, then onto those the springs touch;
+    # equal to schur_complement on the full mesh to ~1e-14 (tests/test_layers.py)
+    dofs, Sc, rb, tu = layered_condensation(p.L, p.H, p.d, p.refine, p.element, p.grading, p.E, p.nu, p.plane, p.grip)
+    if not np.array_equal(b, dofs):
+        _, Sc, rb, tu = condense_to(dofs, Sc, rb, tu, b)
     pos_b = -np.ones(mesh.n_dof, np.int64)
     pos_b[b] = np.arange(len(b))
     gval = np.zeros(mesh.n_dof)
