@@ -106,8 +106,9 @@ def test_single_spring_is_rigid_and_breaks_at_threshold(single_exact):
     rho = p.f_b / p.k
     for c in single_exact:
         n = len(c["u_a"])
-        # attached force = k (node - site) for a rigid node at x_0 + u = u (to 1e-6 relative)
-        np.testing.assert_allclose(c["F_attach"], p.k * c["w"], rtol=1e-6, atol=1e-12)
+        # attached force = k (node - site) for a rigid node at x_0 + u = u (to 1e-6 relative; the
+        # force is a difference F_after - F_before of forces ~ f_b, so its round-off is ~1e-12 f_b)
+        np.testing.assert_allclose(c["F_attach"], p.k * c["w"], rtol=1e-6, atol=1e-10 * p.f_b)
         # the spring breaks from the site it attached to, when its force (= k times its extension
         # as the simulator sees it) reaches f_b, to 1e-9 ...
         np.testing.assert_array_equal(c["site_b"][1 : n + 1], c["site_a"][: len(c["site_b"]) - 1])

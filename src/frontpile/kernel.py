@@ -26,6 +26,16 @@ from numba import njit
 EV_BREAK = 1
 EV_ATTACH = 2
 
+# why a loop returned ST_SINGULAR (sti[I_WHY])
+WHY_ROLLER = 1  # a roller grip and the last attached spring breaks: nothing holds the body vertically
+WHY_ILLCOND = 2  # a Sherman-Morrison denominator vanished: the interface system is numerically singular
+# an update's error bound eps / den^2 is accumulated; past this the inverse is rebuilt from scratch
+ERR_REFACTOR = 1e-11
+# every CHECK_EVERY events the residual of the updated solution is measured; past RES_TOL (relative
+# backward error) the inverse is rebuilt from scratch
+CHECK_EVERY = 16
+RES_TOL = 1e-13
+
 # status codes returned by the loops
 ST_DONE = 0  # reached u_stop
 ST_FULL = 1  # event buffer full: grow and call again
@@ -34,13 +44,13 @@ ST_PEAKS = 3  # the requested number of Phase-4 peaks was seen
 ST_POOL = 4  # candidate pool full: grow and call again
 
 # indices into the float constants array ``cst``
-C_K, C_FB, C_KBT, C_KON, C_KOFF, C_V, C_D, C_ECUT, C_PROM, C_TOL, C_DT, C_UMAX = range(12)
+C_K, C_FB, C_KBT, C_KON, C_KOFF, C_V, C_D, C_ECUT, C_PROM, C_TOL, C_DT, C_UMAX, C_SCN = range(13)
 # indices into the int flags array ``flg``
-F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF = range(5)
+F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER = range(6)
 # float state ``stv``
-S_U, S_UP4, S_PK, S_DRIFT, S_UPK = range(5)
+S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR = range(6)
 # int state ``sti``
-I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG = range(9)
+I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY = range(10)
 
 
 # ----------------------------------------------------------------------------- linear algebra
@@ -115,30 +125,104 @@ def system_matrix(Sc, cidx, cval, att, k):
 
 
 @njit(cache=True)
-def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti):
-    """Rebuild P0 = K_A^-1 from scratch; measure the drift of the updated solution."""
+def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, measure=True):
+    """Rebuild P0 = K_A^-1 from scratch; measure the drift of the updated solution (unless the
+    rebuild was asked for by the update-error bound, right after the update it distrusts)."""
     K = system_matrix(Sc, cidx, cval, att, k)
     P = np.linalg.inv(K)
     P = 0.5 * (P + P.T)
     P0[:, :] = P
     sti[I_M] = 0
-    zn0 = np.dot(P, r[0])
-    zn1 = np.dot(P, r[1])
+    zn0 = np.linalg.solve(K, r[0])
+    zn1 = np.linalg.solve(K, r[1])
+    zn0 += np.linalg.solve(K, r[0] - np.dot(K, zn0))  # one step of refinement
+    zn1 += np.linalg.solve(K, r[1] - np.dot(K, zn1))
     num = 0.0
     den = 0.0
     for t in range(zn0.shape[0]):
         num = max(num, abs(zn0[t] - z[0, t]), abs(zn1[t] - z[1, t]))
         den = max(den, abs(zn0[t]), abs(zn1[t]))
-    if den > 0 and num / den > stv[S_DRIFT]:
+    if measure and den > 0 and num / den > stv[S_DRIFT]:
         stv[S_DRIFT] = num / den
     z[0, :] = zn0
     z[1, :] = zn1
     sti[I_NREF] += 1
     sti[I_SINCE] = 0
+    stv[S_ERR] = 0.0
 
 
 @njit(cache=True)
-def change_spring(i, sigma, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, sti):
+def apply_K(Sc, cidx, cval, att, k, x):
+    """K_A x = Sc x + k sum_A C_i^T C_i x."""
+    v = np.dot(Sc, x)
+    for i in range(att.shape[0]):
+        if att[i]:
+            for e in range(2):
+                ci = cidx[i, e]
+                cv = cval[i, e]
+                t = k * sparse_dot(ci, cv, x)
+                for a in range(ci.shape[0]):
+                    if ci[a] >= 0:
+                        v[ci[a]] += t * cv[a]
+    return v
+
+
+@njit(cache=True)
+def refine(Sc, cidx, cval, att, k, P0, Xs, gam, sti, z, r, scn):
+    """One step of iterative refinement of z with the current (updated) inverse; returns the
+    relative backward error max|K_A z - r| / (|K_A| |z| + |r|) measured before the step."""
+    worst = 0.0
+    m = sti[I_M]
+    for c in range(2):
+        res = r[c] - apply_K(Sc, cidx, cval, att, k, z[c])
+        num = 0.0
+        zn = 0.0
+        rn = 0.0
+        for t in range(res.shape[0]):
+            num = max(num, abs(res[t]))
+            zn = max(zn, abs(z[c, t]))
+            rn = max(rn, abs(r[c, t]))
+        den = scn * zn + rn
+        if den > 0 and num / den > worst:
+            worst = num / den
+        dz = np.dot(P0, res)
+        for s in range(m):
+            coef = gam[s] * np.dot(Xs[s], res)
+            dz -= coef * Xs[s]
+        z[c] += dz
+    return worst
+
+
+@njit(cache=True)
+def residual(Sc, cidx, cval, att, k, z, r, scn):
+    """Relative backward error max|K_A z - r| / (|K_A| |z| + |r|) of the updated solution."""
+    worst = 0.0
+    for c in range(2):
+        v = np.dot(Sc, z[c])
+        for i in range(att.shape[0]):
+            if att[i]:
+                for e in range(2):
+                    ci = cidx[i, e]
+                    cv = cval[i, e]
+                    t = k * sparse_dot(ci, cv, z[c])
+                    for a in range(ci.shape[0]):
+                        if ci[a] >= 0:
+                            v[ci[a]] += t * cv[a]
+        num = 0.0
+        zn = 0.0
+        rn = 0.0
+        for t in range(v.shape[0]):
+            num = max(num, abs(v[t] - r[c, t]))
+            zn = max(zn, abs(z[c, t]))
+            rn = max(rn, abs(r[c, t]))
+        den = scn * zn + rn
+        if den > 0 and num / den > worst:
+            worst = num / den
+    return worst
+
+
+@njit(cache=True)
+def change_spring(i, sigma, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, stv, sti):
     """Attach (sigma = +k) or detach (sigma = -k) spring i with horizontal offset Dx = X_i - s_j.
 
     Updates z (u_b = z0 + z1 u) and the right-hand side r exactly (Sherman-Morrison, one rank-1
@@ -158,8 +242,10 @@ def change_spring(i, sigma, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, sti):
         apply_P(P0, Xs, gam, m, ci, cv, x)
         cx = sparse_dot(ci, cv, x)
         den = 1.0 + sigma * cx
-        if den <= 1e-10:
+        if not den > 1e-13:
+            sti[I_WHY] = WHY_ILLCOND
             return False
+        stv[S_ERR] += 2.2e-16 / (den * den)
         g = sigma / den
         cz0 = sparse_dot(ci, cv, z[0])
         cz1 = sparse_dot(ci, cv, z[1])
@@ -350,8 +436,11 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
     while True:
         Fb, sb, nb = friction(att, site, X, wa, wb, d, k, u)
         if kind == EV_BREAK:
+            if flg[F_ROLLER] == 1 and sti[I_NATT] <= 1:
+                sti[I_WHY] = WHY_ROLLER
+                return False
             Dx = X[i] - site[i] * d
-            ok = change_spring(i, -k, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, sti)
+            ok = change_spring(i, -k, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, stv, sti)
             if not ok:
                 return False
             occ[site[i] + off] = -1
@@ -365,14 +454,22 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
                     stv[S_UP4] = u
         else:
             Dx = X[i] - j * d
-            ok = change_spring(i, k, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, sti)
+            ok = change_spring(i, k, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, stv, sti)
             if not ok:
                 return False
             att[i] = True
             site[i] = j
             occ[j + off] = i
-        if sti[I_SINCE] >= flg[F_REFACT]:
+        if stv[S_ERR] > ERR_REFACTOR:
+            refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, False)
+        elif sti[I_SINCE] >= flg[F_REFACT]:
             refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti)
+        elif sti[I_SINCE] % CHECK_EVERY == 0:
+            # iterative refinement keeps the updated solution at round-off; if it did not converge
+            # (the update terms themselves went bad), rebuild the inverse
+            refine(Sc, cidx, cval, att, k, P0, Xs, gam, sti, z, r, cst[C_SCN])
+            if residual(Sc, cidx, cval, att, k, z, r, cst[C_SCN]) > RES_TOL:
+                refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti)
         affine(z, cidx, cval, cp, wa, wb)
         Fa, sa, na = friction(att, site, X, wa, wb, d, k, u)
         FR = reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u)
@@ -599,7 +696,7 @@ def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cv
         if j + off < 0 or j + off >= occ.shape[0] or occ[j + off] >= 0:
             continue
         if n >= js.shape[0]:
-            break
+            return -1  # the caller grows js, rs and asks again
         gx = x - j * d
         dU = 0.5 * (Q[0, 0] * gx * gx + 2 * Q[0, 1] * gx * y + Q[1, 1] * y * y)
         if dU > Ecut:
@@ -687,6 +784,11 @@ def run_stepped(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, o
             for a in range(nd):
                 i = perm[a]
                 n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js, rs)
+                while n < 0:
+                    js = np.empty(2 * js.shape[0], np.int64)
+                    rs = np.empty(2 * rs.shape[0])
+                    n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m,
+                                     js, rs)
                 tot = 0.0
                 for t in range(n):
                     tot += rs[t]

@@ -62,6 +62,11 @@ class FullSolver:
     def solve(self, att, site):
         """Affine state: displacement of every spring point w = wa + wb u, and the reaction F(u)."""
         p = self.p
+        if p.grip == "roller" and not att.any():
+            raise ModelStateError(
+                "state not solvable: grip=roller with no spring attached (the body is free to move vertically "
+                "once the last spring breaks); use grip=clamped"
+            )
         a = att.astype(float)
         Ka = sp.diags(p.k * a)
         Ksys = (self.K + self.Cx.T @ Ka @ self.Cx + self.Cy.T @ Ka @ self.Cy).tocsr()
@@ -116,7 +121,7 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
     bell = p.breaking == "bell"
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
     snap = np.zeros((len(snap_u), N, 4))
-    sti = np.zeros(9, np.int64)
+    sti = np.zeros(10, np.int64)
     dummyP = np.zeros((1, 1))
     dummyX = np.zeros((1, 1))
     dummyg = np.zeros(1)

@@ -250,6 +250,11 @@ def make_params(overrides: dict[str, Any] | None = None, base: Params | None = N
             f"parameter H: must be a multiple of the interface element size d/refine = "
             f"{values['d'] / values['refine']:g} nm, got {values['H']:g}"
         )
+    if values["k"] > 1e6 * values["E"] * 1.0:  # E b with b = 1 nm
+        raise ParameterError(
+            f"parameter k: {values['k']:g} pN/nm is more than 1e6 times the body's stiffness scale E b = "
+            f"{values['E']:g} pN/nm; the interface system cannot be solved to round-off"
+        )
     n = int(round(values["L"] / values["d"])) + 1
     if values["defects"].strip():
         try:

@@ -206,6 +206,8 @@ def initial_state(op: Operator, p: Params):
     exists = np.ones(N, bool)
     missing = p.missing_springs()
     exists[missing] = False
+    if p.grip == "roller" and not exists.any():
+        raise ModelStateError("state not solvable: grip=roller with no spring at all (every spring is a defect)")
     key = (op.key, p.k, tuple(missing.tolist()))
     P = _P_CACHE.get(key)
     if P is None:
@@ -254,7 +256,7 @@ def simulate(
     progress=None,
     operator: Operator | None = None,
     prominence: float | None = None,
-    refactor_every: int = 4000,
+    refactor_every: int = 1000,
     n_updates: int = 48,
 ) -> Trajectory:
     """Simulate one trajectory.
@@ -318,20 +320,22 @@ def simulate(
     xbuf = np.zeros((2, n))
     wa = np.zeros((N, 2))
     wb = np.zeros((N, 2))
-    cst = np.zeros(12)
+    cst = np.zeros(13)
     cst[kr.C_K], cst[kr.C_FB], cst[kr.C_KBT] = p.k, p.f_b, p.kBT
     cst[kr.C_KON], cst[kr.C_KOFF], cst[kr.C_V], cst[kr.C_D] = p.k_on0, p.k_off0, p.V, p.d
     cst[kr.C_ECUT], cst[kr.C_PROM], cst[kr.C_TOL] = _energy_cutoff(p), prominence, 1e-12
     cst[kr.C_DT] = dt if dt is not None else 0.0
     cst[kr.C_UMAX] = u_max
-    flg = np.zeros(5, np.int64)
+    cst[kr.C_SCN] = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k  # |K_A|_inf bound
+    flg = np.zeros(6, np.int64)
+    flg[kr.F_ROLLER] = 1 if p.grip == "roller" else 0
     flg[kr.F_BELL] = 1 if p.breaking == "bell" else 0
     flg[kr.F_DUMODE] = {"spring": 0, "relaxed": 1, "total": 2}[p.dU]
     flg[kr.F_MAXPEAKS] = int(stop_after_peaks or 0)
     flg[kr.F_REFACT] = int(refactor_every)
     flg[kr.F_OFF] = off
-    stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0])
-    sti = np.zeros(9, np.int64)
+    stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0])
+    sti = np.zeros(10, np.int64)
     sti[kr.I_NORIG] = int(orig.sum())
     sti[kr.I_NATT] = int(att.sum())
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
@@ -393,9 +397,14 @@ def _drive(loop, p, op, u_max, progress, exists, att, site, occ, orig, broken, P
             pool_i = np.concatenate([pool_i, np.zeros_like(pool_i)])
             continue
         if status == kr.ST_SINGULAR:
+            if sti[kr.I_WHY] == kr.WHY_ROLLER:
+                raise ModelStateError(
+                    f"state not solvable: grip={p.grip} with no spring attached (the body is free to move "
+                    f"vertically once the last spring breaks at u = {stv[kr.S_U]:.6g} nm); use grip=clamped"
+                )
             raise ModelStateError(
-                f"state not solvable: grip={p.grip} with no spring attached (the body is free to move "
-                f"vertically once the last spring breaks at u = {stv[kr.S_U]:.6g} nm); use grip=clamped"
+                f"state not solvable: the interface system became numerically singular at u = {stv[kr.S_U]:.6g} nm "
+                f"(springs k = {p.k:g} pN/nm far stiffer than the body, E b = {p.E:g} pN/nm)"
             )
         if status == kr.ST_PEAKS:
             stop_reason = "peaks"
