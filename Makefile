@@ -34,3 +34,16 @@ readme: $(STAMP)  ## regenerate the parameter table in README.md from frontpile.
 
 clean:  ## remove results/demo (never .venv)
 	rm -rf $(DEMO)
+
+# ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
+SNAKEMAKE := $(VENV)/bin/snakemake
+
+.PHONY: paper quick
+
+paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
+	$(SNAKEMAKE) --profile profiles/default
+	$(SNAKEMAKE) --profile profiles/default --report results/report.html
+
+quick: $(STAMP)  ## quick scene set (a few minutes on 2 cores) -> results/quick/, report -> results/quick/report.html
+	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml
+	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml --report results/quick/report.html

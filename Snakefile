@@ -1,0 +1,29 @@
+# frontpile: the Snakemake workflow that regenerates every figure and number of the paper.
+#
+#   snakemake --profile profiles/default                      # the full reproduction (`make paper`)
+#   snakemake --profile profiles/default --configfile config/quick.yaml    # minutes (`make quick`)
+#   snakemake --report results/report.html                    # browsable figures + paper check
+#
+# Table of contents only: the rules live in workflow/rules/, the scripts in workflow/scripts/.
+
+
+configfile: "config/config.yaml"
+
+
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/operators.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/figures.smk"
+include: "workflow/rules/check.smk"
+
+
+rule all:
+    input:
+        all_figures(),
+        R + "/paper_check.csv",
+        R + "/paper_check.md",
+    default_target: True

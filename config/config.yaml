@@ -1,0 +1,257 @@
+# frontpile: the paper's parametric study, one scene per figure (checked by
+# workflow/schemas/config.schema.yaml, which also holds every default).
+#
+# Units are the simulator's: nm, pN, s (E in MPa = pN/nm^2). With d = 10 nm and V = 50 nm/s the
+# paper's dimensionless re-attachment rate is k_on0 d / V = k_on0 / 5, so
+#   k_on0 d/V = 0.01 0.02 0.06 0.2 0.6 1 2   <->   k_on0 = 0.05 0.1 0.3 1 3 5 10 /s
+# and L/d = 150 300 500 1000 <-> L = 1500 3000 5000 10000 nm.  "Thin" is H = 10 d = 100 nm,
+# "thick" H = 100 d = 1000 nm (the figure captions; the text's H/d = 300 disagrees).
+#
+# A scene is a grid (Cartesian product of `grid`, plus explicit `points`) over the parameters on
+# top of `model` and the scene's `params`; every point runs `trajectories` trajectories in jobs of
+# `batch_size` (seeds 0..n-1, so raising the count only adds jobs).
+
+outdir: results
+
+# The paper's Extended Data Table 1 and the model options (MODEL.md): the default of every point.
+model:
+  L: 1500
+  H: 100
+  E: 5
+  nu: 0.3
+  f_b: 10
+  k: 0.3
+  k_on0: 3
+  d: 10
+  V: 50
+  kBT: 4.14
+  plane: stress
+  grip: clamped
+  coupling: node
+  refine: 1
+  element: Q4
+  breaking: threshold
+  dU: spring
+
+engine: exact
+
+analysis:
+  prominence: 0.1        # a stick-slip peak must be followed by a slip of >= 0.1 F0T
+  confidence_level: 0.95
+  n_resamples: 2000      # bootstrap over trajectories
+  bootstrap_seed: 0
+
+scenes:
+  # ------------------------------------------------------------------ thin solids, H = 10 d
+  thin_curves:
+    description: "Fig. 1a-b, ED Fig. 1: F(u), A(u) and profiles, thin, L = 150 d"
+    params: {L: 1500, H: 100}
+    grid: {k_on0: [0, 0.05, 0.3, 3]}           # k_on0 d/V = 0, 0.01, 0.06, 0.6
+    trajectories: 1
+    record: {curves: true, curve_points: 1500, profiles_at: [0.1, 1.4]}
+  thin_kon:
+    description: "Fig. 1c: largest Phase-4 peak F_s against k_on0, thin, L = 150 d"
+    params: {L: 1500, H: 100}
+    grid: {k_on0: [0, 0.05, 0.1, 0.3, 0.5, 1, 2, 3, 5, 10]}   # d/V 0 ... 2
+    trajectories: 100
+    batch_size: 100
+  thin_L:
+    description: "Fig. 1d: shear-off force F_S against L, thin, k_on0 d/V = 0.6"
+    params: {H: 100, k_on0: 3}
+    grid: {L: [1500, 3000]}
+    trajectories: 100
+    batch_size: 50
+    u_max: 1.0     # F_S of the whole Phase 4 up to u = L; stopping early measures the transient
+  thin_L_long:
+    description: "Fig. 1d: the long interfaces, fewer trajectories (15 s and 90 s each)"
+    params: {H: 100, k_on0: 3}
+    grid: {L: [5000, 10000]}
+    trajectories: 4
+    batch_size: 1
+    u_max: 1.0
+  thin_profiles_L:
+    description: "Fig. 2: force profiles for L = 150, 300, 500 d at k_on0 d/V = 0.06 and 0.6"
+    params: {H: 100}
+    grid: {L: [1500, 3000, 5000], k_on0: [0.3, 3]}
+    trajectories: 1
+    u_max: 1.0
+    record: {profiles_at: [0.8, 0.9, 1.0]}
+  kymograph:
+    description: "ED Fig. 5: evolution of the interface forces, thin, L = 300 d"
+    params: {L: 3000, H: 100}
+    grid: {k_on0: [0.3, 3]}
+    trajectories: 1
+    u_max: 1.0
+    record: {curves: true, curve_points: 2000, kymograph: 200}
+  mesh_refinement:
+    description: "peak without re-attachment under interface refinement r = 1, 2, 4 (check only)"
+    params: {L: 1500, H: 100, k_on0: 0}
+    grid: {refine: [1, 2, 4], coupling: [node, patch]}
+    trajectories: 1
+    u_max: 0.3
+  # ----------------------------------------------------------------- thick solids, H = 100 d
+  thick_curves:
+    description: "Fig. 3a-b, ED Fig. 2: F(u), A(u) and profiles, thick, L = 300 d"
+    params: {L: 3000, H: 1000}
+    grid: {k_on0: [0, 0.3, 1, 3]}              # k_on0 d/V = 0, 0.06, 0.2, 0.6
+    trajectories: 1
+    record: {curves: true, curve_points: 1500, profiles_at: [0.03, 0.2667]}
+  thick_kon:
+    description: "Fig. 3c: largest Phase-4 peak F_s against k_on0, thick, L = 300 d"
+    params: {L: 3000, H: 1000}
+    grid: {k_on0: [0, 0.1, 0.3, 1, 3, 5, 10]}
+    trajectories: 100
+    batch_size: 50
+    u_max: 0.5     # Phase 4 starts near u = 0.1 L: ~120 d of sliding, like thin's ~165 d
+  thick_L:
+    description: "Fig. 3d: shear-off force F_S against L, thick, k_on0 d/V = 0.6"
+    params: {H: 1000, k_on0: 3}
+    grid: {L: [3000]}
+    trajectories: 100
+    batch_size: 50
+    u_max: 0.5     # Phase 4 starts near 0.1 L and is stationary after it
+  thick_L_long:
+    description: "Fig. 3d: the long interfaces, fewer trajectories"
+    params: {H: 1000, k_on0: 3}
+    grid: {L: [5000, 10000]}
+    trajectories: 4
+    batch_size: 1
+    u_max: 0.5
+  thick_profiles_L:
+    description: "Fig. 4, ED Fig. 3: force profiles for L = 300, 500, 1000 d, thick"
+    params: {H: 1000}
+    grid: {L: [3000, 5000, 10000], k_on0: [0.3, 1, 3]}   # k_on0 d/V = 0.06, 0.2, 0.6
+    trajectories: 1
+    u_max: 0.2667
+    record: {profiles_at: [0.2, 0.2333, 0.2667]}
+  # ------------------------------------------------------------------------- defects, velocity
+  defects_thin:
+    description: "ED Fig. 4a: missing springs without re-attachment, thin, L = 300 d"
+    params: {L: 3000, H: 100, k_on0: 0}
+    points:
+      - {defect_fraction: 0}
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    trajectories: 1
+    u_max: 0.5
+    record: {curves: true, curve_points: 1000}
+  defects_thick:
+    description: "ED Fig. 4b: missing springs without re-attachment, thick, L = 500 d"
+    params: {L: 5000, H: 1000, k_on0: 0}
+    points:
+      - {defect_fraction: 0}
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    trajectories: 1
+    u_max: 0.3
+    record: {curves: true, curve_points: 1000}
+  velocity:
+    description: "Fig. 5a: sliding velocity, thin, L = 150 d, k_on0 = 3 /s"
+    params: {L: 1500, H: 100, k_on0: 3}
+    grid: {V: [10, 25, 50, 100, 250]}        # k_on0 d/V = 3, 1.2, 0.6, 0.3, 0.12
+    trajectories: 40
+    batch_size: 20
+    record: {curves: true, curve_points: 600}
+  # ----------------------------------------------------------------- Bell (random) breaking
+  bell_E:
+    description: "Fig. 5b: Bell breaking, soft vs stiff solids, thin, L = 150 d"
+    params: {L: 1500, H: 100, breaking: bell}
+    grid: {E: [1, 5, 25], k_on0: [0.3, 3], k_off0: [0.1, 1]}
+    trajectories: 10
+    batch_size: 10
+    record: {curves: true, curve_points: 600}
+  bell_L:
+    description: "Fig. 5c: Bell breaking, F_S against L, k_on0 = 3 /s, k_off0 = 1 /s"
+    params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
+    grid: {L: [1500, 3000, 5000]}
+    trajectories: 10
+    batch_size: 5
+    u_max: 1.0
+  bell_profiles:
+    description: "Fig. 5d: Bell breaking, force profiles, L = 500 d"
+    params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
+    grid: {L: [5000]}
+    trajectories: 1
+    u_max: 1.0
+    record: {profiles_at: [0.6, 0.8, 1.0]}
+
+# The figure registry: one rule per entry (workflow/rules/figures.smk), drawn by
+# workflow/scripts/figures/<script> from the named scenes, captioned by workflow/report/<name>.rst.
+figures:
+  fig1:
+    title: "Fig. 1: thin solids (H = 10 d)"
+    script: friction_panels.py
+    scenes: [thin_curves, thin_kon, thin_L, thin_L_long]
+  fig2:
+    title: "Fig. 2: effect of L, thin solids"
+    script: profiles_L.py
+    scenes: [thin_profiles_L]
+    select: {k_on0: [0.3, 3]}
+  fig3:
+    title: "Fig. 3: thick solids (H = 100 d)"
+    script: friction_panels.py
+    scenes: [thick_curves, thick_kon, thick_L, thick_L_long]
+  fig4:
+    title: "Fig. 4: effect of L, thick solids"
+    script: profiles_L.py
+    scenes: [thick_profiles_L]
+    select: {k_on0: [1, 3]}
+  fig5:
+    title: "Fig. 5: sliding velocity and Bell breaking"
+    script: fig5.py
+    scenes: [velocity, bell_E, bell_L, bell_profiles]
+  ed_fig1:
+    title: "Extended Data Fig. 1: force profiles at u/L = 1.4, thin"
+    script: ed_profiles.py
+    scenes: [thin_curves]
+    select: {k_on0: [0, 0.3, 3]}
+  ed_fig2:
+    title: "Extended Data Fig. 2: force profiles at u/L = 0.2667, thick"
+    script: ed_profiles.py
+    scenes: [thick_curves]
+    select: {k_on0: [0, 0.3, 3]}
+  ed_fig3:
+    title: "Extended Data Fig. 3: effect of L at k_on0 d/V = 0.06, thick"
+    script: profiles_L.py
+    scenes: [thick_profiles_L]
+    select: {k_on0: [0.3]}
+  ed_fig4:
+    title: "Extended Data Fig. 4: adhesive defects without re-attachment"
+    script: ed_fig4.py
+    scenes: [defects_thin, defects_thick]
+  ed_fig5:
+    title: "Extended Data Fig. 5: evolution of the interface forces (L = 300 d)"
+    script: ed_fig5.py
+    scenes: [kymograph]
+  ed_table1:
+    title: "Extended Data Table 1: default parameters"
+    script: ed_table1.py
+    scenes: [thin_curves]
+
+plot:
+  context: paper
+  style: ticks
+  palette: viridis
+  font_scale: 1.0
+  dpi: 200
+  panel_width: 3.2
+  panel_height: 2.5
+  band: 50               # percentile band (%) around mean curves
+
+# MODEL.md "Numbers the paper states": which scenes each check reads and its tolerance.
+paper_check:
+  kendall: {scenes: [thin_curves], tolerance: 0.02}
+  peak_no_reattachment: {scenes: [thin_curves], tolerance: 0.05}
+  mesh_refinement: {scenes: [mesh_refinement], tolerance: 0.03}
+  exceeds_kendall: {scenes: [thin_kon], tolerance: 0.0}
+  saturation_thin: {scenes: [thin_kon], tolerance: 0.25}
+  saturation_thick: {scenes: [thick_kon], tolerance: 0.25}
+  slope_thin: {scenes: [thin_L, thin_L_long], tolerance: 0.3}
+  slope_thick: {scenes: [thick_L, thick_L_long], tolerance: 0.3}
+  front_size_thin: {scenes: [thin_curves], tolerance: 0.5}
+  front_size_thick: {scenes: [thick_curves], tolerance: 0.5}
+  velocity: {scenes: [velocity], tolerance: 0.0}
+  defects: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}
+  fronts_grow_with_L: {scenes: [thin_profiles_L], tolerance: 0.0}

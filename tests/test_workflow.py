@@ -1,0 +1,201 @@
+"""The paper workflow's plan and config checks (fast: no simulation).
+
+The planning code (workflow/scripts/plan.py) is tested directly; the config checks are tested
+through real Snakemake, which must stop while parsing, before any job, naming the bad key.
+"""
+
+from __future__ import annotations
+
+import copy
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+
+snakemake_utils = pytest.importorskip("snakemake.utils")
+
+from frontpile.params import PARAMETERS  # noqa: E402
+from plan import ConfigError, batches, make_plan  # noqa: E402
+
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+PAPER_FIGURES = {"fig1", "fig2", "fig3", "fig4", "fig5", "ed_fig1", "ed_fig2", "ed_fig3", "ed_fig4", "ed_fig5",
+                 "ed_table1"}
+
+
+def load(name="config.yaml"):
+    return yaml.safe_load((ROOT / "config" / name).read_text())
+
+
+def validated(cfg):
+    cfg = copy.deepcopy(cfg)
+    snakemake_utils.validate(cfg, str(SCHEMA))
+    return cfg
+
+
+def merged(*cfgs):
+    from snakemake.utils import update_config
+
+    out = {}
+    for c in cfgs:
+        update_config(out, copy.deepcopy(c))
+    return out
+
+
+# ------------------------------------------------------------------------------ the schema
+def test_schema_knows_exactly_the_simulator_parameters():
+    schema = yaml.safe_load(SCHEMA.read_text())
+    names = set(PARAMETERS)
+    assert set(schema["properties"]["model"]["properties"]) == names
+    assert set(schema["$defs"]["param_values"]["properties"]) == names
+    assert set(schema["$defs"]["grid_values"]["properties"]) == names
+    # and its defaults are the simulator's
+    for name, spec in PARAMETERS.items():
+        default = schema["properties"]["model"]["properties"][name]["default"]
+        assert default == spec.default, name
+
+
+def test_schema_fills_defaults():
+    cfg = validated({"scenes": {"s": {"grid": {"k_on0": [1]}}},
+                     "figures": {"f": {"script": "x.py", "scenes": ["s"], "title": "t"}}})
+    scene = cfg["scenes"]["s"]
+    assert scene["trajectories"] == 1 and scene["u_max"] == 1.4 and scene["record"]["curves"] is False
+    assert cfg["model"]["E"] == 5 and cfg["outdir"] == "results" and cfg["plot"]["dpi"] == 200
+
+
+# ------------------------------------------------------------------------------ the scenes
+@pytest.fixture(scope="module")
+def full():
+    cfg = validated(load())
+    return cfg, make_plan(cfg, ROOT / "workflow")
+
+
+def test_every_paper_figure_has_a_rule_and_scenes(full):
+    cfg, plan = full
+    assert PAPER_FIGURES <= set(cfg["figures"])
+    for name, fig in cfg["figures"].items():
+        assert fig["scenes"], name
+        assert all(plan.scenes[s] for s in fig["scenes"]), name
+
+
+def test_L_sweeps_reach_1000_d_and_F_points_use_100_trajectories(full):
+    cfg, plan = full
+    for fig in ("fig1", "fig3"):
+        Ls = [pt.params["L"] / pt.params["d"] for s in cfg["figures"][fig]["scenes"][2:] for pt in
+              (plan.points[(s, pid)] for pid in plan.scenes[s])]
+        assert max(Ls) >= 1000, fig
+    for scene in ("thin_kon", "thick_kon", "thin_L", "thick_L"):
+        stochastic = [plan.points[(scene, p)] for p in plan.scenes[scene]]
+        assert all(p.n_traj == 100 for p in stochastic if p.params["k_on0"] > 0), scene
+
+
+def test_k_on0_zero_with_threshold_breaking_runs_once(full):
+    cfg, plan = full
+    zero = [p for p in plan.points.values() if p.params["k_on0"] == 0]
+    assert zero and all(p.n_traj == 1 and p.batches == ["0-0"] for p in zero if p.params["breaking"] == "threshold")
+    kon = [p for p in plan.points.values() if p.scene == "thin_kon" and p.params["k_on0"] > 0]
+    assert all(p.n_traj == 100 for p in kon)
+
+
+def test_one_operator_per_geometry(full):
+    cfg, plan = full
+    geos = {p.geometry for p in plan.points.values()}
+    assert geos == set(plan.geometries)
+    # every thin L = 150 d point of every scene shares one operator (k_on0, V, breaking, defects do not matter)
+    thin150 = {p.geometry for p in plan.points.values()
+               if p.params["L"] == 1500 and p.params["H"] == 100 and p.params["E"] == 5 and p.params["refine"] == 1
+               and p.params["coupling"] == "node"}
+    assert len(thin150) == 1
+
+
+def test_point_ids_are_canonical_paramspace_patterns():
+    cfg = validated(merged(load(), {"scenes": {"thin_kon": {"grid": {"k_on0": [1, 1.0, 0.5, 3.0]}}}}))
+    plan = make_plan(cfg)
+    assert plan.scenes["thin_kon"] == ["k_on0~1", "k_on0~0.5", "k_on0~3"]
+    p = plan.points[("thin_kon", "k_on0~1")]
+    assert p.params["k_on0"] == 1.0 and p.canon["L"] == "1500"
+    # several swept parameters: name~value joined by "_" (snakemake.utils.Paramspace, filename_params="*")
+    assert "L~3000_k_on0~0.3" in plan.scenes["thin_profiles_L"]
+
+
+def test_batches_are_stable_when_the_count_grows():
+    small, large = batches(100, 25), batches(150, 25)
+    assert small == large[: len(small)]
+    assert batches(5, 2) == [(0, 1), (2, 3), (4, 4)]
+
+
+def test_explicit_points_and_unknown_scene():
+    cfg = load()
+    plan = make_plan(validated(cfg))
+    assert plan.scenes["defects_thin"][0] == "defect_fraction~0_defect_seed~0"
+    bad = merged(cfg, {"figures": {"fig1": {"scenes": ["thin_curves", "nope"]}}})
+    with pytest.raises(ConfigError, match=r"figures\.fig1\.scenes: unknown scene 'nope'"):
+        make_plan(validated(bad))
+    bad = merged(cfg, {"paper_check": {"kendall": {"scenes": ["nope"], "tolerance": 0.1}}})
+    with pytest.raises(ConfigError, match=r"paper_check\.kendall\.scenes: unknown scene"):
+        make_plan(validated(bad))
+
+
+def test_physically_invalid_point_is_named():
+    cfg = merged(load(), {"scenes": {"thin_L": {"grid": {"L": [1500, 1505]}}}})
+    with pytest.raises(ConfigError, match=r"scenes\.thin_L \(point L=1505\).*parameter L"):
+        make_plan(validated(cfg))
+
+
+# ------------------------------------------------------------------------------ through Snakemake
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    """A copy of the workflow (Snakefile, workflow/, config/, profiles/) to run Snakemake in."""
+    d = tmp_path_factory.mktemp("wf")
+    shutil.copy(ROOT / "Snakefile", d / "Snakefile")
+    for sub in ("workflow", "config", "profiles"):
+        shutil.copytree(ROOT / sub, d / sub, ignore=shutil.ignore_patterns("__pycache__"))
+    return d
+
+
+def snakemake(workdir, *args, timeout=300):
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "--cores", "1", *args]
+    return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+
+
+BAD = {
+    "misspelt scene key": ({"scenes": {"thin_kon": {"trajectorys": 5}}}, ["trajectorys", "thin_kon"]),
+    "misspelt top-level key": ({"figurs": {}}, ["figurs"]),
+    "negative modulus": ({"model": {"E": -5}}, ["'E'", "-5"]),
+    "negative modulus in a scene": ({"scenes": {"bell_E": {"grid": {"E": [1, -2]}}}}, ["'E'", "bell_E"]),
+    "empty grid": ({"scenes": {"thin_kon": {"grid": {"k_on0": []}}}}, ["k_on0", "thin_kon"]),
+    "unknown parameter in a grid": ({"scenes": {"thin_kon": {"grid": {"k_onn": [1]}}}}, ["k_onn"]),
+    "figure naming an unknown scene": ({"figures": {"fig2": {"scenes": ["thin_profile_L"]}}},
+                                       ["figures.fig2.scenes", "thin_profile_L"]),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD))
+def test_bad_config_stops_before_any_job(workdir, case):
+    overlay, words = BAD[case]
+    path = workdir / f"bad_{case.replace(' ', '_')}.yaml"
+    path.write_text(yaml.safe_dump(overlay))
+    # a real run (not a dry run): it must fail while parsing, so no job starts and nothing is written
+    res = snakemake(workdir, "--configfile", "config/quick.yaml", path.name)
+    out = res.stdout + res.stderr
+    assert res.returncode != 0, out
+    for w in words:
+        assert w in out, (w, out[-2000:])
+    assert "localrule" not in out and "Job stats" not in out
+    assert not (workdir / "results").exists()
+
+
+def test_quick_and_full_dags_build(workdir):
+    for args in ([], ["--configfile", "config/quick.yaml"]):
+        res = snakemake(workdir, "--dry-run", "--quiet", "rules", *args)
+        assert res.returncode == 0, res.stderr[-3000:]
+        out = res.stdout + res.stderr
+        for fig in PAPER_FIGURES:
+            assert f"figure_{fig}" in out
+        assert "paper_check" in out and "operator" in out

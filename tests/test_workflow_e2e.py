@@ -1,0 +1,179 @@
+"""End to end: the quick scene set through real Snakemake, then incremental re-runs by dry run.
+
+One real run of config/quick.yaml (the repository's Snakefile, a temporary working directory
+holding a copy of config/), then:
+  * every figure (PNG + PDF), the paper check (CSV + Markdown) and the report exist and are not trivial;
+  * the tables read back as one Hive-partitioned pyarrow dataset, with provenance in the metadata;
+  * dry runs after config changes schedule exactly the jobs that must rerun: one k_on0 value
+    -> that point, its scene's summary, the figures using the scene and the check; more
+    trajectories -> only the new batches (and their dependants); a plot setting -> only figures.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import time
+from collections import Counter
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.slow
+pytest.importorskip("snakemake")
+
+FIGURES = ["fig1", "fig2", "fig3", "fig4", "fig5", "ed_fig1", "ed_fig2", "ed_fig3", "ed_fig4", "ed_fig5", "ed_table1"]
+OUT = "results/quick"
+QUICK_LIMIT_S = 180  # the issue's target on 2 idle cores
+
+
+def snakemake(workdir, *args, timeout=900):
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
+           str(workdir), "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", *args]
+    return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+
+
+def overlay(workdir, name, data):
+    path = workdir / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return ["--configfile", "config/quick.yaml", path.name]
+
+
+def planned_jobs(res) -> list[tuple[str, dict]]:
+    """(rule, wildcards) of every job of a dry run's output."""
+    jobs, rule = [], None
+    for line in (res.stdout + res.stderr).splitlines():
+        m = re.match(r"^(?:local)?rule (\S+):$", line.strip())
+        if m:
+            rule = m.group(1)
+            jobs.append((rule, {}))
+            continue
+        m = re.match(r"^wildcards: (.*)$", line.strip())
+        if m and jobs and rule != "all":
+            jobs[-1][1].update(dict(kv.split("=", 1) for kv in m.group(1).split(", ")))
+    return [(r, w) for r, w in jobs if r != "all"]  # the target rule runs whenever anything does
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    work = tmp_path_factory.mktemp("quick")
+    shutil.copytree(ROOT / "config", work / "config")
+    t0 = time.perf_counter()
+    res = snakemake(work, "--configfile", "config/quick.yaml")
+    elapsed = time.perf_counter() - t0
+    assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
+    return work, elapsed, res
+
+
+def test_quick_set_runs_in_minutes(run):
+    work, elapsed, res = run
+    n_jobs = int(re.search(r"^total\s+(\d+)", res.stdout + res.stderr, re.M).group(1))
+    print(f"quick set: {n_jobs} jobs in {elapsed:.0f} s")
+    # generous guard (the machine may be shared); the target is QUICK_LIMIT_S on 2 idle cores
+    assert elapsed < 2.5 * QUICK_LIMIT_S, f"quick set took {elapsed:.0f} s for {n_jobs} jobs"
+
+
+def test_every_figure_is_written_and_not_trivial(run):
+    import matplotlib.image as mpimg
+
+    work = run[0]
+    for name in FIGURES:
+        png = work / OUT / "figures" / f"{name}.png"
+        pdf = work / OUT / "figures" / f"{name}.pdf"
+        assert png.stat().st_size > 20_000, name
+        img = mpimg.imread(png)
+        assert img.shape[0] >= 200 and img.shape[1] >= 300, name
+        assert img[..., :3].std() > 0.05, f"{name} is blank"
+        assert pdf.read_bytes()[:5] == b"%PDF-" and pdf.stat().st_size > 10_000, name
+
+
+def test_paper_check_covers_every_stated_number(run):
+    import pandas as pd
+
+    work = run[0]
+    table = pd.read_csv(work / OUT / "paper_check.csv")
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    assert set(table["check"]) == set(config["paper_check"])
+    assert {"paper", "ours", "ours_lo", "ours_hi", "tolerance", "holds", "rule"} <= set(table.columns)
+    assert set(table["holds"]) <= {"yes", "no"}, table[["check", "holds", "note"]]
+    assert table["ours"].notna().all()
+    row = table.set_index("check").loc["kendall"]
+    assert abs(row["ours"] - 129.1) < 0.1 and row["holds"] == "yes"
+    md = (work / OUT / "paper_check.md").read_text()
+    assert md.count("\n|") >= len(table) + 1 and "| check |" in md
+
+
+def test_tables_are_one_hive_dataset_with_provenance(run):
+    import pyarrow.dataset as ds
+
+    from frontpile.io import read_parquet_metadata
+
+    work = run[0]
+    peaks = ds.dataset(work / OUT / "data" / "peaks", partitioning="hive").to_table().to_pandas()
+    assert {"scene", "point", "traj", "F_peak", "drop", "stick_length", "phase4", "k_on0", "L"} <= set(peaks.columns)
+    assert peaks["scene"].nunique() > 5
+    kon = peaks[(peaks["scene"] == "thin_kon") & (peaks["point"] == "k_on0~3")]
+    assert kon["traj"].nunique() == 6 and (kon["k_on0"] == 3).all() and kon["phase4"].any()
+    files = sorted((work / OUT / "data" / "stats").rglob("*.parquet"))
+    meta = read_parquet_metadata(files[0])
+    for key in ("parameters", "seeds", "frontpile_version", "git_commit", "scene", "point", "engine"):
+        assert key in meta, key
+    summary = ds.dataset(work / OUT / "data" / "summary", partitioning="hive").to_table().to_pandas()
+    s = summary[(summary["scene"] == "thin_kon") & (summary["point"] == "k_on0~3")].iloc[0]
+    assert s["n_run"] == 6 and s["F_S_lo"] <= s["F_S"] <= s["F_S_hi"] and s["F_s_lo"] <= s["F_s_mean"] <= s["F_s_hi"]
+    zero = summary[(summary["scene"] == "thin_kon") & (summary["point"] == "k_on0~0")].iloc[0]
+    assert zero["n_run"] == 1  # deterministic: run once
+
+
+def test_report_has_every_figure(run):
+    work = run[0]
+    res = snakemake(work, "--configfile", "config/quick.yaml", "--report", "report.html")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert (work / "report.html").stat().st_size > 100_000
+
+
+def test_nothing_to_do_after_a_run(run):
+    work = run[0]
+    res = snakemake(work, "--dry-run", "--configfile", "config/quick.yaml")
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert planned_jobs(res) == [], planned_jobs(res)
+
+
+def test_changing_one_k_on0_reruns_only_that_point_and_dependants(run):
+    work = run[0]
+    args = overlay(work, "kon", {"scenes": {"thin_kon": {"grid": {"k_on0": [0, 0.3, 3, 5]}}}})
+    res = snakemake(work, "--dry-run", *args)
+    jobs = planned_jobs(res)
+    rules = Counter(r for r, _ in jobs)
+    assert rules == Counter({"simulate": 1, "aggregate": 1, "figure_fig1": 1, "paper_check": 1}), jobs
+    sim = [w for r, w in jobs if r == "simulate"][0]
+    assert sim == {"scene": "thin_kon", "point": "k_on0~5", "trajs": "0-5"}
+    assert [w for r, w in jobs if r == "aggregate"][0] == {"scene": "thin_kon"}
+    # --summary agrees: of the simulation tables only the new point's are pending
+    res = snakemake(work, "--summary", *args)
+    rows = [ln.split("\t") for ln in res.stdout.splitlines() if "/data/stats/" in ln]
+    pending = [r[0] for r in rows if r[-1] == "update pending"]
+    assert pending and all("point=k_on0~5" in p for p in pending), pending
+
+
+def test_more_trajectories_run_only_new_batches(run):
+    work = run[0]
+    args = overlay(work, "more", {"scenes": {"thin_kon": {"trajectories": 12}}})
+    jobs = planned_jobs(snakemake(work, "--dry-run", *args))
+    sims = sorted((w["point"], w["trajs"]) for r, w in jobs if r == "simulate")
+    # the deterministic point k_on0 = 0 still runs once; the others get seeds 6..11 only
+    assert sims == [("k_on0~0.3", "6-11"), ("k_on0~10", "6-11"), ("k_on0~3", "6-11")], jobs
+    assert Counter(r for r, _ in jobs) == Counter({"simulate": 3, "aggregate": 1, "figure_fig1": 1, "paper_check": 1})
+
+
+def test_a_plot_setting_reruns_only_figures(run):
+    work = run[0]
+    args = overlay(work, "style", {"plot": {"dpi": 100, "palette": "mako"}})
+    jobs = planned_jobs(snakemake(work, "--dry-run", *args))
+    rules = Counter(r for r, _ in jobs)
+    assert rules == Counter({f"figure_{f}": 1 for f in FIGURES}), jobs

@@ -1,0 +1,36 @@
+# The figure registry (config `figures`): one rule per figure, generated here in a loop.  Figure
+# rules only read tables, so restyling (config `plot`) never reruns a simulation.
+
+
+def _figure_rule(name, spec):
+    tables = ("summary", "fronts", "trajectories", "profiles")
+
+    rule:
+        name:
+            f"figure_{name}"
+        input:
+            **scene_inputs(spec["scenes"], tables),
+        output:
+            png=report(
+                f"{R}/figures/{name}.png",
+                caption=f"../report/{spec.get('caption', name + '.rst')}",
+                category="Figures",
+                labels={"figure": name},
+            ),
+            pdf=f"{R}/figures/{name}.pdf",
+        log:
+            f"{R}/logs/figures/{name}.log",
+        params:
+            name=name,
+            figure=spec,
+            plot=config["plot"],
+        resources:
+            mem_mb=2000,
+            runtime=10,
+        threads: 1
+        script:
+            f"../scripts/figures/{spec['script']}"
+
+
+for _name, _spec in FIGURES.items():
+    _figure_rule(_name, _spec)

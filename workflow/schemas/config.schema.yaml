@@ -1,0 +1,307 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of frontpile's paper workflow (config/config.yaml, optionally overlaid by
+  config/quick.yaml). Every key is checked here before any job runs; defaults live here too.
+  Model parameters use the simulator's names and units (nm, pN, s; E in MPa = pN/nm^2); the list
+  must stay equal to frontpile.params.PARAMETERS (tests/test_workflow.py checks it).
+type: object
+additionalProperties: false
+required: [scenes, figures]
+
+$defs:
+  # ---------------------------------------------------------------- one value per model parameter
+  L: {type: number, exclusiveMinimum: 0, description: "strip length (interface size), nm"}
+  H: {type: number, exclusiveMinimum: 0, description: "strip height, nm"}
+  d: {type: number, exclusiveMinimum: 0, description: "spring spacing, nm"}
+  E: {type: number, exclusiveMinimum: 0, description: "Young's modulus, MPa"}
+  nu: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio"}
+  k: {type: number, exclusiveMinimum: 0, description: "spring stiffness, pN/nm"}
+  f_b: {type: number, exclusiveMinimum: 0, description: "breaking force / Bell force scale, pN"}
+  k_on0: {type: number, minimum: 0, description: "re-attachment rate at zero energy, 1/s"}
+  k_off0: {type: number, minimum: 0, description: "Bell breaking rate at zero force, 1/s"}
+  V: {type: number, exclusiveMinimum: 0, description: "sliding velocity, nm/s"}
+  kBT: {type: number, exclusiveMinimum: 0, description: "thermal energy, pN nm"}
+  plane: {enum: [stress, strain]}
+  grip: {enum: [clamped, roller]}
+  coupling: {enum: [node, patch]}
+  refine: {type: integer, minimum: 1}
+  element: {enum: [Q4, Q8, Q9]}
+  grading: {type: number, minimum: 1, maximum: 2}
+  breaking: {enum: [threshold, bell]}
+  dU: {enum: [spring, relaxed, total]}
+  defects: {type: string, description: "missing springs, comma-separated indices"}
+  defect_fraction: {type: number, minimum: 0, exclusiveMaximum: 1}
+  defect_seed: {type: integer, minimum: 0}
+  rate_cutoff: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+
+  # a set of fixed parameter values (no defaults: unset ones come from `model`)
+  param_values:
+    type: object
+    additionalProperties: false
+    properties:
+      L: {$ref: "#/$defs/L"}
+      H: {$ref: "#/$defs/H"}
+      d: {$ref: "#/$defs/d"}
+      E: {$ref: "#/$defs/E"}
+      nu: {$ref: "#/$defs/nu"}
+      k: {$ref: "#/$defs/k"}
+      f_b: {$ref: "#/$defs/f_b"}
+      k_on0: {$ref: "#/$defs/k_on0"}
+      k_off0: {$ref: "#/$defs/k_off0"}
+      V: {$ref: "#/$defs/V"}
+      kBT: {$ref: "#/$defs/kBT"}
+      plane: {$ref: "#/$defs/plane"}
+      grip: {$ref: "#/$defs/grip"}
+      coupling: {$ref: "#/$defs/coupling"}
+      refine: {$ref: "#/$defs/refine"}
+      element: {$ref: "#/$defs/element"}
+      grading: {$ref: "#/$defs/grading"}
+      breaking: {$ref: "#/$defs/breaking"}
+      dU: {$ref: "#/$defs/dU"}
+      defects: {$ref: "#/$defs/defects"}
+      defect_fraction: {$ref: "#/$defs/defect_fraction"}
+      defect_seed: {$ref: "#/$defs/defect_seed"}
+      rate_cutoff: {$ref: "#/$defs/rate_cutoff"}
+
+  # a grid: per parameter a non-empty list of values; the scene's points are the product
+  grid_values:
+    type: object
+    additionalProperties: false
+    properties:
+      L: {type: array, minItems: 1, items: {$ref: "#/$defs/L"}}
+      H: {type: array, minItems: 1, items: {$ref: "#/$defs/H"}}
+      d: {type: array, minItems: 1, items: {$ref: "#/$defs/d"}}
+      E: {type: array, minItems: 1, items: {$ref: "#/$defs/E"}}
+      nu: {type: array, minItems: 1, items: {$ref: "#/$defs/nu"}}
+      k: {type: array, minItems: 1, items: {$ref: "#/$defs/k"}}
+      f_b: {type: array, minItems: 1, items: {$ref: "#/$defs/f_b"}}
+      k_on0: {type: array, minItems: 1, items: {$ref: "#/$defs/k_on0"}}
+      k_off0: {type: array, minItems: 1, items: {$ref: "#/$defs/k_off0"}}
+      V: {type: array, minItems: 1, items: {$ref: "#/$defs/V"}}
+      kBT: {type: array, minItems: 1, items: {$ref: "#/$defs/kBT"}}
+      plane: {type: array, minItems: 1, items: {$ref: "#/$defs/plane"}}
+      grip: {type: array, minItems: 1, items: {$ref: "#/$defs/grip"}}
+      coupling: {type: array, minItems: 1, items: {$ref: "#/$defs/coupling"}}
+      refine: {type: array, minItems: 1, items: {$ref: "#/$defs/refine"}}
+      element: {type: array, minItems: 1, items: {$ref: "#/$defs/element"}}
+      grading: {type: array, minItems: 1, items: {$ref: "#/$defs/grading"}}
+      breaking: {type: array, minItems: 1, items: {$ref: "#/$defs/breaking"}}
+      dU: {type: array, minItems: 1, items: {$ref: "#/$defs/dU"}}
+      defects: {type: array, minItems: 1, items: {$ref: "#/$defs/defects"}}
+      defect_fraction: {type: array, minItems: 1, items: {$ref: "#/$defs/defect_fraction"}}
+      defect_seed: {type: array, minItems: 1, items: {$ref: "#/$defs/defect_seed"}}
+      rate_cutoff: {type: array, minItems: 1, items: {$ref: "#/$defs/rate_cutoff"}}
+
+  scene:
+    type: object
+    additionalProperties: false
+    anyOf:
+      - {required: [grid]}
+      - {required: [points]}
+    properties:
+      description: {type: string, default: ""}
+      params:
+        $ref: "#/$defs/param_values"
+        default: {}
+        description: fixed parameters of every point of the scene (on top of `model`)
+      grid:
+        $ref: "#/$defs/grid_values"
+        minProperties: 1
+        description: swept parameters; points are the Cartesian product of the lists
+      points:
+        type: array
+        minItems: 1
+        items: {$ref: "#/$defs/param_values"}
+        description: explicit points (each on top of `params`), added to the grid's
+      trajectories:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          trajectories per point (seeds 0..n-1). Deterministic points (k_on0 = 0 with threshold
+          breaking) always run exactly one.
+      batch_size:
+        type: integer
+        minimum: 1
+        default: 25
+        description: trajectories per job; batch j holds seeds j*batch_size ... (fixed, so raising
+          `trajectories` only adds batches)
+      u_max:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.4
+        description: grip displacement at which a trajectory ends, in units of L
+      stop_after_peaks:
+        type: [integer, "null"]
+        minimum: 1
+        default: null
+        description: >
+          end a trajectory early once the simulator's online rule has seen this many Phase-4
+          slips (it counts every slip step of an avalanche, so it is an upper bound on the
+          peaks find_peaks_F counts); null runs to u_max
+      min_phase4_peaks:
+        type: integer
+        minimum: 0
+        default: 0
+        description: >
+          with stop_after_peaks: a trajectory that ends with fewer Phase-4 peaks (find_peaks_F)
+          than this is re-run with twice the stop count (same seed, same trajectory, longer),
+          up to u_max
+      record:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          curves:
+            type: boolean
+            default: false
+            description: store F(u), A(u) downsampled to `curve_points` samples per trajectory
+          curve_points: {type: integer, minimum: 10, default: 400}
+          profiles_at:
+            type: array
+            items: {type: number, minimum: 0}
+            default: []
+            description: u/L values at which the interface force profile is stored
+          kymograph:
+            type: integer
+            minimum: 0
+            default: 0
+            description: number of profiles on a uniform u grid over [0, u_max] (0 = none)
+
+  check:
+    type: object
+    additionalProperties: false
+    required: [scenes, tolerance]
+    properties:
+      scenes:
+        type: array
+        minItems: 1
+        items: {type: string}
+        description: scenes the check reads (each must exist under `scenes`)
+      tolerance:
+        type: number
+        minimum: 0
+        description: relative tolerance (or margin) of the check; its meaning is in the CSV's rule column
+
+  figure:
+    type: object
+    additionalProperties: false
+    required: [script, scenes, title]
+    properties:
+      script:
+        type: string
+        pattern: "^[A-Za-z0-9_]+\\.py$"
+        description: plotting script in workflow/scripts/figures/
+      scenes:
+        type: array
+        minItems: 1
+        items: {type: string}
+        description: scenes whose data the figure draws (each must exist under `scenes`)
+      title: {type: string}
+      select:
+        type: object
+        default: {}
+        description: "draw only the points whose parameters take these values, e.g. {k_on0: [1, 3]}"
+        additionalProperties:
+          type: array
+          minItems: 1
+          items: {type: [number, string]}
+      caption:
+        type: string
+        description: caption file in workflow/report/ (default <figure name>.rst)
+
+properties:
+  outdir:
+    type: string
+    default: results
+    description: every output of the workflow goes below this directory
+  model:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: defaults of every point (the paper's Extended Data Table 1 plus the model options)
+    properties:
+      L: {$ref: "#/$defs/L", default: 1500}
+      H: {$ref: "#/$defs/H", default: 100}
+      d: {$ref: "#/$defs/d", default: 10}
+      E: {$ref: "#/$defs/E", default: 5}
+      nu: {$ref: "#/$defs/nu", default: 0.3}
+      k: {$ref: "#/$defs/k", default: 0.3}
+      f_b: {$ref: "#/$defs/f_b", default: 10}
+      k_on0: {$ref: "#/$defs/k_on0", default: 3}
+      k_off0: {$ref: "#/$defs/k_off0", default: 1}
+      V: {$ref: "#/$defs/V", default: 50}
+      kBT: {$ref: "#/$defs/kBT", default: 4.14}
+      plane: {$ref: "#/$defs/plane", default: stress}
+      grip: {$ref: "#/$defs/grip", default: clamped}
+      coupling: {$ref: "#/$defs/coupling", default: node}
+      refine: {$ref: "#/$defs/refine", default: 1}
+      element: {$ref: "#/$defs/element", default: Q4}
+      grading: {$ref: "#/$defs/grading", default: 1}
+      breaking: {$ref: "#/$defs/breaking", default: threshold}
+      dU: {$ref: "#/$defs/dU", default: spring}
+      defects: {$ref: "#/$defs/defects", default: ""}
+      defect_fraction: {$ref: "#/$defs/defect_fraction", default: 0}
+      defect_seed: {$ref: "#/$defs/defect_seed", default: 0}
+      rate_cutoff: {$ref: "#/$defs/rate_cutoff", default: 1.0e-9}
+  engine:
+    enum: [exact, stepped]
+    default: exact
+    description: simulator engine of every trajectory (exact = event-driven, no time step)
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      prominence:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.1
+        description: minimal slip of a stick-slip peak, in units of Kendall's F0T
+      confidence_level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95}
+      n_resamples: {type: integer, minimum: 10, default: 2000, description: bootstrap resamples}
+      bootstrap_seed: {type: integer, minimum: 0, default: 0}
+  scenes:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/scene"}
+  figures:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/figure"}
+  plot:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: style of every figure (changing it reruns only the figure rules)
+    properties:
+      context: {enum: [paper, notebook, talk, poster], default: paper}
+      style: {enum: [white, whitegrid, ticks, darkgrid, dark], default: ticks}
+      palette: {type: string, default: viridis}
+      font_scale: {type: number, exclusiveMinimum: 0, default: 1.0}
+      dpi: {type: integer, minimum: 50, default: 200}
+      panel_width: {type: number, exclusiveMinimum: 0, default: 3.2, description: inches}
+      panel_height: {type: number, exclusiveMinimum: 0, default: 2.5, description: inches}
+      band: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 100, default: 95,
+             description: "width (%) of the percentile bands drawn around mean curves"}
+  paper_check:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: which scenes each check of MODEL.md's "Numbers the paper states" reads, and its tolerance
+    properties:
+      kendall: {$ref: "#/$defs/check", default: {scenes: [thin_curves], tolerance: 0.02}}
+      peak_no_reattachment: {$ref: "#/$defs/check", default: {scenes: [thin_curves], tolerance: 0.05}}
+      mesh_refinement: {$ref: "#/$defs/check", default: {scenes: [mesh_refinement], tolerance: 0.03}}
+      exceeds_kendall: {$ref: "#/$defs/check", default: {scenes: [thin_kon], tolerance: 0.0}}
+      saturation_thin: {$ref: "#/$defs/check", default: {scenes: [thin_kon], tolerance: 0.25}}
+      saturation_thick: {$ref: "#/$defs/check", default: {scenes: [thick_kon], tolerance: 0.25}}
+      slope_thin: {$ref: "#/$defs/check", default: {scenes: [thin_L, thin_L_long], tolerance: 0.3}}
+      slope_thick: {$ref: "#/$defs/check", default: {scenes: [thick_L, thick_L_long], tolerance: 0.3}}
+      front_size_thin: {$ref: "#/$defs/check", default: {scenes: [thin_curves], tolerance: 0.5}}
+      front_size_thick: {$ref: "#/$defs/check", default: {scenes: [thick_curves], tolerance: 0.5}}
+      velocity: {$ref: "#/$defs/check", default: {scenes: [velocity], tolerance: 0.0}}
+      defects: {$ref: "#/$defs/check", default: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}}
+      fronts_grow_with_L: {$ref: "#/$defs/check", default: {scenes: [thin_profiles_L], tolerance: 0.0}}

@@ -1,0 +1,80 @@
+"""Figs. 1 and 3: (a) F(u), (b) A(u) at several k_on0; (c) F_s against k_on0; (d) F_S against L.
+
+Scenes, in the registry's order: the curves scene, the k_on0 sweep, then one or more L sweeps
+(pooled in panel d; a linear fit of F_S / F0T against L / d is drawn when >= 2 lengths exist).
+"""
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
+from figlib import Figure, curve_panel, kon_dv, log_axis  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from frontpile import analysis  # noqa: E402
+
+F = Figure(snakemake)  # noqa: F821
+curves_scene, kon_scene, *L_scenes = F.scenes
+fig, axes = F.panels(2, 2)
+(a, b), (c, d) = axes
+
+# (a), (b): representative trajectories
+summ = F.summary(curves_scene)
+traj = F.batches("trajectories", curves_scene)
+colors = F.colors(len(summ))
+curve_panel(a, traj, summ, "F", colors)
+curve_panel(b, traj, summ, "A", colors)
+a.axhline(1.0, color="0.4", ls=":", lw=0.8)
+a.set_ylabel(r"$F / F_{0T}$")
+b.set_ylabel(r"$A / A_0$")
+a.legend(title=r"$k_{on}^0 d/V$", fontsize="x-small", title_fontsize="x-small", frameon=False)
+
+# (c): largest Phase-4 peak against k_on0 (mean over trajectories, bootstrap CI)
+s = F.summary(kon_scene).copy()
+s["kdv"] = kon_dv(s)
+s = s.sort_values("kdv")
+pos = s[s["kdv"] > 0]
+if len(pos):
+    y = pos["F_s_mean"] / pos["F0T_pN"]
+    err = np.vstack([(pos["F_s_mean"] - pos["F_s_lo"]) / pos["F0T_pN"], (pos["F_s_hi"] - pos["F_s_mean"]) / pos["F0T_pN"]])
+    c.errorbar(pos["kdv"], y, yerr=np.nan_to_num(err), marker="o", ms=4, capsize=2, lw=1, label=r"$F_s$ (Phase 4)")
+    log_axis(c, pos["kdv"])
+zero = s[s["kdv"] == 0]
+if len(zero):
+    c.axhline(float(zero["F_max"].iloc[0] / zero["F0T_pN"].iloc[0]), color="0.3", ls="--", lw=0.8,
+              label=r"peak, $k_{on}^0 = 0$")
+c.axhline(1.0, color="0.4", ls=":", lw=0.8, label="Kendall")
+c.set_xlabel(r"$k_{on}^0 d / V$")
+c.set_ylabel(r"$F_s / F_{0T}$")
+n = int(pos["n_run"].max()) if len(pos) else 0
+c.legend(fontsize="x-small", frameon=False, title=f"{n} trajectories per point", title_fontsize="x-small")
+
+# (d): shear-off force against L (pooled over the L scenes), linear fit
+frames = [F.summary(sc) for sc in L_scenes]
+sL = pd.concat(frames, ignore_index=True).sort_values("L") if frames else pd.DataFrame()
+sL = sL[np.isfinite(sL["F_S"])] if len(sL) else sL
+if len(sL):
+    x = sL["L"] / sL["d"]
+    y = sL["F_S"] / sL["F0T_pN"]
+    err = np.vstack([(sL["F_S"] - sL["F_S_lo"]) / sL["F0T_pN"], (sL["F_S_hi"] - sL["F_S"]) / sL["F0T_pN"]])
+    d.errorbar(x, y, yerr=np.nan_to_num(err), marker="o", ms=4, capsize=2, lw=0, elinewidth=1, color="C0",
+               label=r"$F_S$")
+    for xi, yi, ni in zip(x, y, sL["n_run"]):
+        d.annotate(f"n={ni}", (xi, yi), textcoords="offset points", xytext=(3, -9), fontsize="xx-small")
+    if x.nunique() >= 2:
+        fit = analysis.fit_shear_off_vs_L(sL["L"], sL["F_S"], sL["F0T_pN"], sL["d"])
+        xx = np.linspace(0, x.max() * 1.05, 50)
+        d.plot(xx, fit["intercept"] + fit["slope"] * xx, color="C1", lw=1,
+               label=f"slope {fit['slope']:.4f} ± {fit['stderr']:.4f}")
+    kdv = float(kon_dv(sL).iloc[0])
+    d.legend(fontsize="x-small", frameon=False, title=rf"$k_{{on}}^0 d/V = {kdv:g}$", title_fontsize="x-small")
+else:
+    F.empty(d)
+d.set_xlabel("L / d")
+d.set_ylabel(r"$F_S / F_{0T}$")
+d.set_xlim(left=0)
+d.set_ylim(bottom=0)
+F.label(axes)
+F.save()
