@@ -29,12 +29,12 @@ EV_ATTACH = 2
 # why a loop returned ST_SINGULAR (sti[I_WHY])
 WHY_ROLLER = 1  # a roller grip and the last attached spring breaks: nothing holds the body vertically
 WHY_ILLCOND = 2  # a Sherman-Morrison denominator vanished: the interface system is numerically singular
-# an update's error bound eps / den^2 is accumulated; past this the inverse is rebuilt from scratch
+# an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
 ERR_REFACTOR = 1e-11
-# every CHECK_EVERY events the residual of the updated solution is measured; past RES_TOL (relative
-# backward error) the inverse is rebuilt from scratch
+# every CHECK_EVERY events the updated solution gets one step of iterative refinement; if its relative
+# backward error is still above RES_TOL, the inverse is rebuilt from scratch
 CHECK_EVERY = 16
-RES_TOL = 1e-13
+RES_TOL = 1e-12
 
 # status codes returned by the loops
 ST_DONE = 0  # reached u_stop
@@ -460,16 +460,15 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
             att[i] = True
             site[i] = j
             occ[j + off] = i
-        if stv[S_ERR] > ERR_REFACTOR:
-            refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, False)
-        elif sti[I_SINCE] >= flg[F_REFACT]:
+        if sti[I_SINCE] >= flg[F_REFACT]:
             refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti)
-        elif sti[I_SINCE] % CHECK_EVERY == 0:
-            # iterative refinement keeps the updated solution at round-off; if it did not converge
-            # (the update terms themselves went bad), rebuild the inverse
+        elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % CHECK_EVERY == 0:
+            # iterative refinement keeps the updated solution at round-off (O(n^2)); only if it
+            # does not converge (the stored inverse itself went bad) is the inverse rebuilt (O(n^3))
             refine(Sc, cidx, cval, att, k, P0, Xs, gam, sti, z, r, cst[C_SCN])
+            stv[S_ERR] = 0.0
             if residual(Sc, cidx, cval, att, k, z, r, cst[C_SCN]) > RES_TOL:
-                refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti)
+                refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, False)
         affine(z, cidx, cval, cp, wa, wb)
         Fa, sa, na = friction(att, site, X, wa, wb, d, k, u)
         FR = reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u)

@@ -256,7 +256,7 @@ def simulate(
     progress=None,
     operator: Operator | None = None,
     prominence: float | None = None,
-    refactor_every: int = 1000,
+    refactor_every: int = 20000,
     n_updates: int = 48,
 ) -> Trajectory:
     """Simulate one trajectory.
