@@ -299,3 +299,16 @@ def test_progress_reporting_does_not_change_the_trajectory(engine):
     b = simulate(p, engine=engine, seed=5)
     assert np.array_equal(a.ev_u, b.ev_u) and np.array_equal(a.ev_F_after, b.ev_F_after)
     assert len(seen) >= 10 and seen[-1] == 1.0 and seen == sorted(seen)
+
+
+def test_online_peak_count_matches_find_peaks():
+    """stop_after_peaks counts slips as find_peaks does: one avalanche is one slip."""
+    from frontpile import analysis
+
+    p = make_params({"L": 1500, "H": 100})
+    tr = simulate(p, seed=4, stop_after_peaks=6)
+    u, F, _ = tr.polyline()
+    pk = analysis.find_peaks_F(u, F, 0.1 * p.F0T, tr.u_phase4)
+    n4 = int(pk.phase4.sum())
+    assert tr.stop_reason == "peaks"
+    assert 5 <= n4 <= 7, n4

@@ -48,9 +48,9 @@ C_K, C_FB, C_KBT, C_KON, C_KOFF, C_V, C_D, C_ECUT, C_PROM, C_TOL, C_DT, C_UMAX, 
 # indices into the int flags array ``flg``
 F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER = range(6)
 # float state ``stv``
-S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR = range(6)
+S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR, S_TR = range(7)
 # int state ``sti``
-I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY = range(10)
+I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP = range(11)
 
 
 # ----------------------------------------------------------------------------- linear algebra
@@ -412,16 +412,33 @@ def snapshots(u_to, snap_u, snap, sti, att, site, X, wa, wb, d, k, inclusive):
 
 
 @njit(cache=True)
+def peak_sample(stv, sti, cst, u, F):
+    """One sample of F for the online peak count (hysteresis of height prom both ways)."""
+    prom = cst[C_PROM]
+    if sti[I_SLIP] == 0:  # sticking: track the running maximum
+        if F > stv[S_PK]:
+            stv[S_PK] = F
+            stv[S_UPK] = u
+        if F < stv[S_PK] - prom:  # a slip of at least prom: the maximum was a peak
+            if not math.isnan(stv[S_UP4]) and stv[S_UPK] >= stv[S_UP4]:
+                sti[I_PEAKS] += 1
+            sti[I_SLIP] = 1
+            stv[S_TR] = F
+    else:  # slipping: track the trough; a rise of prom starts the next stick
+        if F < stv[S_TR]:
+            stv[S_TR] = F
+        if F > stv[S_TR] + prom:
+            sti[I_SLIP] = 0
+            stv[S_PK] = F
+            stv[S_UPK] = u
+
+
+@njit(cache=True)
 def peak_watch(stv, sti, cst, u, Fb, Fa):
-    """Online count of Phase-4 stick-slip peaks: a running maximum followed by a drop >= prom."""
-    if Fb > stv[S_PK]:
-        stv[S_PK] = Fb
-        stv[S_UPK] = u
-    if Fa < stv[S_PK] - cst[C_PROM]:
-        if not math.isnan(stv[S_UP4]) and stv[S_UPK] >= stv[S_UP4]:
-            sti[I_PEAKS] += 1
-        stv[S_PK] = Fa
-        stv[S_UPK] = u
+    """Online count of Phase-4 stick-slip peaks: a maximum followed by a drop >= prom, and two
+    peaks separated by a rise >= prom (so one avalanche, however many breaks, is one slip)."""
+    peak_sample(stv, sti, cst, u, Fb)
+    peak_sample(stv, sti, cst, u, Fa)
 
 
 # ----------------------------------------------------------------------------- shared event step

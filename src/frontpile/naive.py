@@ -121,14 +121,19 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
     bell = p.breaking == "bell"
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
     snap = np.zeros((len(snap_u), N, 4))
-    sti = np.zeros(10, np.int64)
+    sti = np.zeros(11, np.int64)
     dummyP = np.zeros((1, 1))
     dummyX = np.zeros((1, 1))
     dummyg = np.zeros(1)
     js = np.empty(4096, np.int64)
     rs = np.empty(4096)
     ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n, f_max)
-    st = {"u_p4": math.nan, "nbroken": 0, "pk": -math.inf, "upk": 0.0, "peaks": 0}
+    st = {"u_p4": math.nan, "nbroken": 0, "peaks": 0}
+    # the online peak count shares the compiled rule (kernel.peak_watch)
+    pstv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
+    psti = np.zeros(11, np.int64)
+    pcst = np.zeros(13)
+    pcst[kr.C_PROM] = prominence
     n_orig = int(orig.sum())
 
     def state():
@@ -160,12 +165,9 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
             Fa, sa, na = kr.friction(att, site, S.X, wa, wb, d, k, u)
             q, vmax = kr.most_loaded(att, site, S.X, wa, wb, d, u)
             ev.append((u, kind, i, j, Fb, Fa, sa, R0 + R1 * u, na, k * math.sqrt(vmax)))
-            if Fb > st["pk"]:
-                st["pk"], st["upk"] = Fb, u
-            if Fa < st["pk"] - prominence:
-                if not math.isnan(st["u_p4"]) and st["upk"] >= st["u_p4"]:
-                    st["peaks"] += 1
-                st["pk"], st["upk"] = Fa, u
+            pstv[kr.S_UP4] = st["u_p4"]
+            kr.peak_watch(pstv, psti, pcst, u, Fb, Fa)
+            st["peaks"] = int(psti[kr.I_PEAKS])
             if bell:
                 return
             if vmax < rho2:

@@ -334,8 +334,8 @@ def simulate(
     flg[kr.F_MAXPEAKS] = int(stop_after_peaks or 0)
     flg[kr.F_REFACT] = int(refactor_every)
     flg[kr.F_OFF] = off
-    stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0])
-    sti = np.zeros(10, np.int64)
+    stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
+    sti = np.zeros(11, np.int64)
     sti[kr.I_NORIG] = int(orig.sum())
     sti[kr.I_NATT] = int(att.sum())
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
