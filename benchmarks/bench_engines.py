@@ -107,7 +107,7 @@ def scaling(Ls_d, Hs_d, peaks: int) -> dict:
             t_op = time.perf_counter() - t0
             simulate(p, seed=0, operator=op, u_max=50)  # factorisation cached, warm
             walls, evs = [], []
-            for i in range(2):
+            for i in range(2 if p.n_springs <= 700 else 1):
                 tr = simulate(p, seed=i, operator=op, stop_after_peaks=peaks)
                 walls.append(tr.wall_s)
                 evs.append(len(tr.ev_u))
