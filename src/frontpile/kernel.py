@@ -34,7 +34,7 @@ ERR_REFACTOR = 1e-11
 # every CHECK_EVERY events the updated solution gets one step of iterative refinement; if its relative
 # backward error is still above RES_TOL, the inverse is rebuilt from scratch
 CHECK_EVERY = 16
-RES_TOL = 1e-12
+RES_TOL = 1e-13
 
 # status codes returned by the loops
 ST_DONE = 0  # reached u_stop
@@ -50,7 +50,7 @@ F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER = range(6)
 # float state ``stv``
 S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR, S_TR = range(7)
 # int state ``sti``
-I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP = range(11)
+I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP, I_NCHK = range(12)
 
 
 # ----------------------------------------------------------------------------- linear algebra
@@ -125,7 +125,7 @@ def system_matrix(Sc, cidx, cval, att, k):
 
 
 @njit(cache=True)
-def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, measure=True):
+def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u, measure=True):
     """Rebuild P0 = K_A^-1 from scratch; measure the drift of the updated solution (unless the
     rebuild was asked for by the update-error bound, right after the update it distrusts)."""
     K = system_matrix(Sc, cidx, cval, att, k)
@@ -137,13 +137,22 @@ def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, measure=True):
     zn1 = np.linalg.solve(K, r[1])
     zn0 += np.linalg.solve(K, r[0] - np.dot(K, zn0))  # one step of refinement
     zn1 += np.linalg.solve(K, r[1] - np.dot(K, zn1))
-    num = 0.0
-    den = 0.0
+    # drift: error of the updated displacement field u_b(u) = z0 + z1 u at the current u, and of its
+    # slope z1, each relative to its own size
+    e0 = 0.0
+    s0 = 0.0
+    e1 = 0.0
+    s1 = 0.0
     for t in range(zn0.shape[0]):
-        num = max(num, abs(zn0[t] - z[0, t]), abs(zn1[t] - z[1, t]))
-        den = max(den, abs(zn0[t]), abs(zn1[t]))
-    if measure and den > 0 and num / den > stv[S_DRIFT]:
-        stv[S_DRIFT] = num / den
+        e0 = max(e0, abs(zn0[t] + zn1[t] * u - z[0, t] - z[1, t] * u))
+        s0 = max(s0, abs(zn0[t] + zn1[t] * u))
+        e1 = max(e1, abs(zn1[t] - z[1, t]))
+        s1 = max(s1, abs(zn1[t]))
+    dr = max(e0 / s0 if s0 > 0 else 0.0, e1 / s1 if s1 > 0 else 0.0)
+    if measure:
+        sti[I_NCHK] += 1
+        if dr > stv[S_DRIFT]:
+            stv[S_DRIFT] = dr
     z[0, :] = zn0
     z[1, :] = zn1
     sti[I_NREF] += 1
@@ -478,14 +487,14 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
             site[i] = j
             occ[j + off] = i
         if sti[I_SINCE] >= flg[F_REFACT]:
-            refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti)
+            refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u)
         elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % CHECK_EVERY == 0:
             # iterative refinement keeps the updated solution at round-off (O(n^2)); only if it
             # does not converge (the stored inverse itself went bad) is the inverse rebuilt (O(n^3))
             refine(Sc, cidx, cval, att, k, P0, Xs, gam, sti, z, r, cst[C_SCN])
             stv[S_ERR] = 0.0
             if residual(Sc, cidx, cval, att, k, z, r, cst[C_SCN]) > RES_TOL:
-                refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, False)
+                refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u, False)
         affine(z, cidx, cval, cp, wa, wb)
         Fa, sa, na = friction(att, site, X, wa, wb, d, k, u)
         FR = reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u)
@@ -674,6 +683,12 @@ def run_exact(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, ori
                 s = uc - u
                 if pool_i[p, 0] == EV_ATTACH:
                     rate = kon * math.exp(-(pool_f[p, 2] * s * s + pool_f[p, 3] * s + pool_f[p, 4]) / kBT)
+                    if not bell:  # no attachment to a site beyond the breaking extension f_b / k
+                        ia = pool_i[p, 1]
+                        gx = X[ia] + wa[ia, 0] + wb[ia, 0] * uc - pool_i[p, 2] * d
+                        gy = wa[ia, 1] + wb[ia, 1] * uc
+                        if gx * gx + gy * gy >= rho2:
+                            rate = 0.0
                 else:
                     rate = koff * math.exp(k * math.sqrt(ext2(pool_i[p, 1], att, site, X, wa, wb, d, uc)) / cst[C_FB])
                 if np.random.random() * pool_f[p, 1] < rate:
@@ -700,7 +715,8 @@ def run_exact(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, ori
 
 # ----------------------------------------------------------------------------- stepped engine
 @njit(cache=True)
-def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js, rs):
+def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js, rs,
+                 gmax2=np.inf):
     """Rates of detached spring i to every open site within the cut-off, at u.  Returns the count."""
     Q = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
     lmin = 0.5 * (Q[0, 0] + Q[1, 1]) - math.sqrt(0.25 * (Q[0, 0] - Q[1, 1]) ** 2 + Q[0, 1] ** 2)
@@ -714,6 +730,8 @@ def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cv
         if n >= js.shape[0]:
             return -1  # the caller grows js, rs and asks again
         gx = x - j * d
+        if gx * gx + y * y >= gmax2:  # threshold breaking: never attach beyond f_b / k
+            continue
         dU = 0.5 * (Q[0, 0] * gx * gx + 2 * Q[0, 1] * gx * y + Q[1, 1] * y * y)
         if dU > Ecut:
             continue
@@ -746,6 +764,7 @@ def run_stepped(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, o
     plan_i = np.empty(N, np.int64)
     plan_j = np.empty(N, np.int64)
     rho2 = (cst[C_FB] / k) ** 2 * (1.0 - cst[C_TOL])
+    gmax2 = np.inf if bell else rho2
     affine(z, cidx, cval, cp, wa, wb)
     u = stv[S_U]
     while True:
@@ -799,12 +818,13 @@ def run_stepped(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, o
             m = sti[I_M]
             for a in range(nd):
                 i = perm[a]
-                n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js, rs)
+                n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js,
+                                 rs, gmax2)
                 while n < 0:
                     js = np.empty(2 * js.shape[0], np.int64)
                     rs = np.empty(2 * rs.shape[0])
                     n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m,
-                                     js, rs)
+                                     js, rs, gmax2)
                 tot = 0.0
                 for t in range(n):
                     tot += rs[t]

@@ -121,7 +121,7 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
     bell = p.breaking == "bell"
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
     snap = np.zeros((len(snap_u), N, 4))
-    sti = np.zeros(11, np.int64)
+    sti = np.zeros(12, np.int64)
     dummyP = np.zeros((1, 1))
     dummyX = np.zeros((1, 1))
     dummyg = np.zeros(1)
@@ -131,7 +131,7 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
     st = {"u_p4": math.nan, "nbroken": 0, "peaks": 0}
     # the online peak count shares the compiled rule (kernel.peak_watch)
     pstv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
-    psti = np.zeros(11, np.int64)
+    psti = np.zeros(12, np.int64)
     pcst = np.zeros(13)
     pcst[kr.C_PROM] = prominence
     n_orig = int(orig.sum())
@@ -209,8 +209,13 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
                 perm[a], perm[b] = perm[b], perm[a]
             plan = []
             for i in perm:
+                gmax2 = math.inf if bell else rho2
                 n = kr.attach_rates(i, u, 0, k, kBT, kon, Ecut, d, off, S.X, wa, wb, occ, _NO_CIDX, _NO_CVAL,
-                                    dummyP, dummyX, dummyg, 0, js, rs)
+                                    dummyP, dummyX, dummyg, 0, js, rs, gmax2)
+                while n < 0:  # more open sites within the cut-off than the buffers hold
+                    js, rs = np.empty(2 * len(js), np.int64), np.empty(2 * len(rs))
+                    n = kr.attach_rates(i, u, 0, k, kBT, kon, Ecut, d, off, S.X, wa, wb, occ, _NO_CIDX, _NO_CVAL,
+                                        dummyP, dummyX, dummyg, 0, js, rs, gmax2)
                 tot = float(rs[:n].sum()) if n else 0.0
                 x1 = rng.random_sample()
                 if n == 0 or x1 >= 1.0 - math.exp(-tot * dt):

@@ -214,7 +214,11 @@ def build_operator(p: Params, progress=None) -> Operator:
     b, i = dof_partition(mesh.n_dof, pres, rows)
     # layered (doubling) condensation onto the free bottom DOFs, then onto those the springs touch;
     # equal to schur_complement on the full mesh to ~1e-14 (tests/test_layers.py)
-    dofs, Sc, rb, tu = layered_condensation(p.L, p.H, p.d, p.refine, p.element, p.grading, p.E, p.nu, p.plane, p.grip)
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(1):  # the same bytes whatever the BLAS thread count (bit-identical runs)
+        dofs, Sc, rb, tu = layered_condensation(p.L, p.H, p.d, p.refine, p.element, p.grading, p.E, p.nu, p.plane,
+                                                p.grip)
     if not np.array_equal(b, dofs):
         _, Sc, rb, tu = condense_to(dofs, Sc, rb, tu, b)
     pos_b = -np.ones(mesh.n_dof, np.int64)

@@ -335,7 +335,7 @@ def simulate(
     flg[kr.F_REFACT] = int(refactor_every)
     flg[kr.F_OFF] = off
     stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
-    sti = np.zeros(11, np.int64)
+    sti = np.zeros(12, np.int64)
     sti[kr.I_NORIG] = int(orig.sum())
     sti[kr.I_NATT] = int(att.sum())
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
@@ -356,7 +356,8 @@ def simulate(
         ev_slope=evf[:ne, 3].copy(), ev_F_reaction=evf[:ne, 4].copy(), ev_f_max=evf[:ne, 5].copy(), ev_n_attached=evi[:ne, 3].copy(),
         F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(stv[kr.S_UP4]),
         snap_u=snap_u[: int(sti[kr.I_SNAP])], snap_label=snap_label[: int(sti[kr.I_SNAP])],
-        snap=snap[: int(sti[kr.I_SNAP])], n_original=int(orig.sum()), drift=float(stv[kr.S_DRIFT]),
+        snap=snap[: int(sti[kr.I_SNAP])], n_original=int(orig.sum()),
+        drift=float(stv[kr.S_DRIFT]) if sti[kr.I_NCHK] else float("nan"),
         n_refactor=int(sti[kr.I_NREF]), setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
     )
 

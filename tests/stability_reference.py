@@ -1,0 +1,441 @@
+"""Helpers of the stability tests: invariant checks, replay of a trajectory's attached set, fresh solves.
+
+Nothing here is a test; ``test_stability.py`` and ``test_properties.py`` import it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from frontpile import kernel as kr
+
+EPS = np.finfo(float).eps
+
+
+def replay(p, tr, upto):
+    """Attached set and sites after event ``upto`` (index into the event log), rebuilt from the log.
+
+    Starts from every existing spring on its own site and applies the logged breaks/attachments, so it
+    checks the log itself as well (a break must hit an attached spring, an attachment a free site).
+    """
+    N = p.n_springs
+    att = np.ones(N, bool)
+    att[p.missing_springs()] = False
+    site = np.where(att, np.arange(N), -(1 << 40)).astype(np.int64)
+    occupied = {int(s): i for i, s in enumerate(site) if att[i]}
+    for e in range(upto + 1):
+        i, j = int(tr.ev_spring[e]), int(tr.ev_site[e])
+        if tr.ev_kind[e] == kr.EV_BREAK:
+            assert att[i], f"event {e}: break of detached spring {i}"
+            assert site[i] == j, f"event {e}: spring {i} broke from site {j}, was on {site[i]}"
+            att[i] = False
+            del occupied[j]
+            site[i] = -(1 << 40)
+        else:
+            assert not att[i], f"event {e}: attachment of attached spring {i}"
+            assert j not in occupied, f"event {e}: spring {i} attached to occupied site {j}"
+            att[i] = True
+            site[i] = j
+            occupied[j] = i
+    return att, site
+
+
+def fresh_state(op, p, att, site):
+    """Fresh dense solve of the condensed system for this attached set: (wa, wb, z) with w = wa + wb u."""
+    K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+    r = np.zeros((2, op.n_b))
+    r[1] = op.rb
+    for i in np.flatnonzero(att):
+        for a in range(op.cidx.shape[2]):
+            j = op.cidx[i, 0, a]
+            if j >= 0:
+                r[0, j] -= p.k * op.cval[i, 0, a] * (op.X[i] - site[i] * p.d)
+                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    z = np.ascontiguousarray(np.linalg.solve(K, r.T).T)
+    wa = np.zeros((len(att), 2))
+    wb = np.zeros((len(att), 2))
+    kr.affine(z, op.cidx, op.cval, op.cp, wa, wb)
+    return wa, wb, z
+
+
+def fresh_F(op, p, att, site, u):
+    """F(u) = k sum_A e_x from a fresh solve, and the largest attached spring force."""
+    wa, wb, _ = fresh_state(op, p, att, site)
+    F, _, _ = kr.friction(att, site, op.X, wa, wb, p.d, p.k, u)
+    _, v = kr.most_loaded(att, site, op.X, wa, wb, p.d, u)
+    return F, p.k * math.sqrt(v)
+
+
+def reaction_floor(op, tr):
+    """Round-off floor of the independent grip reaction at each event: eps |tu| |u|.
+
+    The reaction is ``tu u - rb . u_b(u)``: a difference of two terms of size ~ |tu u| that cancel to
+    the (much smaller) spring force when the strip is far stiffer than the springs (E d / k large) or
+    nearly incompressible.  Its absolute error is therefore ~ eps |tu u| times a conditioning factor.
+    """
+    return EPS * abs(op.tu) * np.abs(tr.ev_u)
+
+
+def operator_checks(p, op):
+    """Sc symmetric; positive definite (clamped grip) or with exactly one zero mode (roller grip: the
+    vertical translation is free).  Returns (metrics, violations)."""
+    bad = []
+    Sc = op.Sc
+    m = {"Sc_asym": float(np.abs(Sc - Sc.T).max() / np.abs(Sc).max())}
+    if m["Sc_asym"] > 1e-12:
+        bad.append(f"Sc not symmetric: {m['Sc_asym']:.3g}")
+    S = 0.5 * (Sc + Sc.T)
+    if p.grip == "clamped":
+        try:
+            np.linalg.cholesky(S)
+        except np.linalg.LinAlgError:
+            bad.append("Sc not positive definite (Cholesky fails)")
+        if op.n_b <= 1000:
+            ev = np.linalg.eigvalsh(S)
+            m["Sc_eig_ratio"] = float(ev[0] / ev[-1])
+            if not ev[0] > 0:
+                bad.append(f"Sc not positive definite: smallest eigenvalue {ev[0]:.3g} (largest {ev[-1]:.3g})")
+    else:
+        ev = np.linalg.eigvalsh(S)
+        m["Sc_eig_ratio"] = float(ev[1] / ev[-1])
+        if not (abs(ev[0]) <= 1e-9 * ev[-1] and ev[1] > 1e-9 * ev[-1]):
+            bad.append(f"roller Sc: expected one zero mode, eigenvalues {ev[:3]} (largest {ev[-1]:.3g})")
+    return m, bad
+
+
+def invariants(p, tr, op=None, fb_rel=1e-9, floor_factor=0.0):
+    """Check the trajectory invariants; returns (metrics, violations) — violations is a list of strings.
+
+    force balance: |F - F_reaction| <= fb_rel max(|F|, f_b) + floor_factor * eps |tu u| (op needed for
+    the floor)
+    threshold breaking: after the last event at each u no attached spring is above f_b (1 + 1e-9)
+    0 <= attached <= N, n changes by -1 (break) / +1 (attachment)
+    """
+    bad = []
+    m = {"n_events": int(len(tr.ev_u))}
+    arrays = ("ev_u", "ev_F_before", "ev_F_after", "ev_F_reaction", "ev_f_max", "ev_slope")
+    for name in arrays:
+        a = getattr(tr, name)
+        if not np.all(np.isfinite(a)):
+            bad.append(f"{name} has {int(np.sum(~np.isfinite(a)))} non-finite values")
+    for name in ("F0", "slope0", "u_end"):
+        if not math.isfinite(getattr(tr, name)):
+            bad.append(f"{name} = {getattr(tr, name)}")
+    if len(tr.ev_u):
+        if np.any(np.diff(tr.ev_u) < 0):
+            bad.append("event u not monotone")
+        scale = np.maximum(np.abs(tr.ev_F_after), p.f_b)
+        err = np.abs(tr.ev_F_after - tr.ev_F_reaction)
+        m["force_balance"] = float(np.max(err / scale))
+        tol = fb_rel * scale
+        if op is not None and floor_factor:
+            floor = reaction_floor(op, tr)
+            tol = tol + floor_factor * floor
+            m["fb_over_floor"] = float(np.max(err / np.maximum(floor, 1e-300)))
+        if np.any(err > tol):
+            e = int(np.argmax(err - tol))
+            bad.append(f"force balance: event {e} |F - F_reaction| = {err[e]:.3g} > {tol[e]:.3g} "
+                       f"(relative {err[e] / scale[e]:.3g})")
+        n = tr.ev_n_attached
+        m["n_min"], m["n_max"] = int(n.min()), int(n.max())
+        if n.min() < 0 or n.max() > p.n_springs:
+            bad.append(f"attached count outside 0..{p.n_springs}: [{n.min()}, {n.max()}]")
+        dn = np.diff(np.r_[tr.n0, n])
+        if not np.array_equal(dn, np.where(tr.ev_kind == kr.EV_BREAK, -1, 1)):
+            bad.append("attached count does not change by -1/+1 per break/attachment")
+        if p.breaking == "threshold":
+            last = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
+            m["f_max_over_fb"] = float(np.max(tr.ev_f_max[last]) / p.f_b)
+            if m["f_max_over_fb"] > 1 + 1e-9:
+                e = int(np.flatnonzero(last)[np.argmax(tr.ev_f_max[last])])
+                bad.append(f"attached spring above f_b after the avalanche at u = {tr.ev_u[e]:.6g}: "
+                           f"{tr.ev_f_max[e]:.6g} > f_b = {p.f_b:g}")
+    if not (0 <= tr.n0 <= p.n_springs):
+        bad.append(f"n0 = {tr.n0}")
+    return m, bad
+
+
+# ----------------------------------------------------------------------------- replay checks
+def replay_check(p, tr, op, samples=8, rel=1e-9, extra=()):
+    """F_after of sampled events against a fresh dense solve of the replayed attached set.
+
+    Independent of the low-rank updates: the attached set is rebuilt from the event log (which
+    also checks that no two springs ever hold one site) and solved from scratch.  Returns the largest
+    relative error |F - F_fresh| / max(|F_fresh|, f_b) and the largest relative excess of the fresh
+    f_max over f_b at the last event of a u (threshold breaking).  ``extra``: more event indices to check.
+    """
+    m = len(tr.ev_u)
+    if m == 0:
+        return 0.0, 0.0
+    idx = sorted(set(np.linspace(0, m - 1, min(samples, m)).astype(int).tolist()[: samples - 1]) | {m - 1}
+                 | {int(e) for e in extra})
+    N = p.n_springs
+    att = np.ones(N, bool)
+    att[p.missing_springs()] = False
+    site = np.where(att, np.arange(N), -(1 << 40)).astype(np.int64)
+    occupied = {int(site[i]): i for i in np.flatnonzero(att)}
+    err, over = 0.0, 0.0
+    want = set(idx)
+    kind, spring, where = tr.ev_kind, tr.ev_spring, tr.ev_site
+    for e in range(m):
+        i, j = int(spring[e]), int(where[e])
+        if kind[e] == kr.EV_BREAK:
+            assert att[i] and site[i] == j, f"event {e}: break of spring {i} from site {j} it does not hold"
+            att[i] = False
+            del occupied[j]
+            site[i] = -(1 << 40)
+        else:
+            assert not att[i], f"event {e}: attachment of attached spring {i}"
+            assert j not in occupied, f"event {e}: spring {i} attached to site {j} held by {occupied.get(j)}"
+            att[i] = True
+            site[i] = j
+            occupied[j] = i
+        if e in want:
+            F, fm = fresh_F(op, p, att, site, tr.ev_u[e])
+            err = max(err, abs(F - tr.ev_F_after[e]) / max(abs(F), p.f_b))
+            last = e == m - 1 or tr.ev_u[e + 1] != tr.ev_u[e]
+            if last and p.breaking == "threshold":
+                over = max(over, fm / p.f_b - 1.0)
+    return err, over
+
+
+# ----------------------------------------------------------------------------- the grid worker
+def u_max_rule(p):
+    """Past the first break (at u = f_b / k on the grip spring) and through a short strip's detachment."""
+    return 1.5 * p.f_b / p.k + 0.5 * min(p.L, 200 * p.d)
+
+
+FB_FLOOR = 1e3  # force balance: allowed |F - F_reaction| floor, in units of eps |tu u| (see reaction_floor)
+
+
+def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples=8, seed=1, _ops={}):  # noqa: B006 (_ops: per-process operator cache)
+    """One stress case; never raises.  Returns a dict: status passed | refused | failed | crash, and details.
+
+    refused: make_params raised ParameterError (the message must name an overridden parameter) or the
+    run raised ModelStateError.  failed: an invariant was violated (``violations``).  crash: anything
+    else (``error`` holds the traceback).
+    """
+    import time
+    import traceback
+
+    from frontpile import ModelStateError, ParameterError, make_params
+    from frontpile.operator import build_operator
+    from frontpile.params import geometry_key
+    from frontpile.simulate import simulate
+
+    out = {"over": dict(over), "status": "passed", "violations": [], "loosened": False, "metrics": {}}
+    t0 = time.perf_counter()
+    try:
+        try:
+            p = make_params(over)
+        except ParameterError as exc:
+            out.update(status="refused", message=str(exc))
+            msg = str(exc)
+            named = [n for n in over if f"parameter {n}:" in msg or f"parameter {n!r}" in msg]
+            if not named or "\n" in msg.strip():
+                out.update(status="failed", violations=[f"refusal does not name the culprit in one line: {exc}"])
+            return out
+        key = geometry_key(p)
+        op = _ops.get(key)
+        if op is None:
+            t = time.perf_counter()
+            op = build_operator(p)
+            out["build_s"] = time.perf_counter() - t
+            if op.n_b > 1500:
+                _ops.clear()
+            _ops[key] = op
+        om, obad = operator_checks(p, op)
+        out["metrics"]["operator"] = om
+        out["violations"] += [f"operator: {v}" for v in obad]
+        um = u_max_rule(p) if u_max is None else float(u_max)
+        out["u_max"] = um
+        for eng in engines:
+            dt = None if eng == "exact" else um / (steps * p.V)
+            t = time.perf_counter()
+            try:
+                tr = simulate(p, engine=eng, dt=dt, seed=seed, u_max=um, operator=op if eng != "naive" else None)
+            except ModelStateError as exc:
+                out.update(status="refused", message=str(exc))
+                return out
+            out[f"{eng}_s"] = time.perf_counter() - t
+            strict, bad = invariants(p, tr, op)
+            loose, bad_loose = invariants(p, tr, op, floor_factor=FB_FLOOR)
+            if bad and not bad_loose:
+                out["loosened"] = True  # force balance holds only with the round-off floor of the reaction
+            for v in bad_loose:
+                out["violations"].append(f"{eng}: {v}")
+            rerr, rover = replay_check(p, tr, op, samples=samples if op.n_b <= 1500 else min(samples, 2))
+            out["metrics"][eng] = {**loose, "replay_F": rerr, "replay_fmax_excess": rover, "drift": tr.drift,
+                                   "n_refactor": tr.n_refactor}
+            tol = 1e-9 + FB_FLOOR * EPS * abs(op.tu) * um / p.f_b
+            if rerr > tol:
+                out["violations"].append(f"{eng}: F_after differs from a fresh solve by {rerr:.3g} (relative)")
+            if rover > 1e-9:
+                out["violations"].append(f"{eng}: fresh solve has an attached spring {rover:.3g} above f_b")
+        if out["violations"]:
+            out["status"] = "failed"
+    except AssertionError as exc:
+        out.update(status="failed", violations=out["violations"] + [f"event log: {exc}"])
+    except Exception:  # noqa: BLE001 - the grid must report, not raise
+        out.update(status="crash", error=traceback.format_exc())
+    finally:
+        out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
+def worker_main(conn):
+    """Child process loop: receive (kwargs) jobs, send back run_case results; None stops."""
+    while True:
+        job = conn.recv()
+        if job is None:
+            return
+        conn.send(run_case(**job))
+
+
+class Worker:
+    """One spawned child running :func:`run_case`, killed and restarted if a case overruns its timeout."""
+
+    def __init__(self):
+        import multiprocessing as mp
+
+        self.ctx = mp.get_context("spawn")
+        self.proc = None
+        self._start()
+
+    def _start(self):
+        self.conn, child = self.ctx.Pipe()
+        self.proc = self.ctx.Process(target=worker_main, args=(child,), daemon=True)
+        self.proc.start()
+
+    def run(self, timeout, **job):
+        self.conn.send(job)
+        if self.conn.poll(timeout):
+            return self.conn.recv()
+        self.proc.kill()  # the child we started, by its handle
+        self.proc.join()
+        self._start()
+        return {"over": job.get("over"), "status": "hang", "violations": [f"no result within {timeout:g} s"],
+                "metrics": {}, "loosened": False, "wall_s": float(timeout)}
+
+    def close(self):
+        try:
+            self.conn.send(None)
+            self.proc.join(10)
+        finally:
+            if self.proc.is_alive():
+                self.proc.kill()
+                self.proc.join()
+
+
+# ----------------------------------------------------------------------------- a run from a given state
+def _size(prefix):
+    """Length of a kernel state array: 1 + the largest index constant ``kr.<prefix>*`` (C_, F_, S_, I_)."""
+    return 1 + max(v for n, v in vars(kr).items() if n.startswith(prefix) and n[len(prefix):].isupper()
+                   and isinstance(v, int) and not isinstance(v, bool))
+
+def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0, refactor_every=4000, stops=None,
+                   P0=None):
+    """Run the compiled loop of ``engine`` from an arbitrary attached set at grip displacement u0.
+
+    Mirrors the set-up of :func:`frontpile.simulate.simulate` (which always starts from every spring on
+    its own site at u = 0) so degenerate states can be built by hand.  Returns a namespace with the
+    event arrays and the final att / site.  Relies on the compiled loops' argument lists.  ``stops``:
+    pause points in (u0, u_max]; after each the running drift is recorded in ``trace`` as
+    (u, drift so far, events so far, refactorisations so far).  ``seed`` is the raw generator seed (simulate
+    uses ``trajectory_seed(p, i)``); ``P0`` the initial inverse (default: a fresh inv).
+    """
+    from types import SimpleNamespace
+
+    from frontpile import simulate as sim
+
+    att = np.asarray(att, bool).copy()
+    site = np.where(att, np.asarray(site, np.int64), -(1 << 40)).astype(np.int64)
+    N = p.n_springs
+    n = op.n_b
+    exists = np.ones(N, bool)
+    exists[p.missing_springs()] = False
+    if P0 is None:
+        K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+        P0 = np.linalg.inv(K)
+        P0 = 0.5 * (P0 + P0.T)
+    P0 = np.ascontiguousarray(P0, dtype=float).copy()
+    R = math.sqrt(2 * sim._energy_cutoff(p) / p.k)
+    off = int(math.ceil(R / p.d)) + 16
+    n_sites = N + int(math.ceil(u_max / p.d)) + 2 * off + 16
+    occ = -np.ones(n_sites, np.int64)
+    occ[site[att] + off] = np.flatnonzero(att)
+    orig = exists.copy()
+    broken = exists & ~att
+    r = np.zeros((2, n))
+    r[1] = op.rb
+    for i in np.flatnonzero(att):
+        for a in range(op.cidx.shape[2]):
+            j = op.cidx[i, 0, a]
+            if j >= 0:
+                r[0, j] -= p.k * op.cval[i, 0, a] * (op.X[i] - site[i] * p.d)
+                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    z = np.ascontiguousarray(np.stack([P0 @ r[0], P0 @ r[1]]))
+    n_updates = 48
+    Xs, gam, xbuf = np.zeros((n_updates, n)), np.zeros(n_updates), np.zeros((2, n))
+    wa, wb = np.zeros((N, 2)), np.zeros((N, 2))
+    if engine != "exact" and dt is None:
+        dt = sim.default_dt(p)
+    cst = np.zeros(_size("C_"))
+    cst[kr.C_K], cst[kr.C_FB], cst[kr.C_KBT] = p.k, p.f_b, p.kBT
+    cst[kr.C_KON], cst[kr.C_KOFF], cst[kr.C_V], cst[kr.C_D] = p.k_on0, p.k_off0, p.V, p.d
+    cst[kr.C_ECUT], cst[kr.C_PROM], cst[kr.C_TOL] = sim._energy_cutoff(p), 0.1 * p.F0T, 1e-12
+    cst[kr.C_DT] = dt if dt is not None else 0.0
+    cst[kr.C_UMAX] = u_max
+    if hasattr(kr, "C_SCN"):
+        cst[kr.C_SCN] = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k
+    flg = np.zeros(_size("F_"), np.int64)
+    flg[kr.F_BELL] = 1 if p.breaking == "bell" else 0
+    flg[kr.F_DUMODE] = {"spring": 0, "relaxed": 1, "total": 2}[p.dU]
+    flg[kr.F_REFACT] = int(refactor_every)
+    flg[kr.F_OFF] = off
+    if hasattr(kr, "F_ROLLER"):
+        flg[kr.F_ROLLER] = 1 if p.grip == "roller" else 0
+    stv = np.zeros(_size("S_"))
+    stv[kr.S_U], stv[kr.S_UP4], stv[kr.S_PK] = float(u0), np.nan, -np.inf
+    sti = np.zeros(_size("I_"), np.int64)
+    sti[kr.I_NORIG] = int(orig.sum())
+    sti[kr.I_NATT] = int(att.sum())
+    sti[kr.I_NBROKEN] = int(broken.sum())
+    snap_u, snap = np.zeros(0), np.zeros((0, N, 4))
+    kr.affine(z, op.cidx, op.cval, op.cp, wa, wb)
+    F0, slope0, n0 = kr.friction(att, site, op.X, wa, wb, p.d, p.k, float(u0))
+    positions = op.X + wa[:, 0] + wb[:, 0] * u0
+    kr.seed_rng(int(seed))
+    loop = kr.run_exact if engine == "exact" else kr.run_stepped
+    # own driver (simulate's pauses at fixed fractions of [0, u_max] assume a start at u = 0)
+    cap = max(1 << 15, 16 * N + 64)
+    evf, evi = np.zeros((cap, 6)), np.zeros((cap, 4), np.int64)
+    pool_n = N * (2 * off + 8) + N + 16
+    pool_f, pool_i = np.zeros((pool_n, 5)), np.zeros((pool_n, 3), np.int64)
+    trace = []
+    for u_stop in (list(stops) if stops is not None else []) + [float(u_max)]:
+        while True:
+            status = loop(float(u_stop), op.Sc, op.rb, op.tu, op.cidx, op.cval, op.cp, op.X, exists, att, site, occ,
+                          orig, broken, P0, Xs, gam, z, r, xbuf, wa, wb, cst, flg, stv, sti, evf, evi, snap_u, snap,
+                          pool_f, pool_i)
+            if status == kr.ST_FULL:
+                evf, evi = np.concatenate([evf, np.zeros_like(evf)]), np.concatenate([evi, np.zeros_like(evi)])
+            elif status == kr.ST_POOL:
+                pool_f = np.concatenate([pool_f, np.zeros_like(pool_f)])
+                pool_i = np.concatenate([pool_i, np.zeros_like(pool_i)])
+            elif status == kr.ST_SINGULAR:
+                from frontpile import ModelStateError
+
+                raise ModelStateError(f"state not solvable at u = {stv[kr.S_U]:.6g}")
+            else:
+                break
+        trace.append((float(u_stop), float(stv[kr.S_DRIFT]), int(sti[kr.I_NEV]), int(sti[kr.I_NREF])))
+    ne = int(sti[kr.I_NEV])
+    return SimpleNamespace(
+        ev_u=evf[:ne, 0].copy(), ev_kind=evi[:ne, 0].astype(np.int8), ev_spring=evi[:ne, 1].copy(),
+        ev_site=evi[:ne, 2].copy(), ev_F_after=evf[:ne, 2].copy(), ev_F_reaction=evf[:ne, 4].copy(),
+        ev_f_max=evf[:ne, 5].copy(), ev_n_attached=evi[:ne, 3].copy(), F0=float(F0), n0=int(n0),
+        positions0=positions, trace=trace, z=z, att=att, site=site, u_end=float(stv[kr.S_U]),
+    )
