@@ -351,10 +351,6 @@ def test_long_run_1e6_events_stays_accurate(long_runs):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="Trajectory.drift spikes (seed 2: 1.25e-7, seed 1: 5e-9, seed 0: 1e-12) at "
-                                       "checkpoints that fall in an avalanche down to <= 1 attached spring: the "
-                                       "reference max|z_fresh| collapses from ~u (2e6 nm) to O(1) while the "
-                                       "updated z0 keeps a round-off residue ~eps u (2e-7 nm); F stays exact")
 def test_long_run_drift_below_1e8_at_every_checkpoint(long_runs):
     p, op, runs = long_runs
     drifts = {seed: tr.drift for seed, (tr, _) in runs.items()}
