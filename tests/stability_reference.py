@@ -45,14 +45,7 @@ def replay(p, tr, upto):
 def fresh_state(op, p, att, site):
     """Fresh dense solve of the condensed system for this attached set: (wa, wb, z) with w = wa + wb u."""
     K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
-    r = np.zeros((2, op.n_b))
-    r[1] = op.rb
-    for i in np.flatnonzero(att):
-        for a in range(op.cidx.shape[2]):
-            j = op.cidx[i, 0, a]
-            if j >= 0:
-                r[0, j] -= p.k * op.cval[i, 0, a] * (op.X[i] - site[i] * p.d)
-                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    r = op.rhs(att, site, p.k, p.d)
     z = np.ascontiguousarray(np.linalg.solve(K, r.T).T)
     wa = np.zeros((len(att), 2))
     wb = np.zeros((len(att), 2))
@@ -368,14 +361,7 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     occ[site[att] + off] = np.flatnonzero(att)
     orig = exists.copy()
     broken = exists & ~att
-    r = np.zeros((2, n))
-    r[1] = op.rb
-    for i in np.flatnonzero(att):
-        for a in range(op.cidx.shape[2]):
-            j = op.cidx[i, 0, a]
-            if j >= 0:
-                r[0, j] -= p.k * op.cval[i, 0, a] * (op.X[i] - site[i] * p.d)
-                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    r = op.rhs(att, site, p.k, p.d)
     z = np.ascontiguousarray(np.stack([P0 @ r[0], P0 @ r[1]]))
     n_updates = 48
     Xs, gam, xbuf = np.zeros((n_updates, n)), np.zeros(n_updates), np.zeros((2, n))

@@ -19,14 +19,7 @@ SMALL = {"L": 300, "H": 100, "k_on0": 0}  # 31 springs, thin
 def condensed_solution(op, p, att, site):
     """Fresh dense solve of the condensed system: spring-point displacements wa + wb u."""
     K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
-    r = np.zeros((2, op.n_b))
-    r[1] = op.rb
-    for i in np.flatnonzero(att):
-        for a in range(op.cidx.shape[2]):
-            j = op.cidx[i, 0, a]
-            if j >= 0:
-                r[0, j] -= p.k * op.cval[i, 0, a] * (op.X[i] - site[i] * p.d)
-                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    r = op.rhs(att, site, p.k, p.d)
     z = np.linalg.solve(K, r.T).T
     wa = np.zeros((len(att), 2))
     wb = np.zeros((len(att), 2))

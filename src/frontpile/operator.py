@@ -57,6 +57,19 @@ class Operator:
     def n_b(self) -> int:
         return self.Sc.shape[0]
 
+    def rhs(self, att: np.ndarray, site: np.ndarray, k: float, d: float) -> np.ndarray:
+        """Right-hand side (2, n_b) of K_A u_b = r0 + r1 u for the attached set ``att`` on ``site``:
+        r0 = -k sum_A C_x^T (X_i - s_j), r1 = rb - k sum_A C_x^T cp_x."""
+        r = np.zeros((2, self.n_b))
+        r[1] = self.rb
+        for i in np.flatnonzero(att):
+            for a in range(self.cidx.shape[2]):
+                j = self.cidx[i, 0, a]
+                if j >= 0:
+                    r[0, j] -= k * self.cval[i, 0, a] * (self.X[i] - site[i] * d)
+                    r[1, j] -= k * self.cval[i, 0, a] * self.cp[i, 0]
+        return r
+
     def reaction(self, ub: np.ndarray, u: float, spring_force_on_prescribed_x: float = 0.0) -> float:
         """Horizontal grip reaction from the condensed operator: ``-rb.ub + tu u - f_p``."""
         return float(-self.rb @ ub + self.tu * u - spring_force_on_prescribed_x)

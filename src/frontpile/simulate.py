@@ -308,14 +308,7 @@ def simulate(
     broken = np.zeros(N, bool)
     Xs = np.zeros((n_updates, n))
     gam = np.zeros(n_updates)
-    r = np.zeros((2, n))
-    # right-hand side: r0 = -k sum C_x^T D_x (D = 0 initially), r1 = rb - k sum C_x^T cp_x
-    r[1] = op.rb
-    for i in np.flatnonzero(exists):
-        for a in range(op.cidx.shape[2]):
-            j = op.cidx[i, 0, a]
-            if j >= 0:
-                r[1, j] -= p.k * op.cval[i, 0, a] * op.cp[i, 0]
+    r = op.rhs(att, site, p.k, p.d)
     z = np.stack([P0 @ r[0], P0 @ r[1]])
     xbuf = np.zeros((2, n))
     wa = np.zeros((N, 2))
