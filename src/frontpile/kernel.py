@@ -207,24 +207,9 @@ def residual(Sc, cidx, cval, att, k, z, r, scn):
     """Relative backward error max|K_A z - r| / (|K_A| |z| + |r|) of the updated solution."""
     worst = 0.0
     for c in range(2):
-        v = np.dot(Sc, z[c])
-        for i in range(att.shape[0]):
-            if att[i]:
-                for e in range(2):
-                    ci = cidx[i, e]
-                    cv = cval[i, e]
-                    t = k * sparse_dot(ci, cv, z[c])
-                    for a in range(ci.shape[0]):
-                        if ci[a] >= 0:
-                            v[ci[a]] += t * cv[a]
-        num = 0.0
-        zn = 0.0
-        rn = 0.0
-        for t in range(v.shape[0]):
-            num = max(num, abs(v[t] - r[c, t]))
-            zn = max(zn, abs(z[c, t]))
-            rn = max(rn, abs(r[c, t]))
-        den = scn * zn + rn
+        res = r[c] - apply_K(Sc, cidx, cval, att, k, z[c])
+        den = scn * np.abs(z[c]).max() + np.abs(r[c]).max()
+        num = np.abs(res).max()
         if den > 0 and num / den > worst:
             worst = num / den
     return worst
@@ -239,8 +224,10 @@ def change_spring(i, sigma, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, stv, st
     """
     if sti[I_M] + 2 > Xs.shape[0]:
         fold(P0, Xs, gam, sti)
-    dens = np.ones(2)
-    done = np.zeros(2, np.bool_)
+    den_x = 1.0
+    g_y = 0.0
+    done_x = False
+    done_y = False
     for c in range(2):
         ci = cidx[i, c]
         cv = cval[i, c]
@@ -265,16 +252,19 @@ def change_spring(i, sigma, Dx, cidx, cval, cp, P0, Xs, gam, z, r, xbuf, stv, st
         Xs[m, :] = x
         gam[m] = g
         sti[I_M] = m + 1
-        dens[c] = den
-        done[c] = True
+        if c == 0:
+            den_x = den
+            done_x = True
+        else:
+            g_y = g
+            done_y = True
     # right-hand side change (x only): dr = -sigma c_x (Dx + cp_x u)
-    if done[0]:
+    if done_x:
         cix = cidx[i, 0]
         cvx = cval[i, 0]
-        px = xbuf[0] / dens[0]
-        if done[1]:
-            m = sti[I_M]
-            px -= gam[m - 1] * sparse_dot(cix, cvx, Xs[m - 1]) * Xs[m - 1]
+        px = xbuf[0] / den_x
+        if done_y:
+            px -= g_y * sparse_dot(cix, cvx, xbuf[1]) * xbuf[1]
         a0 = -sigma * Dx
         a1 = -sigma * cp[i, 0]
         z[0] += a0 * px

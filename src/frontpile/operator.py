@@ -44,7 +44,7 @@ class Operator:
     key: str
     Sc: np.ndarray  # (n_b, n_b) condensed stiffness
     rb: np.ndarray  # (n_b,) load per unit grip displacement
-    tu: float  # grip self-stiffness (for the reaction)
+    tu: float  # grip self-stiffness: reaction F = -rb.u_b + tu u + spring forces on the grip
     cidx: np.ndarray  # (N, 2, nc) int64
     cval: np.ndarray  # (N, 2, nc) float64
     cp: np.ndarray  # (N, 2) prescribed part of the spring displacement per unit u
@@ -69,10 +69,6 @@ class Operator:
                     r[0, j] -= k * self.cval[i, 0, a] * (self.X[i] - site[i] * d)
                     r[1, j] -= k * self.cval[i, 0, a] * self.cp[i, 0]
         return r
-
-    def reaction(self, ub: np.ndarray, u: float, spring_force_on_prescribed_x: float = 0.0) -> float:
-        """Horizontal grip reaction from the condensed operator: ``-rb.ub + tu u - f_p``."""
-        return float(-self.rb @ ub + self.tu * u - spring_force_on_prescribed_x)
 
     def save(self, path) -> None:
         path = Path(path)
