@@ -6,7 +6,7 @@ the grip displacement ``u`` and so is every spring extension and node position. 
 kept as a dense base ``P0`` plus a list of rank-1 Sherman-Morrison terms (``P = P0 - sum_s gam_s x_s
 x_s^T``); a break (``sigma = -k``) or an attachment (``sigma = +k``) of spring ``i`` appends one term
 per displacement component, costing O(n m) for ``m`` stored terms.  When the list is full the terms
-are folded into ``P0`` with one matrix product (BLAS); every ``refactor_every`` events ``P0`` is
+are folded into ``P0`` by symmetric rank-k updates (BLAS dsyrk); every ``refactor_every`` events ``P0`` is
 rebuilt from scratch (``inv(K_A)``) and the updated solution is compared with a fresh solve (the
 largest relative difference is reported as the drift).
 
@@ -20,8 +20,18 @@ from __future__ import annotations
 
 import math
 
+import llvmlite.binding as _llvm
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import get_cython_function_address
+
+# BLAS dsyrk (symmetric rank-k update, half the flops of a general product and about 3x faster than
+# numba's np.dot here) from scipy's bundled BLAS. numba exposes no syrk, so the symbol is registered
+# with LLVM under a fixed name and called as an external function; the compiled code refers to it by
+# that name, so numba's on-disk cache stays valid across processes.
+_llvm.add_symbol("frontpile_dsyrk", get_cython_function_address("scipy.linalg.cython_blas", "dsyrk"))
+_vp = types.voidptr
+_dsyrk = types.ExternalFunction("frontpile_dsyrk", types.void(_vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp))
 
 EV_BREAK = 1
 EV_ATTACH = 2
@@ -94,16 +104,59 @@ def apply_P(P0, Xs, gam, m, ci, cv, out):
 
 
 @njit(cache=True)
+def syrk_upper(P, W, m, alpha):
+    """P += alpha W[:m]^T W[:m] on the upper triangle of the C-ordered square P (BLAS dsyrk; the
+    strict lower triangle is left as it was)."""
+    ch = np.empty(2, np.uint8)
+    ch[0] = 76  # 'L': BLAS sees P^T (Fortran order), whose lower triangle is P's upper one
+    ch[1] = 78  # 'N': W^T as Fortran (n x m), lda = row length of W
+    iv = np.empty(4, np.int32)
+    iv[0] = P.shape[0]
+    iv[1] = m
+    iv[2] = W.shape[1]
+    iv[3] = P.shape[0]
+    dv = np.empty(2, np.float64)
+    dv[0] = alpha
+    dv[1] = 1.0
+    _dsyrk(ch[0:].ctypes, ch[1:].ctypes, iv[0:].ctypes, iv[1:].ctypes, dv[0:].ctypes, W.ctypes,
+           iv[2:].ctypes, dv[1:].ctypes, P.ctypes, iv[3:].ctypes)
+
+
+@njit(cache=True)
+def mirror_upper(P):
+    """Copy the upper triangle of P onto the lower one (blocked transpose)."""
+    n = P.shape[0]
+    B = 64
+    for i0 in range(0, n, B):
+        for j0 in range(0, i0 + 1, B):
+            for i in range(i0, min(i0 + B, n)):
+                for j in range(j0, min(j0 + B, i)):
+                    P[i, j] = P[j, i]
+
+
+@njit(cache=True)
 def fold(P0, Xs, gam, sti):
-    """Fold the stored rank-1 terms into P0 (one BLAS product)."""
+    """Fold the stored rank-1 terms into P0: P0 -= sum_s gam_s x_s x_s^T, as two symmetric rank-k
+    updates (terms with gam > 0 and with gam < 0, each scaled by sqrt|gam|), then mirrored."""
     m = sti[I_M]
     if m == 0:
         return
-    A = Xs[:m]
-    G = np.empty_like(A)
-    for s in range(m):
-        G[s] = gam[s] * A[s]
-    P0 -= np.dot(A.T, G)
+    n = P0.shape[0]
+    W = np.empty((m, n))
+    for sign in (1.0, -1.0):
+        q = 0
+        for s in range(m):
+            g = gam[s] * sign
+            if g > 0.0:
+                c = math.sqrt(g)
+                xs = Xs[s]
+                w = W[q]
+                for t in range(n):
+                    w[t] = c * xs[t]
+                q += 1
+        if q > 0:
+            syrk_upper(P0, W, q, -sign)
+    mirror_upper(P0)
     sti[I_M] = 0
 
 
