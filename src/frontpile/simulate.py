@@ -245,6 +245,13 @@ def _validate_run(p: Params, engine: str, dt, u_max, seed):
         raise ParameterError(f"dU: the naive engine implements dU=spring only, got {p.dU!r}")
 
 
+def default_n_updates(n: int) -> int:
+    """Stored update terms before a fold, for n interface DOFs. A fold costs ~n^2 per term whatever
+    the batch; bigger batches run BLAS faster (measured: ~1.4x from 48 to 128 terms at n >= 1000),
+    while each new term costs O(n m) to form, which only matters for small n."""
+    return 48 if n < 1000 else 128
+
+
 def simulate(
     p: Params,
     engine: str = "exact",
@@ -257,7 +264,7 @@ def simulate(
     operator: Operator | None = None,
     prominence: float | None = None,
     refactor_every: int = 20000,
-    n_updates: int = 48,
+    n_updates: int | None = None,
 ) -> Trajectory:
     """Simulate one trajectory.
 
@@ -274,6 +281,9 @@ def simulate(
         running maximum followed by a drop of at least ``prominence``, default 0.1 F_0T)
     progress : callable(fraction) or None
     operator : a condensed operator for p's geometry (default: built or loaded from the cache)
+    refactor_every : events between drift checkpoints (a fresh inverse compared with the updated one)
+    n_updates : Sherman-Morrison terms stored before they are folded into the inverse (default
+        :func:`default_n_updates`, larger for large interfaces where BLAS runs faster on more terms)
     """
     _validate_run(p, engine, dt, u_max, seed)
     u_max = 1.4 * p.L if u_max is None else float(u_max)
@@ -306,6 +316,8 @@ def simulate(
     occ[np.arange(N)[exists] + off] = np.arange(N)[exists]
     orig = exists.copy()
     broken = np.zeros(N, bool)
+    if n_updates is None:
+        n_updates = default_n_updates(n)
     Xs = np.zeros((n_updates, n))
     gam = np.zeros(n_updates)
     r = op.rhs(att, site, p.k, p.d)
