@@ -305,3 +305,23 @@ def test_online_peak_count_matches_find_peaks():
     n4 = int(pk.phase4.sum())
     assert tr.stop_reason == "peaks"
     assert 5 <= n4 <= 7, n4
+
+
+@pytest.mark.parametrize("n, m", [(7, 1), (64, 48), (130, 17)])
+def test_fold_is_the_signed_rank_k_update(n, m):
+    """fold() (two BLAS dsyrk calls on the upper triangle, then a mirror) equals
+    P0 - sum_s gam_s x_s x_s^T for mixed-sign gam, and leaves P0 exactly symmetric."""
+    rng = np.random.default_rng(n + m)
+    A = rng.standard_normal((n, n))
+    P0 = A @ A.T + n * np.eye(n)
+    Xs = rng.standard_normal((m + 3, n))  # extra rows beyond m must be ignored
+    gam = rng.standard_normal(m + 3)
+    gam[0] = 0.0
+    want = P0 - (Xs[:m].T * gam[:m]) @ Xs[:m]
+    sti = np.zeros(16, np.int64)
+    sti[kr.I_M] = m
+    got = P0.copy()
+    kr.fold(got, Xs, gam, sti)
+    assert sti[kr.I_M] == 0
+    assert np.array_equal(got, got.T)
+    assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()
