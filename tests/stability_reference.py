@@ -252,6 +252,12 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
             except ModelStateError as exc:
                 out.update(status="refused", message=str(exc))
                 return out
+            except ParameterError as exc:  # refused before any work, e.g. the event budget
+                out.update(status="refused", message=str(exc))
+                msg = str(exc)
+                if not any(f"parameter {n}:" in msg for n in over) or "\n" in msg.strip():
+                    out.update(status="failed", violations=[f"refusal does not name the culprit in one line: {exc}"])
+                return out
             out[f"{eng}_s"] = time.perf_counter() - t
             strict, bad = invariants(p, tr, op)
             loose, bad_loose = invariants(p, tr, op, floor_factor=FB_FLOOR)

@@ -325,3 +325,34 @@ def test_fold_is_the_signed_rank_k_update(n, m):
     assert sti[kr.I_M] == 0
     assert np.array_equal(got, got.T)
     assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()
+
+
+def test_event_storm_refused_up_front():
+    """k_on0 = 1e4 /s with kBT 1000x the default and V / 1000: every attachment is soon broken again
+    (~1e6 events per nm); refused before any work, naming k_on0, instead of running for days."""
+    import frontpile.simulate as sim
+
+    p = make_params({"L": 200.0, "H": 50.0, "k_on0": 1e4, "kBT": 4140.0, "V": 0.05})
+    assert sim.estimated_events(p, 150.0) > sim.MAX_EVENTS
+    with pytest.raises(ParameterError, match=r"^parameter k_on0: .*events"):
+        simulate(p, u_max=150.0)
+    # the same rates at the default kBT hold their sites: allowed
+    q = make_params({"L": 200.0, "H": 50.0, "k_on0": 1e4, "V": 0.05})
+    assert sim.estimated_events(q, 150.0) < 1e-3 * sim.MAX_EVENTS
+    # the paper's default is far inside the budget, and the estimate bounds its real event count
+    d = make_params({})
+    tr = simulate(d, seed=0)
+    assert len(tr.ev_u) <= sim.estimated_events(d, 1.4 * d.L) < 1e-3 * sim.MAX_EVENTS
+
+
+def test_event_budget_stops_a_running_trajectory(monkeypatch):
+    """The runtime guard: a trajectory that records more than MAX_EVENTS events stops with a clear
+    ModelStateError (checked when the event buffer fills, every 32768 events here)."""
+    import frontpile.simulate as sim
+
+    p = make_params({})
+    u_max = 30 * p.L  # ~60000 events
+    monkeypatch.setattr(sim, "MAX_EVENTS", 30000)
+    monkeypatch.setattr(sim, "estimated_events", lambda p, u_max: 0.0)  # only the runtime guard acts
+    with pytest.raises(ModelStateError, match=r"^event budget: .* events recorded by u = "):
+        simulate(p, u_max=u_max)

@@ -197,13 +197,6 @@ CORNERS = [("corners", o) for o in [
     {"dU": "relaxed", "k_on0": 1e4}, {"dU": "total", "k": 300.0, "E": 5e-3}, {"grip": "roller", "k_on0": 1e4},
     {"grip": "roller", "k_on0": 0.0},
 ]]
-KNOWN.update({
-    "corners:k_on0=10000,kBT=4140,V=0.05": "event storm: attachments to sites where the spring is above f_b are "
-                                           "undone by an immediate break at the same u; ~1.4e6 events per nm "
-                                           "from u = 73 nm, the run never finishes (no refusal, no event budget)",
-})
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("group, over", _params(BEYOND + CORNERS))
 def test_stress_beyond_range_never_crashes_or_hangs(group, over, worker, grid_table):

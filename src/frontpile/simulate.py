@@ -27,6 +27,10 @@ __all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_see
 
 ENGINES = ("exact", "stepped", "naive")
 MAX_STEPS = 5e7  # stepped/naive: refuse a dt that could not finish
+# Event budget. Up front, runs whose estimated event count (estimated_events) exceeds it are refused;
+# while running, a trajectory stops with ModelStateError once it has recorded this many events
+# (the event log alone would need ~8 GB). At ~50 us per event this is hours of one core.
+MAX_EVENTS = 1e8
 N_CHUNKS = 50  # the compiled loop returns to Python (progress, buffers) at 50 fixed points of u
 
 
@@ -245,6 +249,21 @@ def _validate_run(p: Params, engine: str, dt, u_max, seed):
         raise ParameterError(f"dU: the naive engine implements dU=spring only, got {p.dU!r}")
 
 
+def estimated_events(p: Params, u_max: float) -> float:
+    """A rough upper estimate of a trajectory's events, used to refuse event storms up front.
+
+    Ordinary sliding: every spring breaks (and, with re-attachment, re-attaches) about once per f_b / k
+    of slip, so ~N (1 + 2 u_max k / f_b) events. Storms: an attachment far from its site (extension
+    above f_b / 2, Boltzmann weight exp(-k (f_b / 2k)^2 / 2 kBT) = exp(-f_b^2 / (8 k kBT))) is broken
+    again by the next small slide, and such attach-break cycles repeat at the attempt rate k_on0 for
+    the u_max / V seconds of the run: N k_on0 (u_max / V) exp(-f_b^2 / (8 k kBT)) more.
+    """
+    N = p.n_springs
+    ordinary = N * (1.0 + (2.0 * u_max * p.k / p.f_b if p.k_on0 > 0 else 0.0))
+    storm = math.exp(-min(p.f_b**2 / (8.0 * p.k * p.kBT), 700.0))
+    return ordinary + N * p.k_on0 * (u_max / p.V) * storm
+
+
 def default_n_updates(n: int) -> int:
     """Stored update terms before a fold, for n interface DOFs. A fold costs ~n^2 per term whatever
     the batch; bigger batches run BLAS faster (measured: ~1.4x from 48 to 128 terms at n >= 1000),
@@ -293,6 +312,12 @@ def simulate(
         raise ParameterError(
             f"dt: {dt:g} s would take {u_max / (p.V * dt):.3g} steps to reach u_max = {u_max:g} nm "
             f"(limit {MAX_STEPS:.0e}); use a larger dt or the exact engine"
+        )
+    if estimated_events(p, u_max) > MAX_EVENTS:
+        raise ParameterError(
+            f"parameter k_on0: {p.k_on0:g} /s with kBT = {p.kBT:g} pN nm, V = {p.V:g} nm/s and u_max = {u_max:g} nm would "
+            f"take an estimated {estimated_events(p, u_max):.2g} events (attach-break storm; budget "
+            f"{MAX_EVENTS:.0e}); lower k_on0 or kBT, raise V, or shorten u_max"
         )
     if prominence is None:
         prominence = 0.1 * p.F0T
@@ -395,6 +420,11 @@ def _drive(loop, p, op, u_max, progress, exists, att, site, occ, orig, broken, P
         status = loop(u_stop, op.Sc, op.rb, op.tu, op.cidx, op.cval, op.cp, op.X, exists, att, site, occ, orig, broken,
                       P0, Xs, gam, z, r, xbuf, wa, wb, cst, flg, stv, sti, evf, evi, snap_u, snap, pool_f, pool_i)
         if status == kr.ST_FULL:
+            if sti[kr.I_NEV] >= MAX_EVENTS:
+                raise ModelStateError(
+                    f"event budget: {sti[kr.I_NEV]:.3g} events recorded by u = {stv[kr.S_U]:.6g} nm of u_max = "
+                    f"{u_max:g} nm (limit {MAX_EVENTS:.0e}; k_on0 = {p.k_on0:g} /s, V = {p.V:g} nm/s)"
+                )
             evf = np.concatenate([evf, np.zeros_like(evf)])
             evi = np.concatenate([evi, np.zeros_like(evi)])
             continue
