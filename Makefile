@@ -38,7 +38,7 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick
+.PHONY: paper quick bench
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
 	$(SNAKEMAKE) --profile profiles/default
@@ -47,3 +47,6 @@ paper: $(STAMP)  ## full reproduction: every figure and the paper check -> resul
 quick: $(STAMP)  ## quick scene set (a few minutes on 2 cores) -> results/quick/, report -> results/quick/report.html
 	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml --report results/quick/report.html
+
+bench: $(STAMP)  ## speed against error (~20-25 min on 2 cores) -> results/bench/ (tables, figures, bench.md)
+	$(SNAKEMAKE) --profile profiles/default bench

@@ -3,6 +3,7 @@
 #   snakemake --profile profiles/default                      # the full reproduction (`make paper`)
 #   snakemake --profile profiles/default --configfile config/quick.yaml    # minutes (`make quick`)
 #   snakemake --report results/report.html                    # browsable figures + paper check
+#   snakemake --profile profiles/default bench                # speed against error -> results/bench/
 #
 # Table of contents only: the rules live in workflow/rules/, the scripts in workflow/scripts/.
 
@@ -19,6 +20,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"
+include: "workflow/rules/bench.smk"  # target `bench` (speed against error), not part of `all`
 
 
 rule all:

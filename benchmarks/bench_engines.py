@@ -1,225 +1,214 @@
-"""Engines side by side, and the cost per event against the number of springs.
+"""Engines side by side, and the cost against interface size L and height H.
 
-Run:  python benchmarks/bench_engines.py            (full: 20 seeds, naive included; ~30 min)
-      python benchmarks/bench_engines.py --quick    (3 seeds, small scaling grid; ~2 min)
+:func:`run_engines`: the three engines (``exact``, ``stepped``, ``naive``) on one parameter point,
+interleaved seed by seed (seed i of every engine, then seed i + 1; naive only for its first few
+seeds: it takes ~300x longer), one core each (BLAS pinned to one thread), setup excluded.  Naive
+takes the same decisions from the same random stream as stepped, so their trajectories agree to
+round-off (the table records the largest difference).
 
-Writes benchmarks/results/engines.json and engines.md (machine, date, every number) and, unless
---no-readme, replaces the block between ``<!-- bench:engines -->`` markers in README.md with the
-Markdown table.  Times are one core (BLAS pinned to one thread), setup (mesh + condensation +
-initial factorisation) excluded from per-trajectory times.
+:func:`run_scaling`: per (H, L) the operator build from scratch (no cache), the initial
+factorisation, and exact trajectories stopped early (after the first Phase-4 peaks, or after
+``u_max_d`` spring spacings of sliding, whichever comes first), giving the cost per event;
+:func:`fit_scaling` fits power laws in the number of springs N (= L/d + 1) per H.
+
+Used by the Snakemake ``bench`` target (workflow/rules/bench.smk).
 """
 
 from __future__ import annotations
 
-import argparse
-import datetime as dt
 import json
 import os
-import platform
-import re
+import subprocess
 import sys
-import time
-from pathlib import Path
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import numpy as np
+import pandas as pd
 
-import numpy as np  # noqa: E402
-import scipy  # noqa: E402
-from scipy import stats  # noqa: E402
+from benchlib import fit_power_law, log, mean_se, timed
 
-import frontpile  # noqa: E402
-from frontpile import make_params  # noqa: E402
-from frontpile.operator import get_operator  # noqa: E402
-from frontpile.simulate import simulate  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[1]
+__all__ = ["run_engines", "summarise_engines", "run_scaling", "fit_scaling", "numba_vs_interpreted",
+           "markdown_engines", "markdown_scaling"]
 
 
-def machine() -> dict:
-    cpu = ""
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    import numba
+def _stats(tr, p):
+    from frontpile import analysis
 
-    return {
-        "date": dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-        "cpu": cpu, "cores": os.cpu_count(), "platform": platform.platform(),
-        "python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
-        "numba": numba.__version__, "frontpile": frontpile.__version__,
-        "load_avg_at_start": os.getloadavg()[0],
-    }
+    u, F, _ = tr.polyline()
+    st = analysis.trajectory_stats(u, F, 0.1 * p.F0T, tr.u_phase4)
+    return {"F_mean": st["F_mean"], "F_max": st["F_max"], "F_s": st["F_s"], "n_peaks_phase4": st["n_peaks_phase4"]}
 
 
-def mean_se(x):
-    x = np.asarray(x, float)
-    return float(x.mean()), float(x.std(ddof=1) / np.sqrt(len(x))) if len(x) > 1 else float("nan")
+def run_engines(cfg: dict, model: dict | None = None) -> pd.DataFrame:
+    """One row per trajectory: engine, dt, seed, wall and CPU time, events and the statistics."""
+    from frontpile import make_params
+    from frontpile.operator import get_operator
+    from frontpile.simulate import simulate
+
+    p = make_params({**(model or {}), **cfg["params"]})
+    op = get_operator(p)
+    simulate(p, seed=0, operator=op, u_max=5 * p.d)  # compile / factorise
+    simulate(p, engine="stepped", dt=cfg["dt"], seed=0, operator=op, u_max=5 * p.d)
+    engines = [("exact", None, int(cfg["seeds"])), ("stepped", float(cfg["dt"]), int(cfg["seeds"])),
+               ("naive", float(cfg["dt"]), int(cfg["naive_seeds"]))]
+    rows = []
+    for i in range(max(n for *_, n in engines)):
+        for eng, dt, n in engines:
+            if i >= n:
+                continue
+            tr, _, cpu = timed(simulate, p, engine=eng, dt=dt, seed=i,
+                               operator=None if eng == "naive" else op, u_max=cfg["u_max"] * p.L)
+            if eng == "naive":  # naive assembles its FE system per trajectory: set-up, excluded like the others'
+                cpu = max(cpu - tr.setup_s, 0.0)
+            rows.append({"engine": eng, "dt": float("nan") if dt is None else dt, "seed": i,
+                         "L_d": p.L / p.d, "H_d": p.H / p.d, "k_on0": p.k_on0, "wall_s": tr.wall_s, "cpu_s": cpu,
+                         "n_events": len(tr.ev_u), **_stats(tr, p)})
+            log(f"  engines {eng:8s} seed {i:3d}: {tr.wall_s:8.3f} s wall, {cpu:8.3f} s CPU, "
+                f"{len(tr.ev_u)} events")
+    return pd.DataFrame(rows)
 
 
-def engines_side_by_side(seeds: int, dt_naive: float, with_naive: bool) -> dict:
-    p = make_params({})  # thin default: L = 150 d, H = 10 d, k_on0 d/V = 0.6
-    get_operator(p)
-    simulate(p, seed=0)  # compile / warm
-    rows = {}
-    engines = [("exact", None), ("stepped", dt_naive)] + ([("naive", dt_naive)] if with_naive else [])
-    for eng, dtt in engines:
-        wall, fmean, fmax, nev = [], [], [], []
-        for i in range(seeds):
-            tr = simulate(p, engine=eng, dt=dtt, seed=i)
-            s = tr.summary()
-            wall.append(s["wall_s"])
-            fmean.append(s["F_mean_pN"])
-            fmax.append(s["F_max_pN"])
-            nev.append(s["n_events"])
-            print(f"  {eng:8s} seed {i:3d}  wall {s['wall_s']:8.3f} s  F_mean {s['F_mean_pN']:7.1f}  F_max "
-                  f"{s['F_max_pN']:7.1f}  events {s['n_events']}", file=sys.stderr, flush=True)
-        rows[eng] = {
-            "dt_s": dtt, "wall_mean_s": float(np.mean(wall)), "wall_median_s": float(np.median(wall)),
-            "F_mean": mean_se(fmean), "F_max": mean_se(fmax), "events_mean": float(np.mean(nev)),
-            "us_per_event": float(np.sum(wall) / np.sum(nev) * 1e6), "seeds": seeds,
-            "F_mean_all": fmean, "F_max_all": fmax,
-        }
-    out = {"point": "L=150d H=10d k_on0 d/V=0.6 u_max=1.4L", "engines": rows}
-    ref = rows["exact"]
-    for eng in rows:
-        if eng == "exact":
-            continue
-        r = rows[eng]
-        for q in ("F_mean", "F_max"):
-            (m1, s1), (m2, s2) = ref[q], r[q]
-            r[f"{q}_z"] = float((m2 - m1) / np.hypot(s1, s2))
-            r[f"{q}_ks_p"] = float(stats.ks_2samp(ref[f"{q}_all"], r[f"{q}_all"]).pvalue)
-        r["speedup_of_exact"] = r["wall_mean_s"] / ref["wall_mean_s"]
-    return out
+def summarise_engines(df: pd.DataFrame) -> pd.DataFrame:
+    """One row per engine: mean CPU (and wall) time, us/event, statistics ± s.e., z against exact, ratios."""
+    ex = df[df["engine"] == "exact"]
+    out = []
+    for eng, sub in df.groupby("engine", sort=False):
+        r = {"engine": eng, "dt": sub["dt"].iloc[0], "seeds": len(sub),
+             "wall_mean_s": float(sub["wall_s"].mean()),
+             "cpu_mean_s": float(sub["cpu_s"].mean()), "cpu_median_s": float(sub["cpu_s"].median()),
+             "us_per_event": float(sub["cpu_s"].sum() / sub["n_events"].sum() * 1e6),
+             "events_mean": float(sub["n_events"].mean())}
+        for q in ("F_mean", "F_max", "F_s"):
+            m, s = mean_se(sub[q])
+            m0, s0 = mean_se(ex[q])
+            r[f"{q}_mean"], r[f"{q}_se"] = m, s
+            r[f"{q}_z"] = float((m - m0) / np.hypot(s, s0)) if eng != "exact" else float("nan")
+        # the same seeds of exact, for a like-for-like time ratio
+        same = ex[ex["seed"].isin(sub["seed"])]
+        r["slower_than_exact"] = float(sub["cpu_s"].sum() / same["cpu_s"].sum())
+        out.append(r)
+    s = pd.DataFrame(out)
+    st, nv = df[df["engine"] == "stepped"].set_index("seed"), df[df["engine"] == "naive"].set_index("seed")
+    common = st.index.intersection(nv.index)
+    diff = float(np.nanmax(np.abs(st.loc[common, ["F_mean", "F_max"]].to_numpy()
+                                  - nv.loc[common, ["F_mean", "F_max"]].to_numpy()))) if len(common) else float("nan")
+    s["naive_minus_stepped_max_pN"] = diff
+    return s
 
 
-def scaling(Ls_d, Hs_d, peaks: int) -> dict:
-    res = []
-    for H_d in Hs_d:
-        for L_d in Ls_d:
-            p = make_params({"L": 10.0 * L_d, "H": 10.0 * H_d})
-            t0 = time.perf_counter()
-            op = get_operator(p)
-            t_op = time.perf_counter() - t0
-            simulate(p, seed=0, operator=op, u_max=50)  # factorisation cached, warm
-            walls, evs = [], []
-            for i in range(2 if p.n_springs <= 700 else 1):
-                tr = simulate(p, seed=i, operator=op, stop_after_peaks=peaks)
-                walls.append(tr.wall_s)
-                evs.append(len(tr.ev_u))
-            per = float(np.sum(walls) / np.sum(evs))
-            res.append({"L_d": L_d, "H_d": H_d, "N": p.n_springs, "n_b": op.n_b, "operator_s": t_op,
-                        "operator_build_s": op.setup_s, "events": float(np.mean(evs)), "wall_s": float(np.mean(walls)),
-                        "us_per_event": per * 1e6})
-            print(f"  scaling H={H_d}d L={L_d}d: {per * 1e6:.1f} us/event ({np.mean(evs):.0f} events), operator "
-                  f"{t_op:.1f} s", file=sys.stderr, flush=True)
-    fits = {}
-    for H_d in Hs_d:
-        sub = [r for r in res if r["H_d"] == H_d]
-        if len(sub) >= 3:
-            f = stats.linregress(np.log([r["N"] for r in sub]), np.log([r["us_per_event"] for r in sub]))
-            g = stats.linregress(np.log([r["N"] for r in sub[-3:]]), np.log([r["us_per_event"] for r in sub[-3:]]))
-            fits[str(H_d)] = {"exponent_all": f.slope, "exponent_all_se": f.stderr, "exponent_top3": g.slope}
-    return {"rows": res, "fits": fits}
+def run_scaling(cfg: dict, model: dict | None = None) -> pd.DataFrame:
+    """One row per trajectory: H, L, N, interface DOFs, operator build and factorisation time,
+    events, wall and CPU time and the CPU cost per event (exact engine, stopped early)."""
+    from frontpile import make_params
+    from frontpile.operator import build_operator
+    from frontpile.simulate import simulate
+
+    simulate(make_params({**(model or {}), "L": 300, "H": 100}), u_max=50)  # compile
+    rows = []
+    for H_d in cfg["H_d"]:
+        for L_d in cfg["L_d"]:
+            base = {**(model or {}), **cfg.get("params", {})}
+            d = make_params(base).d
+            p = make_params({**base, "L": L_d * d, "H": H_d * d})
+            op, t_op, c_op = timed(build_operator, p)
+            warm, _, c_fac = timed(simulate, p, operator=op, u_max=0.1 * p.d)  # the initial factorisation
+            t_fac = warm.setup_s
+            u_max = min(cfg["u_max_d"] * p.d, 1.4 * p.L)
+            n_traj = int(cfg["trajectories"]) if p.n_springs <= int(cfg["large_N"]) else int(cfg["large_trajectories"])
+            for i in range(n_traj):
+                tr, _, cpu = timed(simulate, p, seed=i, operator=op, u_max=u_max,
+                                   stop_after_peaks=int(cfg["stop_after_peaks"]))
+                ne = len(tr.ev_u)
+                rows.append({"H_d": H_d, "L_d": L_d, "N": p.n_springs, "n_b": op.n_b, "n_dof": op.n_dof, "seed": i,
+                             "operator_s": t_op, "operator_cpu_s": c_op, "setup_s": t_fac, "setup_cpu_s": c_fac,
+                             "wall_s": tr.wall_s, "cpu_s": cpu, "n_events": ne,
+                             "u_end_nm": tr.u_end, "u_end_d": tr.u_end / p.d, "stop_reason": tr.stop_reason,
+                             "us_per_event": cpu / ne * 1e6 if ne else float("nan"),
+                             "us_per_event_wall": tr.wall_s / ne * 1e6 if ne else float("nan"),
+                             "events_per_d": ne / (tr.u_end / p.d) if tr.u_end > 0 else float("nan")})
+                log(f"  scaling H={H_d}d L={L_d}d seed {i}: operator {t_op:.1f} s ({c_op:.1f} s CPU), factorisation "
+                    f"{c_fac:.1f} s CPU, {ne} events in {tr.wall_s:.1f} s ({cpu:.1f} s CPU, "
+                    f"{rows[-1]['us_per_event']:.0f} us/event, {tr.stop_reason})")
+    return pd.DataFrame(rows)
 
 
-def numba_vs_interpreted() -> dict:
-    """The same event loop compiled and interpreted (NUMBA_DISABLE_JIT=1), on a small problem."""
-    import subprocess
+def fit_scaling(df: pd.DataFrame, top: int = 3) -> pd.DataFrame:
+    """Per H and cost measure: power-law exponent in N over all sizes and over the ``top`` largest."""
+    agg = df.groupby(["H_d", "L_d", "N"], as_index=False).agg(
+        us_per_event=("cpu_s", "sum"), n_events=("n_events", "sum"), operator_s=("operator_cpu_s", "first"),
+        setup_s=("setup_cpu_s", "first"), events_per_d=("events_per_d", "mean"))
+    agg["us_per_event"] = agg["us_per_event"] / agg["n_events"] * 1e6
+    out = []
+    for H_d, sub in agg.groupby("H_d"):
+        sub = sub.sort_values("N")
+        for measure in ("us_per_event", "operator_s", "setup_s", "events_per_d"):
+            for rng, part in (("all", sub), (f"top{top}", sub.tail(top))):
+                f = fit_power_law(part["N"], part[measure])
+                out.append({"H_d": H_d, "measure": measure, "range": rng, "N_min": int(part["N"].min()),
+                            "N_max": int(part["N"].max()), **f})
+    return pd.DataFrame(out)
 
+
+def numba_vs_interpreted() -> pd.DataFrame:
+    """The same exact-engine loop compiled and interpreted (NUMBA_DISABLE_JIT=1), on a small problem."""
     code = ("import json,time;from frontpile import make_params;from frontpile.simulate import simulate;"
             "p=make_params({'L':300,'H':100});simulate(p,u_max=20);t=simulate(p,u_max=150);"
             "print(json.dumps({'wall_s':t.wall_s,'events':len(t.ev_u)}))")
-    out = {}
+    rows = []
     for name, env in (("compiled", {}), ("interpreted", {"NUMBA_DISABLE_JIT": "1"})):
         r = subprocess.run([sys.executable, "-c", code], env={**os.environ, **env}, capture_output=True, text=True,
                            check=True)
-        out[name] = json.loads(r.stdout.strip().splitlines()[-1])
-    out["ratio"] = out["interpreted"]["wall_s"] / out["compiled"]["wall_s"]
-    print(f"  numba: compiled {out['compiled']['wall_s']:.4f} s, interpreted {out['interpreted']['wall_s']:.2f} s "
-          f"({out['ratio']:.0f}x)", file=sys.stderr, flush=True)
-    return out
+        rows.append({"mode": name, **json.loads(r.stdout.strip().splitlines()[-1])})
+    df = pd.DataFrame(rows)
+    log(f"  numba: compiled {df['wall_s'][0]:.4f} s, interpreted {df['wall_s'][1]:.2f} s")
+    return df
 
 
-def markdown(m: dict, eng: dict, sc: dict, nb: dict) -> str:
-    L = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores; load average at start {m['load_avg_at_start']:.2f}), "
-         f"one core per trajectory, frontpile {m['frontpile']}, numpy {m['numpy']}, numba {m['numba']}.", ""]
-    if eng is None or sc is None:
-        missing = "engines" if eng is None else "scaling"
-        eng = eng or {"point": "-", "engines": {}}
-        sc = sc or {"rows": [], "fits": {}}
-        L += [f"(part '{missing}' not measured yet)", ""]
-    L += [f"**Engines side by side** ({eng['point']}, {eng['engines'].get('exact', {}).get('seeds', 0)} seeds each):", "",
-          "| engine | dt (s) | wall / trajectory (s) | us / event | mean F (pN) | F_max (pN) | z (mean F, F_max) vs exact | exact is faster by |",
-          "|---|---|---|---|---|---|---|---|"]
-    for name, r in eng["engines"].items():
-        z = "" if name == "exact" else f"{r['F_mean_z']:+.2f}, {r['F_max_z']:+.2f}"
-        sp = "" if name == "exact" else f"{r['speedup_of_exact']:.0f}x"
-        L.append(f"| {name} | {r['dt_s'] if r['dt_s'] else 'event-driven'} | {r['wall_mean_s']:.3f} | "
-                 f"{r['us_per_event']:.0f} | {r['F_mean'][0]:.1f} ± {r['F_mean'][1]:.1f} | "
-                 f"{r['F_max'][0]:.1f} ± {r['F_max'][1]:.1f} | {z} | {sp} |")
-    L += ["", "z = (mean - mean_exact) / combined standard error; |z| < 2 means the statistics agree.", "",
-          "**Cost per event against interface size** (exact; each trajectory stopped after its first Phase-4 peaks):", "",
-          "| H/d | L/d | springs N | interface DOFs | operator build (s) | events | us / event |", "|---|---|---|---|---|---|---|"]
-    for r in sc["rows"]:
-        L.append(f"| {r['H_d']} | {r['L_d']} | {r['N']} | {r['n_b']} | {r['operator_build_s']:.1f} | {r['events']:.0f} | "
-                 f"{r['us_per_event']:.0f} |")
-    L.append("")
-    for H_d, f in sc["fits"].items():
-        L.append(f"- H = {H_d} d: per-event cost grows as N^{f['exponent_all']:.2f} ± {f['exponent_all_se']:.2f} over the "
-                 f"whole range, N^{f['exponent_top3']:.2f} over the three largest sizes.")
-    L += ["", f"**numba**: the same exact-engine loop (L = 30 d, H = 10 d, u_max = 150 nm, "
-          f"{nb['compiled']['events']} events) takes {nb['compiled']['wall_s']:.4f} s compiled and "
-          f"{nb['interpreted']['wall_s']:.2f} s interpreted (NUMBA_DISABLE_JIT=1): {nb['ratio']:.0f}x."]
+def markdown_engines(s: pd.DataFrame, point: str, nb: pd.DataFrame | None = None) -> str:
+    L = [f"**Engines side by side** ({point}; seeds interleaved; CPU time of one core, set-up excluded):", "",
+         "| engine | dt (s) | trajectories | CPU / trajectory (s) | us / event | mean F (pN) | F_max (pN) | F_s (pN) "
+         "| z (mean F, F_max, F_s) vs exact | time / exact's (same seeds) |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
+    for _, r in s.iterrows():
+        z = "" if r["engine"] == "exact" else f"{r['F_mean_z']:+.2f}, {r['F_max_z']:+.2f}, {r['F_s_z']:+.2f}"
+        dt = "event-driven" if not np.isfinite(r["dt"]) else f"{r['dt']:g}"
+        L.append(f"| {r['engine']} | {dt} | {r['seeds']} | {r['cpu_mean_s']:.3f} | {r['us_per_event']:.0f} | "
+                 f"{r['F_mean_mean']:.1f} ± {r['F_mean_se']:.1f} | {r['F_max_mean']:.1f} ± {r['F_max_se']:.1f} | "
+                 f"{r['F_s_mean']:.1f} ± {r['F_s_se']:.1f} | {z} | {r['slower_than_exact']:.2f} |")
+    L += ["", "z = (mean - mean_exact) / combined standard error (|z| < 2: the statistics agree). Naive and stepped "
+          f"trajectories of the same seed differ by at most {s['naive_minus_stepped_max_pN'].iloc[0]:.1e} pN."]
+    if nb is not None and len(nb) == 2:
+        c, i = nb.set_index("mode").loc["compiled"], nb.set_index("mode").loc["interpreted"]
+        L += ["", f"numba: the same exact-engine loop (L = 30 d, H = 10 d, u_max = 150 nm, {int(c['events'])} events) "
+              f"takes {c['wall_s']:.4f} s compiled and {i['wall_s']:.2f} s interpreted (NUMBA_DISABLE_JIT=1): "
+              f"{i['wall_s'] / c['wall_s']:.0f}x."]
     return "\n".join(L) + "\n"
 
 
-def update_readme(md: str, tag: str = "bench:engines"):
-    f = ROOT / "README.md"
-    text = f.read_text()
-    pat = re.compile(rf"(<!-- {tag} -->\n).*?(<!-- /{tag} -->)", re.S)
-    if not pat.search(text):
-        print(f"README.md has no <!-- {tag} --> block; not updated", file=sys.stderr)
-        return
-    f.write_text(pat.sub(lambda mm: mm.group(1) + md + mm.group(2), text))
-
-
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--naive-dt", type=float, default=0.02, help="dt of stepped/naive (s); 0.02 s = grip step d/10")
-    ap.add_argument("--no-naive", action="store_true")
-    ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--parts", default="engines,scaling",
-                    help="parts to measure (engines, scaling); the others are taken from the last engines.json")
-    ap.add_argument("--no-readme", action="store_true")
-    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results"))
-    a = ap.parse_args(argv)
-    m = machine()
-    if a.quick:
-        eng = engines_side_by_side(3, a.naive_dt, not a.no_naive)
-        sc = scaling([50, 100, 150], [10], peaks=2)
-    else:
-        parts = set(a.parts.split(","))
-        f = Path(a.out) / "engines.json"
-        prev = json.loads(f.read_text()) if f.exists() else {}
-        eng = engines_side_by_side(a.seeds, a.naive_dt, not a.no_naive) if "engines" in parts else prev.get("engines")
-        sc = scaling([150, 300, 600, 1000, 1500], [10, 100], peaks=3) if "scaling" in parts else prev.get("scaling")
-    nb = numba_vs_interpreted()
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
-    md = markdown(m, eng, sc, nb)
-    suffix = "-quick" if a.quick else ""
-    (out / f"engines{suffix}.json").write_text(json.dumps({"machine": m, "engines": eng, "scaling": sc, "numba": nb}, indent=1))
-    (out / f"engines{suffix}.md").write_text(md)
-    if not a.no_readme and not a.quick:
-        update_readme(md)
-    print(md)
-
-
-if __name__ == "__main__":
-    main()
+def markdown_scaling(df: pd.DataFrame, fits: pd.DataFrame) -> str:
+    agg = df.groupby(["H_d", "L_d"], as_index=False).agg(
+        N=("N", "first"), n_b=("n_b", "first"), operator_s=("operator_cpu_s", "first"),
+        operator_wall=("operator_s", "first"), setup_s=("setup_cpu_s", "first"), cpu=("cpu_s", "sum"),
+        wall=("wall_s", "sum"), ev=("n_events", "sum"), u_end_d=("u_end_d", "mean"), traj=("seed", "count"),
+        stop=("stop_reason", lambda x: ",".join(sorted(set(x)))))
+    L = ["**Cost against interface size** (exact engine, CPU time of one core; operator built from scratch; "
+         "trajectories stopped after their first Phase-4 peaks or a fixed sliding distance):", "",
+         "| H/d | L/d | springs N | interface DOFs | operator build (s) | initial factorisation (s) | trajectories | "
+         "events | sliding (d) | us / event | us / event (wall) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for _, r in agg.iterrows():
+        L.append(f"| {r['H_d']:g} | {r['L_d']:g} | {r['N']} | {r['n_b']} | {r['operator_s']:.1f} | "
+                 f"{r['setup_s']:.1f} | {r['traj']} | {r['ev'] / r['traj']:.0f} | {r['u_end_d']:.0f} | "
+                 f"{r['cpu'] / r['ev'] * 1e6:.0f} | {r['wall'] / r['ev'] * 1e6:.0f} |")
+    L += ["", "Fitted exponents q of cost ~ N^q (least squares in log-log; ± standard error):", "",
+          "| H/d | measure | all sizes | three largest |", "|---|---|---|---|"]
+    names = {"us_per_event": "time per event", "operator_s": "operator build", "setup_s": "initial factorisation",
+             "events_per_d": "events per d of sliding (*)"}
+    for (H_d, m), sub in fits.groupby(["H_d", "measure"], sort=False):
+        a = sub[sub["range"] == "all"].iloc[0]
+        t = sub[sub["range"] != "all"].iloc[0]
+        se = "" if not np.isfinite(a["exponent_se"]) else f" ± {a['exponent_se']:.2f}"
+        L.append(f"| {H_d:g} | {names[m]} | {a['exponent']:.2f}{se} (N = {a['N_min']}-{a['N_max']}) | "
+                 f"{t['exponent']:.2f} |")
+    L += ["", "(*) over the measured window only (it ends before Phase 4 for the largest thin strips), so not "
+          "the steady-sliding event rate."]
+    return "\n".join(L) + "\n"

@@ -58,14 +58,14 @@ scenes:
   thin_L:
     description: "Fig. 1d: shear-off force F_S against L, thin, k_on0 d/V = 0.6"
     params: {H: 100, k_on0: 3}
-    grid: {L: [1500, 3000]}
+    grid: {L: [1500, 3000, 5000]}
     trajectories: 100
     batch_size: 50
     u_max: 1.0     # F_S of the whole Phase 4 up to u = L; stopping early measures the transient
   thin_L_long:
-    description: "Fig. 1d: the long interfaces, fewer trajectories (15 s and 90 s each)"
+    description: "Fig. 1d: the longest interface, fewer trajectories (~20 s each)"
     params: {H: 100, k_on0: 3}
-    grid: {L: [5000, 10000]}
+    grid: {L: [10000]}
     trajectories: 4
     batch_size: 1
     u_max: 1.0
@@ -106,14 +106,14 @@ scenes:
   thick_L:
     description: "Fig. 3d: shear-off force F_S against L, thick, k_on0 d/V = 0.6"
     params: {H: 1000, k_on0: 3}
-    grid: {L: [3000]}
+    grid: {L: [3000, 5000]}
     trajectories: 100
     batch_size: 50
     u_max: 0.5     # Phase 4 starts near 0.1 L and is stationary after it
   thick_L_long:
-    description: "Fig. 3d: the long interfaces, fewer trajectories"
+    description: "Fig. 3d: the longest interface, fewer trajectories (~30 s each)"
     params: {H: 1000, k_on0: 3}
-    grid: {L: [5000, 10000]}
+    grid: {L: [10000]}
     trajectories: 4
     batch_size: 1
     u_max: 0.5
@@ -255,3 +255,53 @@ paper_check:
   velocity: {scenes: [velocity], tolerance: 0.0}
   defects: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}
   fronts_grow_with_L: {scenes: [thin_profiles_L], tolerance: 0.0}
+
+# Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
+# workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;
+# within a part the compared schemes run interleaved. Points are on top of `model` above.
+bench:
+  outdir: results/bench
+  job_threads: 1         # cores each part reserves (it uses one); 2 (this machine's cores) runs the
+                         # parts one at a time, so that no part measures while another runs
+  accuracy:              # F_0 (k_on0 = 0) against mesh resolution; cost = operator build + trajectory
+    strips:
+      thin: {L: 1500, H: 100}              # Fig. 1 (the paper's 140 pN)
+    u_max: 0.4           # x L: the peak comes at u ~ 0.1 L
+    default: {strip: thin, coupling: node, element: Q4, refine: 1, grading: 1}
+    reference: {coupling: patch, element: Q9, grading: 1}   # Richardson on its 3 finest r
+    families:
+      - {coupling: node, element: Q4, refine: [1, 2, 4, 8]}
+      - {coupling: node, element: Q9, refine: [1, 2, 4]}
+      - {coupling: patch, element: Q4, refine: [1, 2, 4, 8, 16]}
+      - {coupling: patch, element: Q8, refine: [1, 2, 4]}
+      - {coupling: patch, element: Q9, refine: [1, 2, 4]}
+      - {coupling: patch, element: Q4, grading: 1.5, refine: [2, 4, 8]}    # fewer rows through H
+      - {coupling: patch, element: Q9, grading: 1.5, refine: [2, 4]}
+  dt_study:              # stepped (each dt) and other meshes against exact, in distribution
+    params: {L: 1500, H: 100, k_on0: 3}   # Fig. 1's thin strip, k_on0 d/V = 0.6
+    u_max: 1.4
+    reference_seeds: 1000                 # exact engine, paper-faithful mesh
+    dt: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002]
+    seeds: 300                            # per dt
+    fit_dt_max: 0.05                      # the linear bias fit uses dt <= this
+    meshes:                               # exact engine on other meshes (mesh_seeds each)
+      - {coupling: patch, element: Q4, refine: 1}
+      - {coupling: patch, element: Q9, refine: 1}
+      - {coupling: patch, element: Q4, refine: 2}
+    mesh_seeds: 100
+    noise_trajectories: 100               # the paper's trajectories per point
+  engines:               # the three engines side by side on one point
+    params: {L: 1500, H: 100, k_on0: 3}
+    u_max: 1.4
+    dt: 0.02
+    seeds: 20
+    naive_seeds: 4                        # ~50 s each
+  scaling:               # cost against L and H (exact engine, operator from scratch)
+    L_d: [100, 200, 500, 1000, 2000]
+    H_d: [10, 100]
+    params: {k_on0: 3}
+    stop_after_peaks: 3
+    u_max_d: 300                          # ... or after 300 d of sliding (capped at 1.4 L)
+    trajectories: 2
+    large_N: 700                          # above this many springs:
+    large_trajectories: 1

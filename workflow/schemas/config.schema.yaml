@@ -168,6 +168,22 @@ $defs:
             default: 0
             description: number of profiles on a uniform u grid over [0, u_max] (0 = none)
 
+  # ---------------------------------------------------------------- the speed-against-error bench
+  mesh_choice:
+    type: object
+    additionalProperties: false
+    properties:
+      coupling: {$ref: "#/$defs/coupling"}
+      element: {$ref: "#/$defs/element"}
+      refine: {$ref: "#/$defs/refine"}
+      grading: {$ref: "#/$defs/grading"}
+  seeds: {type: integer, minimum: 2}
+  dt_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, exclusiveMinimum: 0}
+
   check:
     type: object
     additionalProperties: false
@@ -305,3 +321,137 @@ properties:
       velocity: {$ref: "#/$defs/check", default: {scenes: [velocity], tolerance: 0.0}}
       defects: {$ref: "#/$defs/check", default: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}}
       fronts_grow_with_L: {$ref: "#/$defs/check", default: {scenes: [thin_profiles_L], tolerance: 0.0}}
+  debug:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: test hooks; leave unset for real runs
+    properties:
+      fail_once:
+        type: [string, "null"]
+        minLength: 1
+        default: null
+        description: >
+          fnmatch pattern over "<scene>/<point>/<trajs>" of the simulate jobs (e.g.
+          "thin_kon/k_on0~3/0-5"): the matching job(s) fail on their first attempt, so that a
+          retry (--retries >= 1) completes them. Used by tests/slurm/test_slurm.py; null = off.
+  bench:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      the speed-against-error benchmark (target `bench`, workflow/rules/bench.smk); its points are
+      on top of `model`
+    properties:
+      outdir: {type: string, default: results/bench, description: every bench output goes below this directory}
+      job_threads:
+        type: integer
+        minimum: 1
+        default: 1
+        description: >
+          cores each part reserves (it uses one); the machine's core count runs the parts one at a
+          time, so no part measures while another runs
+      accuracy:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          strips:
+            type: object
+            minProperties: 1
+            propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [L, H]
+              properties:
+                L: {$ref: "#/$defs/L"}
+                H: {$ref: "#/$defs/H"}
+            default: {thin: {L: 1500, H: 100}}
+          u_max: {type: number, exclusiveMinimum: 0, default: 0.4, description: "trajectory length, x L (past the peak)"}
+          default:
+            type: object
+            additionalProperties: false
+            required: [strip, coupling, element, refine]
+            properties:
+              strip: {type: string}
+              coupling: {$ref: "#/$defs/coupling"}
+              element: {$ref: "#/$defs/element"}
+              refine: {$ref: "#/$defs/refine"}
+              grading: {$ref: "#/$defs/grading", default: 1}
+            default: {strip: thin, coupling: node, element: Q4, refine: 1, grading: 1}
+            description: the paper-faithful mesh, marked in the figures
+          reference:
+            type: object
+            additionalProperties: false
+            required: [coupling, element]
+            properties:
+              coupling: {$ref: "#/$defs/coupling"}
+              element: {$ref: "#/$defs/element"}
+              grading: {$ref: "#/$defs/grading", default: 1}
+            default: {coupling: patch, element: Q9, grading: 1}
+            description: >
+              the family whose three finest refinements (ratio 2) are Richardson-extrapolated to
+              F_ref; it must be one of `families`
+          families:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [coupling, element, refine]
+              properties:
+                coupling: {$ref: "#/$defs/coupling"}
+                element: {$ref: "#/$defs/element"}
+                grading: {$ref: "#/$defs/grading", default: 1}
+                refine:
+                  type: array
+                  minItems: 1
+                  uniqueItems: true
+                  items: {$ref: "#/$defs/refine"}
+                strips: {type: array, minItems: 1, items: {type: string}, description: "default: every strip"}
+            default:
+              - {coupling: node, element: Q4, refine: [1, 2, 4]}
+              - {coupling: patch, element: Q9, refine: [1, 2, 4]}
+      dt_study:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params: {$ref: "#/$defs/param_values", default: {L: 1500, H: 100, k_on0: 3}}
+          u_max: {type: number, exclusiveMinimum: 0, default: 1.4, description: "x L"}
+          reference_seeds: {$ref: "#/$defs/seeds", default: 1000, description: exact engine, trajectories 0..n-1}
+          dt: {$ref: "#/$defs/dt_list", default: [0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002]}
+          seeds: {$ref: "#/$defs/seeds", default: 300, description: stepped trajectories per dt}
+          fit_dt_max: {type: number, exclusiveMinimum: 0, default: 0.05, description: "the linear bias fit uses dt <= this (s)"}
+          meshes:
+            type: array
+            items: {$ref: "#/$defs/mesh_choice"}
+            default: []
+            description: other meshes run with the exact engine and compared in distribution
+          mesh_seeds: {$ref: "#/$defs/seeds", default: 100}
+          noise_trajectories: {type: integer, minimum: 2, default: 100, description: "the noise level drawn: s.e. of a mean of this many trajectories"}
+      engines:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          params: {$ref: "#/$defs/param_values", default: {L: 1500, H: 100, k_on0: 3}}
+          u_max: {type: number, exclusiveMinimum: 0, default: 1.4, description: "x L"}
+          dt: {type: number, exclusiveMinimum: 0, default: 0.02, description: time step of stepped and naive (s)}
+          seeds: {$ref: "#/$defs/seeds", default: 20}
+          naive_seeds: {type: integer, minimum: 1, default: 4}
+          numba: {type: boolean, default: true, description: also time the loop interpreted (NUMBA_DISABLE_JIT=1)}
+      scaling:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          L_d: {type: array, minItems: 2, uniqueItems: true, items: {type: integer, minimum: 1}, default: [100, 200, 500, 1000, 2000]}
+          H_d: {type: array, minItems: 1, uniqueItems: true, items: {type: integer, minimum: 1}, default: [10, 100]}
+          params: {$ref: "#/$defs/param_values", default: {k_on0: 3}}
+          stop_after_peaks: {type: integer, minimum: 1, default: 3}
+          u_max_d: {type: number, exclusiveMinimum: 0, default: 300, description: "stop after this much sliding (x d; capped at 1.4 L)"}
+          trajectories: {type: integer, minimum: 1, default: 2}
+          large_N: {type: integer, minimum: 1, default: 700}
+          large_trajectories: {type: integer, minimum: 1, default: 1}
