@@ -391,8 +391,8 @@ def most_loaded(att, site, X, wa, wb, d, u):
 
 @njit(cache=True)
 def compliance_block(i, cidx, cval, P0, Xs, gam, m):
-    """2x2 block C_i P C_i^T of the current compliance at spring i."""
-    G = np.zeros((2, 2))
+    """2x2 block C_i P C_i^T of the current compliance at spring i, as (g00, g01, g10, g11)."""
+    g = np.zeros(4)
     for c in range(2):
         for e in range(2):
             ci, cv = cidx[i, c], cval[i, c]
@@ -406,26 +406,31 @@ def compliance_block(i, cidx, cval, P0, Xs, gam, m):
                         s += cv[a] * dv[b] * P0[ci[a], di[b]]
             for t in range(m):
                 s -= gam[t] * sparse_dot(ci, cv, Xs[t]) * sparse_dot(di, dv, Xs[t])
-            G[c, e] = s
-    return G
+            g[2 * c + e] = s
+    return g[0], g[1], g[2], g[3]
 
 
 @njit(cache=True)
 def energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m):
-    """Q with dU = 1/2 g^T Q g: spring (k I), relaxed (energy left in the spring), total."""
-    Q = np.zeros((2, 2))
+    """Q with dU = 1/2 g^T Q g, as its entries (q00, q01, q11): spring (k I, the default: no work and
+    no allocation, it runs for every detached spring at every step), relaxed (energy left in the
+    spring), total."""
     if mode == 0:
-        Q[0, 0] = k
-        Q[1, 1] = k
-        return Q
-    G = compliance_block(i, cidx, cval, P0, Xs, gam, m)
-    M = np.eye(2) + k * G  # e' = M^-1 g
-    Mi = np.linalg.inv(M)
-    if mode == 2:  # total: k M^-1
-        Q = k * Mi
-    else:  # relaxed: k M^-T M^-1
-        Q = k * np.dot(Mi.T, Mi)
-    return 0.5 * (Q + Q.T)
+        return k, 0.0, k
+    g00, g01, g10, g11 = compliance_block(i, cidx, cval, P0, Xs, gam, m)
+    m00 = 1.0 + k * g00  # M = I + k G, e' = M^-1 g
+    m01 = k * g01
+    m10 = k * g10
+    m11 = 1.0 + k * g11
+    det = m00 * m11 - m01 * m10
+    i00 = m11 / det
+    i01 = -m01 / det
+    i10 = -m10 / det
+    i11 = m00 / det
+    if mode == 2:  # total: k M^-1, symmetrised
+        return k * i00, 0.5 * k * (i01 + i10), k * i11
+    # relaxed: k M^-T M^-1
+    return k * (i00 * i00 + i10 * i10), k * (i00 * i01 + i10 * i11), k * (i01 * i01 + i11 * i11)
 
 
 # ----------------------------------------------------------------------------- records
@@ -644,8 +649,8 @@ def run_exact(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, ori
             for i in range(N):
                 if att[i] or not exists[i]:
                     continue
-                Q = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
-                lmin = 0.5 * (Q[0, 0] + Q[1, 1]) - math.sqrt(0.25 * (Q[0, 0] - Q[1, 1]) ** 2 + Q[0, 1] ** 2)
+                q00, q01, q11 = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
+                lmin = 0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2)
                 R = math.sqrt(2.0 * Ecut / max(lmin, 1e-300))
                 x0 = X[i] + wa[i, 0] + wb[i, 0] * u
                 x1 = X[i] + wa[i, 0] + wb[i, 0] * u_h
@@ -661,9 +666,9 @@ def run_exact(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, ori
                     if j + off < 0 or j + off >= nsites or occ[j + off] >= 0:
                         continue
                     gx = x0 - j * d
-                    qa = 0.5 * (Q[0, 0] * gbx * gbx + 2 * Q[0, 1] * gbx * gby + Q[1, 1] * gby * gby)
-                    qb = Q[0, 0] * gx * gbx + Q[0, 1] * (gx * gby + y0 * gbx) + Q[1, 1] * y0 * gby
-                    qc = 0.5 * (Q[0, 0] * gx * gx + 2 * Q[0, 1] * gx * y0 + Q[1, 1] * y0 * y0)
+                    qa = 0.5 * (q00 * gbx * gbx + 2 * q01 * gbx * gby + q11 * gby * gby)
+                    qb = q00 * gx * gbx + q01 * (gx * gby + y0 * gbx) + q11 * y0 * gby
+                    qc = 0.5 * (q00 * gx * gx + 2 * q01 * gx * y0 + q11 * y0 * y0)
                     s = 0.0
                     if qa > 0:
                         s = min(max(-qb / (2 * qa), 0.0), Dh)
@@ -761,8 +766,8 @@ def run_exact(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, ori
 def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js, rs,
                  gmax2=np.inf):
     """Rates of detached spring i to every open site within the cut-off, at u.  Returns the count."""
-    Q = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
-    lmin = 0.5 * (Q[0, 0] + Q[1, 1]) - math.sqrt(0.25 * (Q[0, 0] - Q[1, 1]) ** 2 + Q[0, 1] ** 2)
+    q00, q01, q11 = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
+    lmin = 0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2)
     R = math.sqrt(2.0 * Ecut / max(lmin, 1e-300))
     x = X[i] + wa[i, 0] + wb[i, 0] * u
     y = wa[i, 1] + wb[i, 1] * u
@@ -775,7 +780,7 @@ def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cv
         gx = x - j * d
         if gx * gx + y * y >= gmax2:  # threshold breaking: never attach beyond f_b / k
             continue
-        dU = 0.5 * (Q[0, 0] * gx * gx + 2 * Q[0, 1] * gx * y + Q[1, 1] * y * y)
+        dU = 0.5 * (q00 * gx * gx + 2 * q01 * gx * y + q11 * y * y)
         if dU > Ecut:
             continue
         js[n] = j
