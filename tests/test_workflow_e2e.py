@@ -1,7 +1,8 @@
 """End to end: the quick scene set through real Snakemake, then incremental re-runs by dry run.
 
 One real run of config/quick.yaml (the repository's Snakefile, a temporary working directory
-holding a copy of config/), then:
+holding a copy of config/; the session fixture `quick_local_run` in tests/conftest.py, which
+tests/slurm/test_slurm.py compares its SLURM run with), then:
   * every figure (PNG + PDF), the paper check (CSV + Markdown) and the report exist and are not trivial;
   * the tables read back as one Hive-partitioned pyarrow dataset, with provenance in the metadata;
   * dry runs after config changes schedule exactly the jobs that must rerun: one k_on0 value
@@ -12,10 +13,8 @@ holding a copy of config/), then:
 from __future__ import annotations
 
 import re
-import shutil
 import subprocess
 import sys
-import time
 from collections import Counter
 from pathlib import Path
 
@@ -60,14 +59,9 @@ def planned_jobs(res) -> list[tuple[str, dict]]:
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    work = tmp_path_factory.mktemp("quick")
-    shutil.copytree(ROOT / "config", work / "config")
-    t0 = time.perf_counter()
-    res = snakemake(work, "--configfile", "config/quick.yaml")
-    elapsed = time.perf_counter() - t0
-    assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
-    return work, elapsed, res
+def run(quick_local_run):
+    """(workdir, seconds, result) of the one real run (tests/conftest.py; shared with tests/slurm)."""
+    return quick_local_run.work, quick_local_run.elapsed, quick_local_run.result
 
 
 def test_quick_set_runs_in_minutes(run):

@@ -1,6 +1,12 @@
 # Snakemake 9 profile for running frontpile's workflow on a SLURM cluster.
 #
-#   snakemake --profile profiles/slurm ...        (needs: pip install snakemake-executor-plugin-slurm)
+#   snakemake --profile profiles/slurm --workflow-profile none ...
+#                                (needs: pip install snakemake-executor-plugin-slurm)
+#
+# `--workflow-profile none` matters: snakemake otherwise also applies profiles/default (the local
+# profile: a workflow's profiles/default is used implicitly and wins over --profile key by key),
+# and its `cores: all` would override `cores: 1` below; the workflow then stops with an error
+# before submitting anything (check_cluster_cores in workflow/rules/common.smk).
 #
 # Keys are snakemake's command-line options without the leading "--"; anything given on the
 # command line overrides this file. Tested with snakemake 9.27.1 and
@@ -13,19 +19,26 @@ executor: slurm
 # How many SLURM jobs snakemake keeps submitted (queued or running) at once.
 jobs: 50
 
-# Cap on the CPUs a single submission may ask for. Grouped jobs (see group-components) sum
-# their resources; snakemake limits a group to this many cores and runs the rest of the group
-# one after another inside the allocation. A group asking for more CPUs than any node has would
-# stay PENDING forever.  >>> CHANGE to the CPUs of one node of your partition <<<
-cores: 2
+# CPUs of one group submission (see group-components), and the cap on any rule's threads.
+# Grouped jobs are sized as if they ran side by side up to this many cores, but the SLURM plugin
+# (2.8.0, with snakemake-executor-plugin-slurm-jobstep 0.6.1) runs the jobs of a group one after
+# another inside the allocation (plugin issue #469). With 1, a group asks for 1 CPU, the largest
+# memory of its jobs and the sum of their runtimes, which is what it uses. With 2 (measured on
+# the test cluster: a group of 4 jobs of runtime=2) it asks for 2 CPUs, twice the memory and
+# --time=4, runs exactly as long, and the second CPU idles; the --time then covers only half of
+# the jobs' runtimes. Every rule of this workflow is single-threaded, so 1 costs nothing. Raise
+# it only for multi-threaded rules, never above the CPUs of one node (such a submission would
+# stay PENDING forever).
+cores: 1
 
 # Failed jobs are resubmitted this many times; rules can grow their request with the attempt,
 # e.g.  resources: mem_mb=lambda wc, attempt: 2000 * attempt
 retries: 2
 
-# Resources of every rule that does not set its own. The workflow's simulation rules derive
-# runtime / mem_mb / cpus_per_task from the parameter point (a large-L job asks for more),
-# so these are only portable fallbacks.
+# Resources of every rule that does not set its own. The rules set theirs (workflow/rules/):
+# simulate's runtime grows with L, k_on0 and the batch size of its parameter point, operator's
+# mem_mb with the mesh; simulate asks for mem_mb=1000 (it peaks at ~330 MB for L = 300 d) and
+# every rule for one CPU. So these are only portable fallbacks.
 default-resources:
   # >>> CHANGE: your cluster's partition (sinfo -s lists them) <<<
   - slurm_partition=debug
@@ -37,11 +50,19 @@ default-resources:
   - mem_mb=1000         # MB per job (sbatch --mem)
   - cpus_per_task=1
 
-# Short jobs: groups of a rule's jobs submitted together as one SLURM job. A rule joins a group
-# with `group: "<name>"` in the Snakefile; "<name>=N" puts N connected components (here:
-# independent parameter points) into one submission. >>> CHANGE N to taste <<<
+# Short jobs: groups of jobs submitted together as one SLURM job, so that jobs of seconds do not
+# each pay a scheduler round trip. A rule joins a group with `group: "<name>"` in its .smk file;
+# "<name>=N" puts N connected components of the group's jobs (here: N independent jobs) into one
+# submission, which runs them one after another (see `cores` above). The workflow's groups:
+#   short      simulate (one batch of trajectories of one parameter point)
+#   summaries  aggregate (one scene's summary and fronts tables)
+#   plots      figure_* and paper_check
+# A failed job fails its whole group; a retry resubmits the group.  >>> CHANGE N to taste <<<
+# (keep N x a job's runtime below your partition's time limit; `cores: 1` sums the runtimes).
 group-components:
   - short=5
+  - summaries=9
+  - plots=6
 
 # ---- executor plugin settings (snakemake --help | grep -A3 -- --slurm-) --------------------
 # Poll job states with squeue, not sacct: sacct needs slurmdbd accounting, and without it fails
@@ -61,6 +82,10 @@ slurm-init-seconds-before-status-checks: 5
 
 # Keep going with independent jobs when one fails (after its retries), report all at the end.
 keep-going: true
+# Print the log file of a failed job (the SLURM log of a failed submission is kept anyway).
+show-failed-logs: true
+# The greedy scheduler: cheap per scheduling round (as in profiles/default).
+scheduler: greedy
 # Cluster file systems can lag: wait this long for an output file to appear on the submit host.
 latency-wait: 60
 printshellcmds: true

@@ -1,16 +1,24 @@
-"""Harness test of cluster submission against a real single-node SLURM (issue 5).
+"""The quick scene set on a real single-node SLURM (issue 5).
 
-Starts the cluster with .ci/slurm/start.sh unless one is already up, runs the tiny workflow in
-tests/slurm/Snakefile with `--executor slurm --profile profiles/slurm`, and checks that
-  * every job really went through sbatch (SLURM job ids recorded by the jobs, squeue history),
-  * the short "point" jobs were grouped into one submission,
-  * the outputs equal those of a local run (`--cores 2`),
-  * the job that fails on purpose on its first attempt is reported and completed by a retry.
+Starts the cluster with .ci/slurm/start.sh unless one is already up, runs the repository's
+Snakefile on config/quick.yaml with `--executor slurm --profile profiles/slurm
+--workflow-profile none` (the README's command), with one
+simulate job made to fail on its first attempt (config debug.fail_once, see
+workflow/rules/common.smk), and checks that
+  * Snakemake reports that job's failure, retries it, and the run still ends with exit 0;
+  * every expected output exists (figures, paper check, Parquet tables);
+  * the Parquet tables hold the same data (and metadata but the commit) as the local run of the same config
+    (session fixture `quick_local_run`, tests/conftest.py, shared with tests/test_workflow_e2e.py;
+    same seeds, so the same numbers; only the measured wall times `wall_s` may differ), and the
+    paper check is the same table;
+  * every job went through sbatch (SLURM's own record via squeue, one SLURM log per submission),
+    exactly one submission failed, and the short jobs were grouped (groups short, summaries,
+    plots; the profile's group-components), so there were far fewer submissions than jobs.
 Stops the daemons with .ci/slurm/stop.sh afterwards if this test started them.
 
 Needs root plus the packages from .ci/slurm/install.sh (the fixture runs it when something is
 missing). Outside CI the test is skipped when that is impossible; in CI (CI=true) it fails.
-Run:  pytest -m slurm tests/slurm -v
+Run:  pytest -m slurm tests/slurm -v -s
 """
 
 from __future__ import annotations
@@ -23,20 +31,25 @@ import signal
 import subprocess
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 import pytest
+import yaml
 
 pytestmark = pytest.mark.slurm
 
 REPO = Path(__file__).resolve().parents[2]
 CI_DIR = REPO / ".ci" / "slurm"
 PROFILE = REPO / "profiles" / "slurm"
-SNAKEFILE = Path(__file__).resolve().parent / "Snakefile"
-N_POINTS = 4
+OUT = "results/quick"
+# scene/point/trajs of the simulate job that fails on its first attempt (config debug.fail_once)
+FAIL_JOB = "thin_kon/k_on0~3/0-5"
+# columns that hold measured times, not results (they differ between any two runs)
+TIMING_COLUMNS = ["wall_s"]
 # seconds: a hung status loop must not eat CI's budget (snakemake ignores SIGTERM while it
 # still waits for jobs, so the whole process group gets SIGKILL)
-RUN_TIMEOUT = int(os.environ.get("FRONTPILE_SLURM_RUN_TIMEOUT", "480"))
+RUN_TIMEOUT = int(os.environ.get("FRONTPILE_SLURM_RUN_TIMEOUT", "900"))
 IN_CI = os.environ.get("CI", "").lower() in ("1", "true", "yes")
 
 
@@ -103,12 +116,10 @@ def slurm_cluster():
 
 
 def _run_snakemake(workdir: Path, extra: list[str]) -> tuple[int, str, float]:
-    """Run snakemake in workdir; return (exit code, combined log, seconds)."""
-    workdir.mkdir(parents=True, exist_ok=True)
-    shutil.copy(SNAKEFILE, workdir / "Snakefile")
+    """Run the repository's Snakefile in workdir; return (exit code, combined log, seconds)."""
     cmd = [
         sys.executable, "-m", "snakemake",
-        "--snakefile", str(workdir / "Snakefile"),
+        "--snakefile", str(REPO / "Snakefile"),
         "--directory", str(workdir),
         *extra,
     ]  # fmt: skip
@@ -134,75 +145,121 @@ def _run_snakemake(workdir: Path, extra: list[str]) -> tuple[int, str, float]:
     return rc, log, time.monotonic() - t0
 
 
-def _results(workdir: Path) -> dict[str, bytes]:
-    root = workdir / "results"
-    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+def _default_resources() -> list[str]:
+    """The profile's default-resources, with the partition replaced by this cluster's default."""
+    profile = yaml.safe_load((PROFILE / "config.yaml").read_text())
+    parts = subprocess.run(
+        ["sinfo", "-h", "-o", "%P"], capture_output=True, text=True, check=True
+    ).stdout.split()
+    default = next((p.rstrip("*") for p in parts if p.endswith("*")), parts[0])
+    res = [r for r in profile["default-resources"] if not r.startswith("slurm_partition=")]
+    return [f"slurm_partition={default}", *res]
 
 
-def test_slurm_run_matches_local_and_retries(slurm_cluster, tmp_path):
+def _files(root: Path) -> list[str]:
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*") if p.is_file())
+
+
+def _assert_same_table(path_a: Path, path_b: Path) -> None:
+    import pandas as pd
+
+    from frontpile.io import read_parquet_metadata
+
+    a, b = pd.read_parquet(path_a), pd.read_parquet(path_b)
+    drop = [c for c in TIMING_COLUMNS if c in a.columns]
+    # exact: same code, same seeds -> the same numbers. (A difference in the last bits means the
+    # simulator's code changed between the two runs, e.g. an edit in a developer's checkout.)
+    pd.testing.assert_frame_equal(a.drop(columns=drop), b.drop(columns=drop), check_exact=True, obj=str(path_a))
+    # provenance too (parameters, seeds, engine, version), except the commit: it names the
+    # checkout, which moves if a commit lands between the two runs of a developer's test session
+    meta_a, meta_b = read_parquet_metadata(path_a), read_parquet_metadata(path_b)
+    for meta in (meta_a, meta_b):
+        meta.pop("git_commit", None)
+    assert meta_a == meta_b, (path_a, meta_a, meta_b)
+
+
+def test_quick_set_on_slurm_matches_local_and_retries(slurm_cluster, quick_local_run, tmp_path):
     t_all = time.monotonic()
+    local = quick_local_run.work
 
-    # ---- local reference run: same workflow, same "seeds", no forced failure
-    local = tmp_path / "local"
-    rc, log_local, t_local = _run_snakemake(
-        local, ["--cores", "2", "--config", f"n_points={N_POINTS}"]
-    )
-    assert rc == 0, log_local[-3000:]
-    ref = _results(local)
-    assert len(ref) == N_POINTS + 2, sorted(ref)
-
-    # ---- the same on SLURM, with one job failing on its first attempt
-    remote = tmp_path / "slurm"
+    work = tmp_path / "slurm"
+    work.mkdir()
+    shutil.copytree(REPO / "config", work / "config")
+    (work / "fail_once.yaml").write_text(yaml.safe_dump({"debug": {"fail_once": FAIL_JOB}}))
     rc, log, t_slurm = _run_snakemake(
-        remote,
+        work,
         [
             "--executor", "slurm",
             "--profile", str(PROFILE),
-            # poll early: the test's jobs take seconds (profile default is 5 s)
+            # as the README says: without this, snakemake also applies profiles/default (the
+            # local profile, implicitly used as the workflow profile), whose cores: all the
+            # workflow refuses on SLURM (workflow/rules/common.smk, check_cluster_cores)
+            "--workflow-profile", "none",
+            "--configfile", "config/quick.yaml", "fail_once.yaml",
+            "--default-resources", *_default_resources(),
+            # poll early: most jobs take seconds (the profile's 5 s suits a real cluster)
             "--slurm-init-seconds-before-status-checks", "1",
-            "--retries", "1",
+            # one SLURM log per submission, so they can be counted below
             "--slurm-keep-successful-logs",
-            "--config", f"n_points={N_POINTS}", "fail_once=True",
         ],
     )  # fmt: skip
-    print(f"[slurm] local run {t_local:.1f} s, SLURM run {t_slurm:.1f} s")
-    assert rc == 0, log[-6000:]
+    print(f"[slurm] quick set: SLURM run {t_slurm:.0f} s (local run {quick_local_run.elapsed:.0f} s)")
+    assert rc == 0, log[-8000:]
 
-    # outputs equal those of the local run
-    assert _results(remote) == ref
+    # ---- the forced failure is reported by snakemake, and a retry completes the job. The job
+    # is one of a group's, so snakemake reports the group's SLURM job (and lists its jobs) and
+    # prints the failed job's log; the retry resubmits the whole group.
+    scene, point, trajs = FAIL_JOB.split("/")
+    job_log = f"{OUT}/logs/simulate/scene={scene}/point={point}/trajs={trajs}.log"
+    m = re.search(r"message: Error in group short\s*\n\s*log: (\S+/(\d+)\.log)(.*?)\nLogfile ", log, re.S)
+    assert m, log[-8000:]
+    failed_slurm_log, failed_id, jobs_listed = Path(m.group(1)), m.group(2), m.group(3)
+    assert job_log in jobs_listed, jobs_listed
+    assert f"forced failure of {FAIL_JOB} on attempt 1" in failed_slurm_log.read_text()
+    shown = log.find(f"Logfile {job_log}:")  # the job's own log, printed by snakemake
+    assert shown >= 0 and f"forced failure of {FAIL_JOB}" in log[shown : shown + 3000], log[-8000:]
+    assert log.count("Trying to restart job") == 1, log[-8000:]
+    assert re.search(r"^(\d+) of \1 steps \(100%\) done", log, re.M), log[-3000:]
+    # the job's log of the successful second attempt (same file) shows all its trajectories
+    assert "wrote trajectories:" in (work / job_log).read_text()
 
-    # the plugin used squeue (no accounting here: sacct would hang the run)
-    assert "Falling back to 'sacct'" not in log
+    # ---- every output of the local run exists, and the data are the same
+    assert _files(work / OUT / "figures") == _files(local / OUT / "figures")
+    assert len(_files(work / OUT / "figures")) >= 2 * 11
+    assert (work / OUT / "paper_check.md").stat().st_size > 0
+    tables = _files(local / OUT / "data")
+    assert tables and _files(work / OUT / "data") == tables
+    assert {t.split("/")[0] for t in tables} == {"trajectories", "peaks", "profiles", "stats", "summary", "fronts"}
+    for rel in tables:
+        _assert_same_table(work / OUT / "data" / rel, local / OUT / "data" / rel)
+    assert (work / OUT / "paper_check.csv").read_text() == (local / OUT / "paper_check.csv").read_text()
+
+    # ---- every job went through sbatch: SLURM's own record (finished jobs stay visible to
+    # squeue for MinJobAge = 600 s) ...
+    assert "Falling back to 'sacct'" not in log  # no accounting here: sacct would hang the run
     run_id = re.search(r"SLURM run ID: (\S+)", log).group(1)
-
-    # every job went through sbatch: job ids recorded inside the jobs ...
-    where = {p.name: p.read_text().split() for p in (remote / "where").iterdir()}
-    point_ids = {where[f"point_{i}.txt"][0] for i in range(N_POINTS)}
-    assert all(j.isdigit() for j in point_ids), where
-    # ... the short jobs were grouped into a single submission (group-components short=5)
-    assert len(point_ids) == 1, where
-    assert "Group job short" in log
-    # ... and the combine job that succeeded ran as a separate SLURM job, on attempt 2
-    assert where["combine.txt"][0].isdigit() and where["combine.txt"][0] not in point_ids
-    assert where["combine.txt"][1:] == ["attempt", "2"], where["combine.txt"]
-
-    # the forced failure is reported by snakemake, then retried
-    m = re.search(r"Error in rule combine:\s*\n\s*message: SLURM-job '(\d+)' failed", log)
-    assert m, log[-6000:]
-    failed_id = m.group(1)
-    assert "Trying to restart job" in log
-    assert re.search(r"Finished job(id)?: \d+ \(Rule: combine\)", log), log[-3000:]
-    # the failed job's SLURM log is kept and holds the job's own error
-    failed_log = remote / ".snakemake" / "slurm_logs" / "rule_combine" / f"{failed_id}.log"
-    assert "forced failure on attempt 1" in failed_log.read_text()
-
-    # SLURM's own view (finished jobs stay visible for MinJobAge): 1 group + 2 combine + summary
     sq = subprocess.run(
         ["squeue", "--states=all", "--noheader", "--format=%i|%T", "--name", run_id],
         capture_output=True, text=True, check=True,
     ).stdout  # fmt: skip
     states = dict(line.split("|") for line in sq.split())
     assert states.get(failed_id) == "FAILED", states
-    assert sorted(states.values()) == ["COMPLETED"] * 3 + ["FAILED"], states
-
-    print(f"[slurm] test body took {time.monotonic() - t_all:.1f} s")
+    assert sorted(states.values()) == ["COMPLETED"] * (len(states) - 1) + ["FAILED"], states
+    # ... one SLURM log per submission (.snakemake/slurm_logs/rule_<rule>/ or group_<group>_.../)
+    slurm_logs = work / ".snakemake" / "slurm_logs"
+    logged = {p.stem: p.relative_to(slurm_logs).parts[0] for p in slurm_logs.rglob("*.log")}
+    assert set(logged) == set(states), (logged, states)
+    submitted = re.findall(r"has been submitted with SLURM jobid (\d+)", log)
+    assert sorted(submitted) == sorted(states), (submitted, states)
+    # ... and grouping (profiles/slurm group-components short=5, summaries=9, plots=6): the
+    # simulate, aggregate, figure and paper-check jobs went only in groups, the operators alone
+    n_jobs = int(re.search(r"^total\s+(\d+)", log, re.M).group(1))
+    n_sim = len(list((work / OUT / "data" / "stats").rglob("*.parquet")))
+    kinds = Counter(kind.split("_")[0] + "_" + kind.split("_")[1] for kind in logged.values())
+    assert set(kinds) == {"rule_operator", "group_short", "group_summaries", "group_plots"}, kinds
+    # 35 simulate jobs in groups of 5 -> 7, plus the resubmitted group
+    assert 1 < kinds["group_short"] <= -(-n_sim // 5) + 1 < n_sim, kinds
+    assert "Group job short" in log and "Group job plots" in log
+    assert len(states) < n_jobs // 3, (len(states), n_jobs)  # the target rule `all` runs locally
+    print(f"[slurm] {n_jobs} jobs ({n_sim} simulate) in {len(states)} submissions {dict(kinds)}, "
+          f"1 failed on purpose; test body {time.monotonic() - t_all:.0f} s")

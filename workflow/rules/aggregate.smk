@@ -1,5 +1,8 @@
 # Per scene: one summary row per point (F_S, F_s with bootstrap CIs, peaks, fronts) and the
 # adhesive fronts of every stored profile.
+#
+# group "summaries": on a cluster (profiles/slurm, `group-components: summaries=N`) N scenes'
+# aggregations, seconds each, go into one submission. Local runs ignore groups.
 
 
 rule aggregate:
@@ -16,6 +19,8 @@ rule aggregate:
         scene=lambda wc: wc.scene,
         points=lambda wc: {pid: PLAN.points[(wc.scene, pid)].swept for pid in PLAN.scenes[wc.scene]},
         analysis=config["analysis"],
+    group:
+        "summaries"
     resources:
         mem_mb=2000,
         runtime=10,

@@ -23,6 +23,8 @@ rule paper_check:
     params:
         checks=config["paper_check"],
         model=config["model"],
+    group:
+        "plots"  # submitted together with figures on a cluster (see figures.smk)
     resources:
         mem_mb=1000,
         runtime=10,

@@ -1,14 +1,16 @@
 # What every rule shares: the checked config, the plan (scenes -> points -> batches, geometries),
 # path builders, input functions and wildcard constraints.
+import fnmatch
 import sys
 from pathlib import Path
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
 sys.path.insert(0, str(WORKFLOW_DIR / "scripts"))
 
-from plan import TABLES, make_plan, runtime_minutes  # noqa: E402  (workflow/scripts/plan.py)
+from plan import TABLES, ConfigError, make_plan, runtime_minutes  # noqa: E402  (workflow/scripts/plan.py)
 
 
 # ------------------------------------------------------------------ config: schema, then meaning
@@ -99,6 +101,40 @@ def simulate_runtime(wildcards):
     return runtime_minutes(point_of(wildcards), SCENES[wildcards.scene])
 
 
+# ------------------------------------------------------------- fault injection (tests only)
+# config `debug: {fail_once: "<scene>/<point>/<trajs>"}` (an fnmatch pattern over the simulate
+# jobs' wildcards, e.g. "thin_kon/k_on0~3/0-5") makes the matching simulate job(s) fail on their
+# first attempt; with --retries >= 1 the second attempt succeeds. tests/slurm/test_slurm.py uses it
+# to check that a failure on the cluster is reported and retried. Off by default (null): then the
+# rule gets neither the extra param nor the extra resource, so normal runs are not affected.
+FAIL_ONCE = (config.get("debug") or {}).get("fail_once")
+
+
+def simulate_job_id(wildcards):
+    return f"{wildcards.scene}/{wildcards.point}/{wildcards.trajs}"
+
+
+def fail_once_params():
+    """Extra simulate params: fail_once = True for the job(s) the pattern names (else nothing)."""
+    if not FAIL_ONCE:
+        return {}
+    return {"fail_once": lambda wc: fnmatch.fnmatchcase(simulate_job_id(wc), FAIL_ONCE)}
+
+
+def fail_once_resources():
+    """Extra simulate resource: the attempt number (1, then 2 on the first retry), for the script."""
+    if not FAIL_ONCE:
+        return {}
+    return {"attempt_no": lambda wc, attempt: attempt}
+
+
+if FAIL_ONCE and not any(
+    fnmatch.fnmatchcase(f"{s}/{pid}/{b}", FAIL_ONCE) for (s, pid), p in PLAN.points.items() for b in p.batches
+):
+    raise ConfigError(f"config: debug.fail_once: {FAIL_ONCE!r} matches no simulate job "
+                     "(pattern over <scene>/<point>/<trajs>, e.g. thin_kon/k_on0~3/0-5)")
+
+
 def operator_mem_mb(wildcards):
     g = PLAN.geometries[wildcards.geometry]
     nodes = (g["L"] / g["d"] * g["refine"] + 1) * (g["H"] / g["d"] * g["refine"] + 1)
@@ -119,3 +155,27 @@ def scene_inputs(scenes, tables=("summary", "fronts")):
                 files.extend(scene_batch_files(t, s))
         out[t] = files
     return out
+
+
+# ------------------------------------------------------------ cluster runs: groups on one core
+# The SLURM plugin runs the jobs of a group one after another (profiles/slurm, `cores`), so a
+# group must be sized for one core: then it asks for 1 CPU and the sum of its jobs' runtimes.
+# `snakemake --profile profiles/slurm` also applies profiles/default (snakemake uses a workflow's
+# profiles/default implicitly, and it wins over --profile), whose `cores: all` would size groups
+# for all of this host's cores, with a --time too short for their jobs. Stop before submitting.
+def check_cluster_cores():
+    plugin = workflow.executor_plugin
+    name = getattr(plugin, "name", "") or ""
+    cores = workflow.global_resources.get("_cores")
+    cores = getattr(cores, "value", cores)  # a snakemake Resource in 9.x, a plain int before
+    if name.endswith("slurm") and cores not in (None, 1):
+        raise WorkflowError(
+            f"--executor slurm with cores={cores}: the SLURM plugin runs a group's jobs one after "
+            "another, so groups must be sized for one core. Run with "
+            "`--profile profiles/slurm --workflow-profile none` (profiles/default, the local "
+            "profile, sets cores: all and is applied implicitly) or pass --cores 1."
+        )
+
+
+onstart:
+    check_cluster_cores()

@@ -1,5 +1,9 @@
 # The figure registry (config `figures`): one rule per figure, generated here in a loop.  Figure
 # rules only read tables, so restyling (config `plot`) never reruns a simulation.
+#
+# group "plots" (figures and the paper check, workflow/rules/check.smk): on a cluster
+# (profiles/slurm, `group-components: plots=N`) N of these jobs, seconds each, go into one
+# submission. Local runs ignore groups.
 
 
 def _figure_rule(name, spec):
@@ -24,6 +28,8 @@ def _figure_rule(name, spec):
             name=name,
             figure=spec,
             plot=config["plot"],
+        group:
+            "plots"
         resources:
             mem_mb=2000,
             runtime=10,

@@ -1,4 +1,8 @@
 # One job per parameter point and batch of trajectories (seeds first..last), four tidy tables.
+#
+# group "short": on a cluster (profiles/slurm, `group-components: short=N`) N of these jobs go
+# into one submission, so that short batches do not each pay a scheduler round trip. Local runs
+# ignore groups.
 
 
 rule simulate:
@@ -13,9 +17,14 @@ rule simulate:
         R + "/logs/simulate/scene={scene}/point={point}/trajs={trajs}.log",
     params:
         spec=simulate_spec,
+        **fail_once_params(),  # only with config debug.fail_once (tests), see common.smk
+    group:
+        "short"
     resources:
         mem_mb=1000,
-        runtime=simulate_runtime,
+        runtime=simulate_runtime,  # minutes, from L, k_on0 and the batch size of the point
+        cpus_per_task=1,
+        **fail_once_resources(),  # only with config debug.fail_once (tests), see common.smk
     threads: 1
     script:
         "../scripts/simulate.py"

@@ -23,6 +23,11 @@ from frontpile.simulate import Record, simulate, trajectory_seed  # noqa: E402
 
 log = setup_logging(snakemake)  # noqa: F821
 spec = snakemake.params.spec  # noqa: F821
+# Fault injection for the tests (config debug.fail_once, off by default; see rules/common.smk):
+# the chosen job fails on its first attempt, so that a retry has to complete it.
+if snakemake.params.get("fail_once") and snakemake.resources.get("attempt_no", 1) == 1:  # noqa: F821
+    raise RuntimeError(f"frontpile debug.fail_once: forced failure of {spec['scene']}/{spec['point']}/"
+                       f"{spec['first']}-{spec['last']} on attempt 1")
 out = snakemake.output  # noqa: F821
 p = make_params(spec["params"])
 op = load_operator(snakemake.input.operator, p)  # noqa: F821

@@ -1,0 +1,49 @@
+"""Fixtures shared by several test files.
+
+``quick_local_run``: one real local run of the quick scene set (config/quick.yaml, the repository's
+Snakefile, profiles/default, 2 cores) in a temporary working directory holding a copy of config/.
+It is session-scoped because it takes minutes: tests/test_workflow_e2e.py checks its outputs and
+incremental re-runs, and tests/slurm/test_slurm.py compares a SLURM run of the same set with it.
+Tests must not change anything under its results/.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+QUICK_TIMEOUT_S = 1800  # a hung run must not block CI forever (the run takes 3-9 min here)
+
+
+def snakemake_exe() -> str:
+    exe = Path(sys.executable).with_name("snakemake")
+    return str(exe) if exe.exists() else "snakemake"
+
+
+@dataclasses.dataclass(frozen=True)
+class QuickRun:
+    work: Path  # working directory (config/ copied in, outputs in results/quick/)
+    elapsed: float  # seconds
+    result: subprocess.CompletedProcess
+
+
+@pytest.fixture(scope="session")
+def quick_local_run(tmp_path_factory) -> QuickRun:
+    pytest.importorskip("snakemake")
+    work = tmp_path_factory.mktemp("quick")
+    shutil.copytree(ROOT / "config", work / "config")
+    cmd = [snakemake_exe(), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
+           "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", "--configfile", "config/quick.yaml"]
+    t0 = time.perf_counter()
+    res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=QUICK_TIMEOUT_S)
+    elapsed = time.perf_counter() - t0
+    print(f"[quick_local_run] local run of the quick set: {elapsed:.0f} s")
+    assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
+    return QuickRun(work=work, elapsed=elapsed, result=res)
