@@ -20,26 +20,39 @@ def replay(p, tr, upto):
     Starts from every existing spring on its own site and applies the logged breaks/attachments, so it
     checks the log itself as well (a break must hit an attached spring, an attachment a free site).
     """
+    att, site, occupied = initial_sites(p)
+    for e in range(upto + 1):
+        apply_logged_event(tr, e, att, site, occupied)
+    return att, site
+
+
+def initial_sites(p):
+    """Attached flags, sites and the site -> spring map of the initial state (every existing spring
+    on its own site)."""
     N = p.n_springs
     att = np.ones(N, bool)
     att[p.missing_springs()] = False
     site = np.where(att, np.arange(N), -(1 << 40)).astype(np.int64)
-    occupied = {int(s): i for i, s in enumerate(site) if att[i]}
-    for e in range(upto + 1):
-        i, j = int(tr.ev_spring[e]), int(tr.ev_site[e])
-        if tr.ev_kind[e] == kr.EV_BREAK:
-            assert att[i], f"event {e}: break of detached spring {i}"
-            assert site[i] == j, f"event {e}: spring {i} broke from site {j}, was on {site[i]}"
-            att[i] = False
-            del occupied[j]
-            site[i] = -(1 << 40)
-        else:
-            assert not att[i], f"event {e}: attachment of attached spring {i}"
-            assert j not in occupied, f"event {e}: spring {i} attached to occupied site {j}"
-            att[i] = True
-            site[i] = j
-            occupied[j] = i
-    return att, site
+    occupied = {int(site[i]): i for i in np.flatnonzero(att)}
+    return att, site, occupied
+
+
+def apply_logged_event(tr, e, att, site, occupied):
+    """Apply logged event e to the replayed state, checking it against that state (a break must hit
+    an attached spring on the logged site, an attachment a detached spring and a free site)."""
+    i, j = int(tr.ev_spring[e]), int(tr.ev_site[e])
+    if tr.ev_kind[e] == kr.EV_BREAK:
+        assert att[i], f"event {e}: break of detached spring {i}"
+        assert site[i] == j, f"event {e}: spring {i} broke from site {j}, was on {site[i]}"
+        att[i] = False
+        del occupied[j]
+        site[i] = -(1 << 40)
+    else:
+        assert not att[i], f"event {e}: attachment of attached spring {i}"
+        assert j not in occupied, f"event {e}: spring {i} attached to site {j} held by {occupied.get(j)}"
+        att[i] = True
+        site[i] = j
+        occupied[j] = i
 
 
 def fresh_state(op, p, att, site):
@@ -164,27 +177,11 @@ def replay_check(p, tr, op, samples=8, rel=1e-9, extra=()):
         return 0.0, 0.0
     idx = sorted(set(np.linspace(0, m - 1, min(samples, m)).astype(int).tolist()[: samples - 1]) | {m - 1}
                  | {int(e) for e in extra})
-    N = p.n_springs
-    att = np.ones(N, bool)
-    att[p.missing_springs()] = False
-    site = np.where(att, np.arange(N), -(1 << 40)).astype(np.int64)
-    occupied = {int(site[i]): i for i in np.flatnonzero(att)}
+    att, site, occupied = initial_sites(p)
     err, over = 0.0, 0.0
     want = set(idx)
-    kind, spring, where = tr.ev_kind, tr.ev_spring, tr.ev_site
     for e in range(m):
-        i, j = int(spring[e]), int(where[e])
-        if kind[e] == kr.EV_BREAK:
-            assert att[i] and site[i] == j, f"event {e}: break of spring {i} from site {j} it does not hold"
-            att[i] = False
-            del occupied[j]
-            site[i] = -(1 << 40)
-        else:
-            assert not att[i], f"event {e}: attachment of attached spring {i}"
-            assert j not in occupied, f"event {e}: spring {i} attached to site {j} held by {occupied.get(j)}"
-            att[i] = True
-            site[i] = j
-            occupied[j] = i
+        apply_logged_event(tr, e, att, site, occupied)
         if e in want:
             F, fm = fresh_F(op, p, att, site, tr.ev_u[e])
             err = max(err, abs(F - tr.ev_F_after[e]) / max(abs(F), p.f_b))

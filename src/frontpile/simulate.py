@@ -313,10 +313,11 @@ def simulate(
             f"dt: {dt:g} s would take {u_max / (p.V * dt):.3g} steps to reach u_max = {u_max:g} nm "
             f"(limit {MAX_STEPS:.0e}); use a larger dt or the exact engine"
         )
-    if estimated_events(p, u_max) > MAX_EVENTS:
+    n_est = estimated_events(p, u_max)
+    if n_est > MAX_EVENTS:
         raise ParameterError(
             f"parameter k_on0: {p.k_on0:g} /s with kBT = {p.kBT:g} pN nm, V = {p.V:g} nm/s and u_max = {u_max:g} nm would "
-            f"take an estimated {estimated_events(p, u_max):.2g} events (attach-break storm; budget "
+            f"take an estimated {n_est:.2g} events (attach-break storm; budget "
             f"{MAX_EVENTS:.0e}); lower k_on0 or kBT, raise V, or shorten u_max"
         )
     if prominence is None:

@@ -6,12 +6,11 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure, log_axis, profile_panel  # noqa: E402
+from figlib import Figure, log_axis, profile_panel, shear_off_panel  # noqa: E402
 
 import numpy as np  # noqa: E402
 import seaborn as sns  # noqa: E402
 
-from frontpile import analysis  # noqa: E402
 
 F = Figure(snakemake)  # noqa: F821
 vel, bellE, bellL, bellP = F.scenes
@@ -56,14 +55,7 @@ b.set_ylabel(r"mean $F$ in Phase 4 (pN)")
 s = F.summary(bellL).sort_values("L")
 s = s[np.isfinite(s["F_S"])]
 if len(s):
-    x = s["L"] / s["d"]
-    y = s["F_S"] / s["F0T_pN"]
-    err = np.vstack([(s["F_S"] - s["F_S_lo"]) / s["F0T_pN"], (s["F_S_hi"] - s["F_S"]) / s["F0T_pN"]])
-    c.errorbar(x, y, yerr=np.nan_to_num(err), marker="o", ms=4, lw=0, elinewidth=1, capsize=2, label=r"$F_S$")
-    if x.nunique() >= 2:
-        fit = analysis.fit_shear_off_vs_L(s["L"], s["F_S"], s["F0T_pN"], s["d"])
-        xx = np.linspace(0, x.max() * 1.05, 50)
-        c.plot(xx, fit["intercept"] + fit["slope"] * xx, color="C1", lw=1, label=f"slope {fit['slope']:.4f}")
+    shear_off_panel(c, s)
     c.legend(fontsize="x-small", frameon=False)
 else:
     F.empty(c)

@@ -162,6 +162,26 @@ def profile_panel(ax, prof: pd.DataFrame, row, snapshot_u=None, ref: pd.DataFram
     return u
 
 
+def shear_off_panel(ax, s: pd.DataFrame, annotate_n: bool = False):
+    """F_S / F_0T against L / d with bootstrap error bars and, with two or more L, the linear fit of
+    frontpile.analysis.fit_shear_off_vs_L (slope in the legend). ``s``: summary rows with finite F_S."""
+    from frontpile import analysis
+
+    x = s["L"] / s["d"]
+    y = s["F_S"] / s["F0T_pN"]
+    err = np.vstack([(s["F_S"] - s["F_S_lo"]) / s["F0T_pN"], (s["F_S_hi"] - s["F_S"]) / s["F0T_pN"]])
+    ax.errorbar(x, y, yerr=np.nan_to_num(err), marker="o", ms=4, capsize=2, lw=0, elinewidth=1, color="C0",
+                label=r"$F_S$")
+    if annotate_n:
+        for xi, yi, ni in zip(x, y, s["n_run"]):
+            ax.annotate(f"n={ni}", (xi, yi), textcoords="offset points", xytext=(3, -9), fontsize="xx-small")
+    if x.nunique() >= 2:
+        fit = analysis.fit_shear_off_vs_L(s["L"], s["F_S"], s["F0T_pN"], s["d"])
+        xx = np.linspace(0, x.max() * 1.05, 50)
+        ax.plot(xx, fit["intercept"] + fit["slope"] * xx, color="C1", lw=1,
+                label=f"slope {fit['slope']:.4f} ± {fit['stderr']:.4f}")
+
+
 def log_axis(ax, values, axis="x"):
     """Log scale with plain tick labels at the grid values."""
     from matplotlib.ticker import FixedLocator, NullFormatter, NullLocator

@@ -8,12 +8,11 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure, curve_panel, kon_dv, log_axis  # noqa: E402
+from figlib import Figure, curve_panel, kon_dv, log_axis, shear_off_panel  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from frontpile import analysis  # noqa: E402
 
 F = Figure(snakemake)  # noqa: F821
 curves_scene, kon_scene, *L_scenes = F.scenes
@@ -56,18 +55,7 @@ frames = [F.summary(sc) for sc in L_scenes]
 sL = pd.concat(frames, ignore_index=True).sort_values("L") if frames else pd.DataFrame()
 sL = sL[np.isfinite(sL["F_S"])] if len(sL) else sL
 if len(sL):
-    x = sL["L"] / sL["d"]
-    y = sL["F_S"] / sL["F0T_pN"]
-    err = np.vstack([(sL["F_S"] - sL["F_S_lo"]) / sL["F0T_pN"], (sL["F_S_hi"] - sL["F_S"]) / sL["F0T_pN"]])
-    d.errorbar(x, y, yerr=np.nan_to_num(err), marker="o", ms=4, capsize=2, lw=0, elinewidth=1, color="C0",
-               label=r"$F_S$")
-    for xi, yi, ni in zip(x, y, sL["n_run"]):
-        d.annotate(f"n={ni}", (xi, yi), textcoords="offset points", xytext=(3, -9), fontsize="xx-small")
-    if x.nunique() >= 2:
-        fit = analysis.fit_shear_off_vs_L(sL["L"], sL["F_S"], sL["F0T_pN"], sL["d"])
-        xx = np.linspace(0, x.max() * 1.05, 50)
-        d.plot(xx, fit["intercept"] + fit["slope"] * xx, color="C1", lw=1,
-               label=f"slope {fit['slope']:.4f} ± {fit['stderr']:.4f}")
+    shear_off_panel(d, sL, annotate_n=True)
     kdv = float(kon_dv(sL).iloc[0])
     d.legend(fontsize="x-small", frameon=False, title=rf"$k_{{on}}^0 d/V = {kdv:g}$", title_fontsize="x-small")
 else:
