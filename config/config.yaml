@@ -63,11 +63,11 @@ scenes:
     batch_size: 50
     u_max: 1.0     # F_S of the whole Phase 4 up to u = L; stopping early measures the transient
   thin_L_long:
-    description: "Fig. 1d: the longest interface, fewer trajectories (~20 s each)"
+    description: "Fig. 1d: the longest interface, 30 trajectories (~15-25 s each; config/faithful.yaml: 100)"
     params: {H: 100, k_on0: 3}
     grid: {L: [10000]}
-    trajectories: 4
-    batch_size: 1
+    trajectories: 30
+    batch_size: 5
     u_max: 1.0
   thin_profiles_L:
     description: "Fig. 2: force profiles for L = 150, 300, 500 d at k_on0 d/V = 0.06 and 0.6"
@@ -111,11 +111,11 @@ scenes:
     batch_size: 50
     u_max: 0.5     # Phase 4 starts near 0.1 L and is stationary after it
   thick_L_long:
-    description: "Fig. 3d: the longest interface, fewer trajectories (~30 s each)"
+    description: "Fig. 3d: the longest interface, 30 trajectories (~20-25 s each; config/faithful.yaml: 100)"
     params: {H: 1000, k_on0: 3}
     grid: {L: [10000]}
-    trajectories: 4
-    batch_size: 1
+    trajectories: 30
+    batch_size: 5
     u_max: 0.5
   thick_profiles_L:
     description: "Fig. 4, ED Fig. 3: force profiles for L = 300, 500, 1000 d, thick"
@@ -151,7 +151,7 @@ scenes:
     description: "Fig. 5a: sliding velocity, thin, L = 150 d, k_on0 = 3 /s"
     params: {L: 1500, H: 100, k_on0: 3}
     grid: {V: [10, 25, 50, 100, 250]}        # k_on0 d/V = 3, 1.2, 0.6, 0.3, 0.12
-    trajectories: 40
+    trajectories: 100
     batch_size: 20
     record: {curves: true, curve_points: 600}
   # ----------------------------------------------------------------- Bell (random) breaking

@@ -94,6 +94,27 @@ def test_L_sweeps_reach_1000_d_and_F_points_use_100_trajectories(full):
         assert all(p.n_traj == 100 for p in stochastic if p.params["k_on0"] > 0), scene
 
 
+def test_faithful_overlay_gives_every_stochastic_F_point_100_trajectories_and_keeps_the_batches(full):
+    """config/faithful.yaml: the paper's 100 trajectories at every F_s / F_S point (the default run
+    samples L = 1000 d with 30 and the Bell scenes with 10); the default run's batches are a subset
+    of its batches, so after `make paper` it only adds batches."""
+    cfg, plan = full
+    fcfg = validated(merged(load(), load("faithful.yaml")))
+    fplan = make_plan(fcfg, ROOT / "workflow")
+    assert fcfg.get("outdir", "results") == cfg.get("outdir", "results")
+    F_scenes = ("thin_kon", "thick_kon", "thin_L", "thin_L_long", "thick_L", "thick_L_long", "velocity", "bell_E",
+                "bell_L")
+    for scene in F_scenes:
+        pts = [fplan.points[(scene, p)] for p in fplan.scenes[scene]]
+        stochastic = [p for p in pts if p.params["k_on0"] > 0 or p.params["breaking"] == "bell"]
+        assert stochastic and all(p.n_traj == 100 for p in stochastic), scene
+    short = [s for s in F_scenes if any(plan.points[(s, p)].n_traj < 100 for p in plan.scenes[s]
+                                         if plan.points[(s, p)].params["k_on0"] > 0)]
+    assert short, "the default run samples some F points with fewer trajectories (else drop the overlay)"
+    for key, pt in plan.points.items():
+        assert set(pt.batches) <= set(fplan.points[key].batches), key
+
+
 def test_k_on0_zero_with_threshold_breaking_runs_once(full):
     cfg, plan = full
     zero = [p for p in plan.points.values() if p.params["k_on0"] == 0]
@@ -192,7 +213,7 @@ def test_bad_config_stops_before_any_job(workdir, case):
 
 
 def test_quick_and_full_dags_build(workdir):
-    for args in ([], ["--configfile", "config/quick.yaml"]):
+    for args in ([], ["--configfile", "config/quick.yaml"], ["--configfile", "config/faithful.yaml"]):
         res = snakemake(workdir, "--dry-run", "--quiet", "rules", *args)
         assert res.returncode == 0, res.stderr[-3000:]
         out = res.stdout + res.stderr

@@ -60,7 +60,7 @@ F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER = range(6)
 # float state ``stv``
 S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR, S_TR = range(7)
 # int state ``sti``
-I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP, I_NCHK = range(12)
+I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP, I_NCHK, I_NREFINE = range(13)
 
 
 # ----------------------------------------------------------------------------- linear algebra
@@ -126,11 +126,11 @@ def syrk_upper(P, W, m, alpha):
 def mirror_upper(P):
     """Copy the upper triangle of P onto the lower one (blocked transpose)."""
     n = P.shape[0]
-    B = 64
-    for i0 in range(0, n, B):
-        for j0 in range(0, i0 + 1, B):
-            for i in range(i0, min(i0 + B, n)):
-                for j in range(j0, min(j0 + B, i)):
+    B = 128  # measured: 4 ms against 7 ms for B = 64 at n = 2002
+    for j0 in range(0, n, B):
+        for i0 in range(j0, n, B):
+            for j in range(j0, min(j0 + B, n)):
+                for i in range(max(i0, j + 1), min(i0 + B, n)):
                     P[i, j] = P[j, i]
 
 
@@ -214,58 +214,60 @@ def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u, measure=Tru
 
 
 @njit(cache=True)
-def apply_K(Sc, cidx, cval, att, k, x):
-    """K_A x = Sc x + k sum_A C_i^T C_i x."""
-    v = np.dot(Sc, x)
+def apply_K(Sc, cidx, cval, att, k, Z):
+    """K_A z for each row z of Z, K_A = Sc + k sum_A C_i^T C_i (one BLAS dgemv per row: measured
+    1.5x faster than a two-row dgemm, which first copies Sc into its packed layout)."""
+    V = np.empty_like(Z)
+    for c in range(Z.shape[0]):
+        V[c] = np.dot(Sc, Z[c])
     for i in range(att.shape[0]):
         if att[i]:
             for e in range(2):
                 ci = cidx[i, e]
                 cv = cval[i, e]
-                t = k * sparse_dot(ci, cv, x)
-                for a in range(ci.shape[0]):
-                    if ci[a] >= 0:
-                        v[ci[a]] += t * cv[a]
-    return v
+                for c in range(Z.shape[0]):
+                    t = k * sparse_dot(ci, cv, Z[c])
+                    for a in range(ci.shape[0]):
+                        if ci[a] >= 0:
+                            V[c, ci[a]] += t * cv[a]
+    return V
 
 
 @njit(cache=True)
-def refine(Sc, cidx, cval, att, k, P0, Xs, gam, sti, z, r, scn):
-    """One step of iterative refinement of z with the current (updated) inverse; returns the
-    relative backward error max|K_A z - r| / (|K_A| |z| + |r|) measured before the step."""
+def backward_error(res, z, r, scn):
+    """Relative backward error max|res| / (|K_A| |z| + |r|), the worst of the rows."""
     worst = 0.0
-    m = sti[I_M]
-    for c in range(2):
-        res = r[c] - apply_K(Sc, cidx, cval, att, k, z[c])
+    for c in range(res.shape[0]):
         num = 0.0
         zn = 0.0
         rn = 0.0
-        for t in range(res.shape[0]):
-            num = max(num, abs(res[t]))
+        for t in range(res.shape[1]):
+            num = max(num, abs(res[c, t]))
             zn = max(zn, abs(z[c, t]))
             rn = max(rn, abs(r[c, t]))
         den = scn * zn + rn
         if den > 0 and num / den > worst:
             worst = num / den
-        dz = np.dot(P0, res)
+    return worst
+
+
+@njit(cache=True)
+def refine(P0, Xs, gam, sti, z, res):
+    """One step of iterative refinement of z with the current (updated) inverse, given the residual
+    res = r - K_A z of both rows."""
+    m = sti[I_M]
+    for c in range(2):
+        dz = np.dot(P0, res[c])
         for s in range(m):
-            coef = gam[s] * np.dot(Xs[s], res)
+            coef = gam[s] * np.dot(Xs[s], res[c])
             dz -= coef * Xs[s]
         z[c] += dz
-    return worst
 
 
 @njit(cache=True)
 def residual(Sc, cidx, cval, att, k, z, r, scn):
     """Relative backward error max|K_A z - r| / (|K_A| |z| + |r|) of the updated solution."""
-    worst = 0.0
-    for c in range(2):
-        res = r[c] - apply_K(Sc, cidx, cval, att, k, z[c])
-        den = scn * np.abs(z[c]).max() + np.abs(r[c]).max()
-        num = np.abs(res).max()
-        if den > 0 and num / den > worst:
-            worst = num / den
-    return worst
+    return backward_error(r - apply_K(Sc, cidx, cval, att, k, z), z, r, scn)
 
 
 @njit(cache=True)
@@ -537,12 +539,17 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
         if sti[I_SINCE] >= flg[F_REFACT]:
             refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u)
         elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % CHECK_EVERY == 0:
-            # iterative refinement keeps the updated solution at round-off (O(n^2)); only if it
-            # does not converge (the stored inverse itself went bad) is the inverse rebuilt (O(n^3))
-            refine(Sc, cidx, cval, att, k, P0, Xs, gam, sti, z, r, cst[C_SCN])
+            # iterative refinement keeps the updated solution at round-off (O(n^2)): the residual
+            # of both rows costs one pass over Sc; only if it is above RES_TOL is z refined, and
+            # only if one step does not bring it under RES_TOL (the stored inverse itself went bad)
+            # is the inverse rebuilt (O(n^3))
+            res = r - apply_K(Sc, cidx, cval, att, k, z)
             stv[S_ERR] = 0.0
-            if residual(Sc, cidx, cval, att, k, z, r, cst[C_SCN]) > RES_TOL:
-                refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u, False)
+            if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+                refine(P0, Xs, gam, sti, z, res)
+                sti[I_NREFINE] += 1
+                if residual(Sc, cidx, cval, att, k, z, r, cst[C_SCN]) > RES_TOL:
+                    refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u, False)
         affine(z, cidx, cval, cp, wa, wb)
         Fa, sa, na = friction(att, site, X, wa, wb, d, k, u)
         FR = reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u)

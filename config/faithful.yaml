@@ -1,0 +1,18 @@
+# The paper's own trajectory counts everywhere: 100 trajectories for every F_s / F_S point,
+# including the longest interfaces (L = 1000 d, thin and thick) and the Bell scenes, which the
+# default paper run (config/config.yaml) samples with 30 and 10 to stay near 30 minutes on 2 cores.
+# Overlaid on config/config.yaml, into the same results/ tree:
+#   snakemake --profile profiles/default --configfile config/faithful.yaml
+# After `make paper` this runs only the extra batches (batch sizes are unchanged) and then redraws
+# the figures and the paper check. Measured costs per trajectory (one core, 2026-12-13): L = 1000 d
+# thin 15-25 s, thick 20-25 s, Bell L = 500 d ~21 s, Bell L = 150 d ~0.4 s; in all about 9000 core
+# seconds more than the default run, i.e. ~75 min more on 2 cores.
+scenes:
+  thin_L_long:
+    trajectories: 100
+  thick_L_long:
+    trajectories: 100
+  bell_E:
+    trajectories: 100
+  bell_L:
+    trajectories: 100
