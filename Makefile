@@ -38,7 +38,7 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick bench
+.PHONY: paper quick bench faithful stale prune
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
 	$(SNAKEMAKE) --profile profiles/default
@@ -50,3 +50,13 @@ quick: $(STAMP)  ## quick scene set (a few minutes on 2 cores) -> results/quick/
 
 bench: $(STAMP)  ## speed against error (~20-25 min on 2 cores) -> results/bench/ (tables, figures, bench.md)
 	$(SNAKEMAKE) --profile profiles/default bench
+
+faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (~75 min more)
+	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml
+	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml --report results/report.html
+
+stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
+	$(PY) workflow/stale.py
+
+prune: $(STAMP)  ## move those files to results/stale/<UTC time>/ (nothing is deleted)
+	$(PY) workflow/stale.py --move

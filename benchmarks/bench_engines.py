@@ -95,6 +95,35 @@ def summarise_engines(df: pd.DataFrame) -> pd.DataFrame:
     return s
 
 
+def fold_cost(n: int, repeats: int = 3) -> float:
+    """CPU microseconds per event of the exact engine's fold at n interface DOFs: one fold of
+    ``default_n_updates(n)`` stored terms (mixed signs, as in a run), divided by the events that fill
+    the store (two terms per event, one per displacement component). It is the engine's O(n^2)
+    floor per event: the dense inverse takes every update."""
+    import time
+
+    from threadpoolctl import threadpool_limits
+
+    from frontpile import kernel as kr
+    from frontpile.simulate import default_n_updates
+
+    m = default_n_updates(n)
+    rng = np.random.default_rng(0)
+    A = rng.standard_normal((n, n))
+    P0 = A @ A.T / n + np.eye(n)
+    Xs = rng.standard_normal((m, n)) / np.sqrt(n)
+    gam = rng.choice([-1.0, 1.0], m) * rng.uniform(0.1, 1.0, m)
+    sti = np.zeros(16, np.int64)
+    best = np.inf
+    with threadpool_limits(1):  # as in simulate: one BLAS thread (idle BLAS threads would spin on the clock)
+        for _ in range(repeats + 1):  # the first call loads the compiled code
+            sti[kr.I_M] = m
+            c0 = time.process_time()
+            kr.fold(P0, Xs, gam, sti)
+            best = min(best, time.process_time() - c0) if _ else best
+    return best / (m / 2) * 1e6
+
+
 def run_scaling(cfg: dict, model: dict | None = None) -> pd.DataFrame:
     """One row per trajectory: H, L, N, interface DOFs, operator build and factorisation time,
     events, wall and CPU time and the CPU cost per event (exact engine, stopped early)."""
@@ -113,6 +142,7 @@ def run_scaling(cfg: dict, model: dict | None = None) -> pd.DataFrame:
             warm, _, c_fac = timed(simulate, p, operator=op, u_max=0.1 * p.d)  # the initial factorisation
             t_fac = warm.setup_s
             u_max = min(cfg["u_max_d"] * p.d, 1.4 * p.L)
+            fold_us = fold_cost(op.n_b)
             n_traj = int(cfg["trajectories"]) if p.n_springs <= int(cfg["large_N"]) else int(cfg["large_trajectories"])
             for i in range(n_traj):
                 tr, _, cpu = timed(simulate, p, seed=i, operator=op, u_max=u_max,
@@ -124,6 +154,7 @@ def run_scaling(cfg: dict, model: dict | None = None) -> pd.DataFrame:
                              "u_end_nm": tr.u_end, "u_end_d": tr.u_end / p.d, "stop_reason": tr.stop_reason,
                              "us_per_event": cpu / ne * 1e6 if ne else float("nan"),
                              "us_per_event_wall": tr.wall_s / ne * 1e6 if ne else float("nan"),
+                             "fold_us_per_event": fold_us,
                              "events_per_d": ne / (tr.u_end / p.d) if tr.u_end > 0 else float("nan")})
                 log(f"  scaling H={H_d}d L={L_d}d seed {i}: operator {t_op:.1f} s ({c_op:.1f} s CPU), factorisation "
                     f"{c_fac:.1f} s CPU, {ne} events in {tr.wall_s:.1f} s ({cpu:.1f} s CPU, "
@@ -189,16 +220,17 @@ def markdown_scaling(df: pd.DataFrame, fits: pd.DataFrame) -> str:
         N=("N", "first"), n_b=("n_b", "first"), operator_s=("operator_cpu_s", "first"),
         operator_wall=("operator_s", "first"), setup_s=("setup_cpu_s", "first"), cpu=("cpu_s", "sum"),
         wall=("wall_s", "sum"), ev=("n_events", "sum"), u_end_d=("u_end_d", "mean"), traj=("seed", "count"),
-        stop=("stop_reason", lambda x: ",".join(sorted(set(x)))))
+        stop=("stop_reason", lambda x: ",".join(sorted(set(x)))),
+        fold=("fold_us_per_event", "first") if "fold_us_per_event" in df else ("cpu_s", lambda x: np.nan))
     L = ["**Cost against interface size** (exact engine, CPU time of one core; operator built from scratch; "
          "trajectories stopped after their first Phase-4 peaks or a fixed sliding distance):", "",
          "| H/d | L/d | springs N | interface DOFs | operator build (s) | initial factorisation (s) | trajectories | "
-         "events | sliding (d) | us / event | us / event (wall) |",
-         "|---|---|---|---|---|---|---|---|---|---|---|"]
+         "events | sliding (d) | us / event | us / event (wall) | of which fold (us) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for _, r in agg.iterrows():
         L.append(f"| {r['H_d']:g} | {r['L_d']:g} | {r['N']} | {r['n_b']} | {r['operator_s']:.1f} | "
                  f"{r['setup_s']:.1f} | {r['traj']} | {r['ev'] / r['traj']:.0f} | {r['u_end_d']:.0f} | "
-                 f"{r['cpu'] / r['ev'] * 1e6:.0f} | {r['wall'] / r['ev'] * 1e6:.0f} |")
+                 f"{r['cpu'] / r['ev'] * 1e6:.0f} | {r['wall'] / r['ev'] * 1e6:.0f} | {r['fold']:.0f} |")
     L += ["", "Fitted exponents q of cost ~ N^q (least squares in log-log; ± standard error):", "",
           "| H/d | measure | all sizes | three largest |", "|---|---|---|---|"]
     names = {"us_per_event": "time per event", "operator_s": "operator build", "setup_s": "initial factorisation",
@@ -210,5 +242,8 @@ def markdown_scaling(df: pd.DataFrame, fits: pd.DataFrame) -> str:
         L.append(f"| {H_d:g} | {names[m]} | {a['exponent']:.2f}{se} (N = {a['N_min']}-{a['N_max']}) | "
                  f"{t['exponent']:.2f} |")
     L += ["", "(*) over the measured window only (it ends before Phase 4 for the largest thin strips), so not "
-          "the steady-sliding event rate."]
+          "the steady-sliding event rate.",
+          "Fold: the CPU cost per event of folding the stored rank-1 terms into the dense inverse (BLAS dsyrk + "
+          "mirror), timed alone on random data of the same size; it is O(n^2) per event by construction, the floor "
+          "of a dense-inverse engine."]
     return "\n".join(L) + "\n"

@@ -13,6 +13,7 @@ tests/slurm/test_slurm.py compares its SLURM run with), then:
 from __future__ import annotations
 
 import re
+import shutil
 import subprocess
 import sys
 from collections import Counter
@@ -171,3 +172,32 @@ def test_a_plot_setting_reruns_only_figures(run):
     jobs = planned_jobs(snakemake(work, "--dry-run", *args))
     rules = Counter(r for r, _ in jobs)
     assert rules == Counter({f"figure_{f}": 1 for f in FIGURES}), jobs
+
+
+def test_stale_files_are_listed_and_moved_aside_not_deleted(run):
+    """workflow/stale.py: a batch file of a point the config no longer has is listed (Snakemake's
+    --list-untracked, restricted to <outdir>/data and operators), and --move moves it, byte for
+    byte, to <outdir>/stale/<time>/; every planned file stays and the workflow still has nothing to do."""
+    work = run[0]
+    peaks = work / OUT / "data" / "peaks"
+    src = sorted(peaks.rglob("*.parquet"))[0]
+    fake = peaks / "scene=thin_kon" / "point=k_on0~999" / "trajs=0-5.parquet"
+    fake.parent.mkdir(parents=True)
+    shutil.copy(src, fake)
+    tracked = sorted(p for p in (work / OUT / "data").rglob("*.parquet") if p != fake)
+    cmd = [sys.executable, str(ROOT / "workflow" / "stale.py"), "--outdir", OUT, "--", "--directory", str(work),
+           "--configfile", "config/quick.yaml"]
+    try:
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        assert res.returncode == 0, res.stderr[-3000:]
+        assert [ln for ln in res.stdout.splitlines() if ln.strip()] == [str(fake.relative_to(work))]
+        res = subprocess.run(cmd[:2] + ["--move"] + cmd[2:], capture_output=True, text=True, timeout=300)
+        assert res.returncode == 0, res.stderr[-3000:]
+        assert not fake.exists()
+        moved = list((work / OUT / "stale").rglob("trajs=0-5.parquet"))
+        assert len(moved) == 1 and moved[0].read_bytes() == src.read_bytes()
+        assert sorted((work / OUT / "data").rglob("*.parquet")) == tracked
+        assert planned_jobs(snakemake(work, "--dry-run", "--configfile", "config/quick.yaml")) == []
+    finally:
+        shutil.rmtree(fake.parent, ignore_errors=True)
+        shutil.rmtree(work / OUT / "stale", ignore_errors=True)
