@@ -4,9 +4,10 @@
 # Overlaid on config/config.yaml, into the same results/ tree:
 #   snakemake --profile profiles/default --configfile config/faithful.yaml
 # After `make paper` this runs only the extra batches (batch sizes are unchanged) and then redraws
-# the figures and the paper check. Measured costs per trajectory (one core, 2026-12-13): L = 1000 d
-# thin 15-25 s, thick 20-25 s, Bell L = 500 d ~21 s, Bell L = 150 d ~0.4 s; in all about 9000 core
-# seconds more than the default run, i.e. ~75 min more on 2 cores.
+# the figures and the paper check. Per-trajectory costs in the default run of 2026-12-13 (2 jobs
+# at a time on the 2-core machine): L = 1000 d thin 20.4 s, thick 18.5 s; Bell L = 150-500 d 7.9 s
+# on average, Bell L = 150 d (bell_E) 0.2 s. The extra 70 + 70 + 270 + 1080 trajectories are about
+# 5200 core seconds, i.e. ~45 min more on 2 cores.
 scenes:
   thin_L_long:
     trajectories: 100

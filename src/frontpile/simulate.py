@@ -216,17 +216,13 @@ def initial_state(op: Operator, p: Params):
     key = (op.key, p.k, tuple(missing.tolist()))
     P = _P_CACHE.get(key)
     if P is None:
-        K = kr.system_matrix(op.Sc, op.cidx, op.cval, exists, p.k)
-        try:
-            c = np.linalg.cholesky(K)
-        except np.linalg.LinAlgError:
+        P = kr.system_matrix(op.Sc, op.cidx, op.cval, exists, p.k)
+        ok = kr.spd_inverse(P)  # Cholesky inverse in place (LAPACK dpotrf + dpotri)
+        if not ok:
             raise ModelStateError(
                 "state not solvable: the interface system is singular at u = 0 "
                 f"(grip={p.grip}, {int(exists.sum())} springs attached)"
-            ) from None
-        ci = np.linalg.inv(c)
-        P = ci.T @ ci
-        P = 0.5 * (P + P.T)
+            )
         if len(_P_CACHE) > 4:
             _P_CACHE.clear()
         _P_CACHE[key] = P
