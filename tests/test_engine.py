@@ -327,6 +327,21 @@ def test_fold_is_the_signed_rank_k_update(n, m):
     assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()
 
 
+@pytest.mark.parametrize("n", [1, 7, 300])
+def test_spd_inverse_is_the_inverse_and_refuses_an_indefinite_matrix(n):
+    """spd_inverse() (LAPACK dpotrf + dpotri on one triangle, then mirrored) equals the inverse
+    to round-off, exactly symmetric; a matrix with a negative eigenvalue is refused (False)."""
+    rng = np.random.default_rng(n)
+    A = rng.standard_normal((n, n))
+    K = A @ A.T + n * np.eye(n)
+    got = K.copy()
+    assert kr.spd_inverse(got)
+    assert np.array_equal(got, got.T)
+    assert np.abs(got @ K - np.eye(n)).max() <= 1e-13
+    B = K - (np.linalg.eigvalsh(K).max() + 1.0) * np.outer(np.eye(n)[0], np.eye(n)[0])
+    assert not kr.spd_inverse(B.copy())
+
+
 def test_event_storm_refused_up_front():
     """k_on0 = 1e4 /s with kBT 1000x the default and V / 1000: every attachment is soon broken again
     (~1e6 events per nm); refused before any work, naming k_on0, instead of running for days."""
