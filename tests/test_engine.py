@@ -371,3 +371,28 @@ def test_event_budget_stops_a_running_trajectory(monkeypatch):
     monkeypatch.setattr(sim, "estimated_events", lambda p, u_max: 0.0)  # only the runtime guard acts
     with pytest.raises(ModelStateError, match=r"^event budget: .* events recorded by u = "):
         simulate(p, u_max=u_max)
+
+
+def test_interpreted_kernel_takes_the_same_events_as_the_compiled_one():
+    """NUMBA_DISABLE_JIT=1 runs the same loop as plain Python, with numpy / scipy standing in for the
+    BLAS / LAPACK symbols the compiled code calls (fold, initial inverse): same events, same forces."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    from frontpile.simulate import simulate
+
+    over = {"L": 300.0, "H": 100.0, "k_on0": 3.0}
+    code = ("import json; from frontpile import make_params; from frontpile.simulate import simulate; "
+            f"t = simulate(make_params({over!r}), seed=2, u_max=150.0, n_updates=4); "
+            "print(json.dumps({'kind': t.ev_kind.tolist(), 'spring': t.ev_spring.tolist(), "
+            "'F': t.ev_F_after.tolist()}))")
+    res = subprocess.run([sys.executable, "-c", code], env={**os.environ, "NUMBA_DISABLE_JIT": "1"},
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    got = json.loads(res.stdout.strip().splitlines()[-1])
+    want = simulate(make_params(over), seed=2, u_max=150.0, n_updates=4)
+    assert len(want.ev_kind) > 20  # breaks and attachments, several folds of 4 terms
+    assert got["kind"] == want.ev_kind.tolist() and got["spring"] == want.ev_spring.tolist()
+    assert np.allclose(got["F"], want.ev_F_after, rtol=1e-9, atol=1e-9)

@@ -940,3 +940,27 @@ def run_stepped(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, o
 @njit(cache=True)
 def seed_rng(seed):
     np.random.seed(seed)
+
+
+# ----------------------------------------------------------------------------- interpreted mode
+# With NUMBA_DISABLE_JIT=1 (the bench's compiled-against-interpreted comparison, debugging) the
+# registered BLAS / LAPACK symbols cannot be called from Python; the same operations go through
+# numpy / scipy instead.
+from numba.core import config as _nb_config  # noqa: E402
+
+if _nb_config.DISABLE_JIT:
+    import scipy.linalg.lapack as _lapack
+
+    def syrk_upper(P, W, m, alpha):  # noqa: F811
+        iu = np.triu_indices(P.shape[0])
+        P[iu] += alpha * (W[:m].T @ W[:m])[iu]
+
+    def spd_inverse(A):  # noqa: F811
+        c, info = _lapack.dpotrf(A, lower=False)
+        if info != 0:
+            return False
+        inv, info = _lapack.dpotri(c, lower=False)
+        if info != 0:
+            return False
+        A[:, :] = np.triu(inv) + np.triu(inv, 1).T
+        return True
