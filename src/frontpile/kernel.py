@@ -49,8 +49,9 @@ WHY_ROLLER = 1  # a roller grip and the last attached spring breaks: nothing hol
 WHY_ILLCOND = 2  # a Sherman-Morrison denominator vanished: the interface system is numerically singular
 # an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
 ERR_REFACTOR = 1e-11
-# every CHECK_EVERY events (64: measured 14 % faster than 16 at the thin default, same invariants) the updated solution gets one step of iterative refinement; if its relative
-# backward error is still above RES_TOL, the inverse is rebuilt from scratch
+# every CHECK_EVERY events (64: measured 14 % faster than 16 at the thin default, same invariants)
+# the relative backward error of the updated solution is measured; above RES_TOL the solution gets
+# up to REFINE_STEPS steps of iterative refinement, and if it is still above, the inverse is rebuilt
 CHECK_EVERY = 64
 RES_TOL = 1e-13
 REFINE_STEPS = 3
@@ -566,8 +567,8 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
         elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % CHECK_EVERY == 0:
             # iterative refinement keeps the updated solution at round-off (O(n^2)): the residual
             # of both rows costs one pass over Sc; only if it is above RES_TOL is z refined, and
-            # only if one step does not bring it under RES_TOL (the stored inverse itself went bad)
-            # is the inverse rebuilt (O(n^3))
+            # only if REFINE_STEPS steps do not bring it under RES_TOL (the stored inverse itself
+            # went bad) is the inverse rebuilt (O(n^3))
             res = r - apply_K(Sc, cidx, cval, att, k, z)
             stv[S_ERR] = 0.0
             if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
