@@ -63,7 +63,7 @@ scenes:
     batch_size: 50
     u_max: 1.0     # F_S of the whole Phase 4 up to u = L; stopping early measures the transient
   thin_L_long:
-    description: "Fig. 1d: the longest interface, 30 trajectories (~15-25 s each; config/faithful.yaml: 100)"
+    description: "Fig. 1d: the longest interface, 30 trajectories (config/faithful.yaml: 100)"
     params: {H: 100, k_on0: 3}
     grid: {L: [10000]}
     trajectories: 30
@@ -111,7 +111,7 @@ scenes:
     batch_size: 50
     u_max: 0.5     # Phase 4 starts near 0.1 L and is stationary after it
   thick_L_long:
-    description: "Fig. 3d: the longest interface, 30 trajectories (~20-25 s each; config/faithful.yaml: 100)"
+    description: "Fig. 3d: the longest interface, 30 trajectories (config/faithful.yaml: 100)"
     params: {H: 1000, k_on0: 3}
     grid: {L: [10000]}
     trajectories: 30

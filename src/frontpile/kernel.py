@@ -70,7 +70,7 @@ F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER = range(6)
 # float state ``stv``
 S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR, S_TR = range(7)
 # int state ``sti``
-I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP, I_NCHK, I_NREFINE = range(13)
+I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP, I_NCHK = range(12)
 
 
 # ----------------------------------------------------------------------------- linear algebra
@@ -216,12 +216,14 @@ def refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u, measure=Tru
     P = np.linalg.inv(K)
     P0[:, :] = 0.5 * (P + P.T)
     sti[I_M] = 0
-    # the fresh solution from the fresh inverse, with two steps of iterative refinement
-    zn0 = np.dot(P0, r[0])
-    zn1 = np.dot(P0, r[1])
+    # the fresh solution from the fresh inverse (no stored terms now), with two refinement steps
+    zn = np.empty_like(z)
+    for c in range(2):
+        zn[c] = np.dot(P0, r[c])
     for _ in range(2):
-        zn0 += np.dot(P0, r[0] - np.dot(K, zn0))
-        zn1 += np.dot(P0, r[1] - np.dot(K, zn1))
+        refine(P0, Xs, gam, sti, zn, r - np.dot(zn, K))
+    zn0 = zn[0]
+    zn1 = zn[1]
     # drift: error of the updated displacement field u_b(u) = z0 + z1 u at the current u, and of its
     # slope z1, each relative to its own size
     e0 = 0.0
@@ -576,7 +578,6 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
                 ok = False
                 for _ in range(REFINE_STEPS):
                     refine(P0, Xs, gam, sti, z, res)
-                    sti[I_NREFINE] += 1
                     res = r - apply_K(Sc, cidx, cval, att, k, z)
                     if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
                         ok = True

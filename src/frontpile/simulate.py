@@ -88,7 +88,6 @@ class Trajectory:
     setup_s: float
     wall_s: float
     stop_reason: str = "u_max"
-    n_refine: int = 0  # iterative-refinement steps the periodic residual check asked for
 
     # -------------------------------------------------------------- curves
     def polyline(self):
@@ -363,7 +362,7 @@ def simulate(
     flg[kr.F_REFACT] = int(refactor_every)
     flg[kr.F_OFF] = off
     stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
-    sti = np.zeros(13, np.int64)
+    sti = np.zeros(12, np.int64)
     sti[kr.I_NORIG] = int(orig.sum())
     sti[kr.I_NATT] = int(att.sum())
     snap_u, snap_label = _snapshot_grid(p, record, u_max)
@@ -386,7 +385,7 @@ def simulate(
         snap_u=snap_u[: int(sti[kr.I_SNAP])], snap_label=snap_label[: int(sti[kr.I_SNAP])],
         snap=snap[: int(sti[kr.I_SNAP])], n_original=int(orig.sum()),
         drift=float(stv[kr.S_DRIFT]) if sti[kr.I_NCHK] else float("nan"),
-        n_refactor=int(sti[kr.I_NREF]), n_refine=int(sti[kr.I_NREFINE]), setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
+        n_refactor=int(sti[kr.I_NREF]), setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
     )
 
 
