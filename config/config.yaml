@@ -255,6 +255,10 @@ paper_check:
   velocity: {scenes: [velocity], tolerance: 0.0}
   defects: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}
   fronts_grow_with_L: {scenes: [thin_profiles_L], tolerance: 0.0}
+  # Context rows (holds = "context", not stated numbers): the slope of the mean largest Phase-4 peak
+  # F_s against L, the paper's slope under that other reading of "the average of the peak forces".
+  context_slope_F_s_thin: {scenes: [thin_L, thin_L_long], tolerance: 0.3}
+  context_slope_F_s_thick: {scenes: [thick_L, thick_L_long], tolerance: 0.3}
 
 # Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
 # workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;

@@ -15,6 +15,7 @@ from frontpile.analysis import (
     find_fronts,
     find_peaks_F,
     fit_shear_off_vs_L,
+    front_decay_length,
     mean_over_u,
     phase4_onset,
     phase4_peak_summary,
@@ -465,6 +466,16 @@ def test_single_kendall_front():
     assert len(mirrored) == 1 and mirrored["direction"].iloc[0] == -1
     perm = np.random.default_rng(0).permutation(x.size)
     assert count_fronts(x[perm], f[perm], att[perm], F_B) == 1
+
+
+def test_front_decay_length_recovers_the_tail_of_the_largest_front():
+    x, f, att = kendall(l=13.0)
+    assert front_decay_length(x, f, att, F_B) == pytest.approx(13.0 * D, rel=1e-9)
+    assert front_decay_length(-x, f, att, F_B) == pytest.approx(13.0 * D, rel=1e-9)  # facing -x
+    # two fronts: the one with the larger load (longer tail) is measured
+    x2, f2, att2 = piled([40, 90], [10, 10], [4.0, 20.0])
+    assert front_decay_length(x2, f2, att2, F_B) == pytest.approx(20.0 * D, rel=1e-9)
+    assert np.isnan(front_decay_length(x, np.full(x.size, 0.3 * F_B), att, F_B))  # no front
 
 
 def test_front_at_interface_end():

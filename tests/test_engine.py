@@ -149,6 +149,29 @@ def test_thin_default_peak_near_paper_140pN():
     assert F > p.F0T  # Kendall (129 pN) underestimates the FE peak
 
 
+def test_thin_front_decays_at_the_shear_lag_length_as_H_goes_to_zero():
+    """Closed form: a membrane strip on springs has an exponential front of length
+    sqrt(E H b d / k) (= F_0T d / f_b). The FE front's tail approaches it as H / l -> 0, with the
+    deviation (shear through the thickness) falling at second order in H / l."""
+    from frontpile import analysis
+
+    ratios, h = [], []
+    for H in (10, 20, 50, 100):  # 1, 2, 5, 10 d
+        p = make_params({"L": 1500, "H": H, "k_on0": 0})
+        tr = simulate(p, u_max=0.06 * p.L, record=Record(profiles_at=(0.05,)))
+        pr = tr.profiles()
+        ell = analysis.shear_lag_length(p.E, p.H, p.d, p.k)
+        assert ell * p.f_b / p.d == pytest.approx(p.F0T, rel=1e-12)
+        lam = analysis.front_decay_length(pr["x_nm"], pr["f_pN"], pr["attached"], p.f_b)
+        ratios.append(lam / ell)
+        h.append(H / ell)
+    dev = np.array(ratios) - 1
+    assert abs(dev[0]) < 0.03, ratios
+    assert np.all(np.diff(dev) > 0), ratios
+    rate = np.polyfit(np.log(h), np.log(dev), 1)[0]
+    assert 1.5 < rate < 3.0, (rate, ratios)
+
+
 def test_node_coupling_creeps_patch_converges():
     def peak(c, r):
         p = make_params({"L": 600, "H": 100, "k_on0": 0, "coupling": c, "refine": r})

@@ -95,7 +95,11 @@ def test_paper_check_covers_every_stated_number(run):
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     assert set(table["check"]) == set(config["paper_check"])
     assert {"paper", "ours", "ours_lo", "ours_hi", "tolerance", "holds", "rule"} <= set(table.columns)
-    assert set(table["holds"]) <= {"yes", "no"}, table[["check", "holds", "note"]]
+    stated = table[~table["check"].str.startswith("context_")]
+    assert set(stated["holds"]) <= {"yes", "no"}, stated[["check", "holds", "note"]]
+    context = table[table["check"].str.startswith("context_")]
+    assert len(context) == 2 and set(context["holds"]) == {"context"}, context[["check", "holds", "note"]]
+    assert context["rule"].str.contains("ours / paper = ").all()
     assert table["ours"].notna().all()
     row = table.set_index("check").loc["kendall"]
     assert abs(row["ours"] - 129.1) < 0.1 and row["holds"] == "yes"

@@ -138,6 +138,8 @@ __all__ = [
     "shear_off",
     "find_fronts",
     "count_fronts",
+    "front_decay_length",
+    "shear_lag_length",
     "fit_shear_off_vs_L",
 ]
 
@@ -731,6 +733,57 @@ def count_fronts(x, f, attached=None, f_b: float = 10.0, **rule) -> int:
     (1, 0)
     """
     return int(len(find_fronts(x, f, attached, f_b, **rule)))
+
+
+def front_decay_length(x, f, attached=None, f_b: float = 10.0, lo: float = 0.01, hi: float = 0.5, **rule) -> float:
+    """e-folding length of the tail of the largest front of a profile (units of ``x``).
+
+    The front is the one of :func:`find_fronts` (``**rule``; its extent traced down to
+    ``lo * f_b``) with the largest summed load.  Over its springs with load between ``lo * f_b``
+    and ``hi * f_b``, ``ln |f|`` is fitted linearly against the distance from the tip; the result
+    is ``-1 / slope``.  NaN if the profile has no front or fewer than three springs in that band.
+    A thin strip's shear-lag front is exponential with the length :func:`shear_lag_length`.
+
+    Examples
+    --------
+    >>> x = 10.0 * np.arange(200)
+    >>> f = np.where(x <= 1500, 9.0 * np.exp(-(1500 - x) / 130.0), 0.0)
+    >>> round(front_decay_length(x, f, x <= 1500, 10.0), 6)
+    130.0
+    """
+    x = np.asarray(x, dtype=float).reshape(-1)
+    g = np.abs(np.asarray(f, dtype=float).reshape(-1))
+    att = np.ones(x.size, bool) if attached is None else np.asarray(attached, bool).reshape(-1)
+    order = np.argsort(x, kind="stable")
+    x, g, att = x[order], g[order], att[order]
+    rule = {"extent_fraction": lo, **rule}
+    fr = find_fronts(x, g, att, f_b, **rule)
+    if fr.empty:
+        return float("nan")
+    best = fr.loc[fr["force_sum"].idxmax()]
+    a, b = int(best["i_first"]), int(best["i_last"])
+    idx = np.arange(a, b + 1)
+    band = idx[att[idx] & (g[idx] >= lo * f_b) & (g[idx] <= hi * f_b)]
+    if band.size < 3:
+        return float("nan")
+    slope = np.polyfit(np.abs(x[band] - best["x_tip"]), np.log(g[band]), 1)[0]
+    return float(-1.0 / slope) if slope < 0 else float("inf")
+
+
+def shear_lag_length(E: float, H: float, d: float, k: float, b: float = 1.0) -> float:
+    """Shear-lag length ``sqrt(E H b d / k)`` of a thin strip on springs of stiffness k every d.
+
+    A membrane (no shear, no bending) strip of axial stiffness ``E H b`` on a bed of stiffness
+    ``k / d`` per length obeys ``E H b u'' = (k / d) u``: a loaded front decays as
+    ``exp(-s / l)`` with this ``l``.  Kendall's force is ``F_0T = f_b sqrt(E H b / (k d)) =
+    f_b l / d``, about the load of such a front with its tip spring at ``f_b`` (for ``l >> d``).
+
+    Examples
+    --------
+    >>> round(shear_lag_length(5.0, 100.0, 10.0, 0.3), 2)   # the thin default: 12.9 d
+    129.1
+    """
+    return float(np.sqrt(E * H * b * d / k))
 
 
 # --------------------------------------------------------------------------------------------------

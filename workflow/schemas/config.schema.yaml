@@ -321,6 +321,10 @@ properties:
       velocity: {$ref: "#/$defs/check", default: {scenes: [velocity], tolerance: 0.0}}
       defects: {$ref: "#/$defs/check", default: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}}
       fronts_grow_with_L: {$ref: "#/$defs/check", default: {scenes: [thin_profiles_L], tolerance: 0.0}}
+      context_slope_F_s_thin: {$ref: "#/$defs/check", default: {scenes: [thin_L, thin_L_long], tolerance: 0.3},
+                               description: "context row (holds = context): slope of the mean largest Phase-4 peak against L"}
+      context_slope_F_s_thick: {$ref: "#/$defs/check", default: {scenes: [thick_L, thick_L_long], tolerance: 0.3},
+                                description: "context row (holds = context): slope of the mean largest Phase-4 peak against L"}
   debug:
     type: object
     additionalProperties: false

@@ -4,7 +4,9 @@ summary: swept and all model parameters; trajectories run; F_S (pooled mean of P
 and F_s_mean (mean largest Phase-4 peak) with trajectory-bootstrap CIs (frontpile.analysis.
 shear_off); means with bootstrap CIs of F_max, F_mean (Phase 4) and A_mean; mean number of
 adhesive fronts over the stored profiles.  fronts: one row per stored profile (trajectory and
-snapshot) with the number and size of its fronts (frontpile.analysis.find_fronts).
+snapshot) with the number and size of its fronts (frontpile.analysis.find_fronts; the longest
+front's extent traced to 0.05 f_b and to 0.01 f_b) and the e-folding length of the largest front's
+tail (frontpile.analysis.front_decay_length).
 """
 
 import sys
@@ -51,19 +53,24 @@ if len(pr):
     for (point, traj, snap), g in pr.groupby(["point", "traj", "snapshot"], sort=True):
         g = g.sort_values("x_nm")
         f_b = float(g["f_b"].iloc[0])
-        fr = analysis.find_fronts(g["x_nm"].to_numpy(), g["f_pN"].to_numpy(), g["attached"].to_numpy(), f_b)
+        xg, fg, ag = g["x_nm"].to_numpy(), g["f_pN"].to_numpy(), g["attached"].to_numpy()
+        fr = analysis.find_fronts(xg, fg, ag, f_b)
+        fr1 = analysis.find_fronts(xg, fg, ag, f_b, extent_fraction=0.01)
         front_rows.append({
             "point": point, "traj": int(traj), "snapshot": int(snap), "label": str(g["label"].iloc[0]),
             "u_nm": float(g["u_nm"].iloc[0]), "u_over_L": float(g["u_over_L"].iloc[0]),
             "F_pN": float(g["F_pN"].iloc[0]), "n_attached": int(g["attached"].sum()),
             "n_fronts": int(len(fr)), "front_length_mean_nm": float(fr["length"].mean()) if len(fr) else np.nan,
             "front_length_max_nm": float(fr["length"].max()) if len(fr) else np.nan,
+            "front_length_max_1pc_nm": float(fr1["length"].max()) if len(fr1) else np.nan,
+            "front_decay_nm": analysis.front_decay_length(xg, fg, ag, f_b),
             "front_force_sum_pN": float(fr["force_sum"].sum()) if len(fr) else 0.0,
             "total_force_pN": float(np.where(g["attached"], g["f_pN"], 0.0).sum()),
         })
 fronts = pd.DataFrame(front_rows, columns=[
     "point", "traj", "snapshot", "label", "u_nm", "u_over_L", "F_pN", "n_attached", "n_fronts",
-    "front_length_mean_nm", "front_length_max_nm", "front_force_sum_pN", "total_force_pN"])
+    "front_length_mean_nm", "front_length_max_nm", "front_length_max_1pc_nm", "front_decay_nm",
+    "front_force_sum_pN", "total_force_pN"])
 
 # ------------------------------------------------------------------------------ summary
 rows = []

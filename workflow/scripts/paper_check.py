@@ -34,7 +34,7 @@ def scene(name, check):
 def add(check, quantity, paper, ours, lo=np.nan, hi=np.nan, rule="", holds=None, note=""):
     rows.append({"check": check, "quantity": quantity, "paper": paper, "ours": ours, "ours_lo": lo, "ours_hi": hi,
                  "tolerance": checks[check]["tolerance"], "rule": rule,
-                 "holds": "n/a" if holds is None else ("yes" if holds else "no"),
+                 "holds": "n/a" if holds is None else holds if isinstance(holds, str) else ("yes" if holds else "no"),
                  "scenes": " ".join(checks[check]["scenes"]), "note": note})
 
 
@@ -136,6 +136,28 @@ guarded("slope_thin")(slope(0.0073))
 guarded("slope_thick")(slope(0.0037))
 
 
+def slope_largest_peak(paper):
+    """Context, not a stated number: the paper's slope against another reading of 'the average of
+    the peak forces in Phase 4', the mean over trajectories of each one's largest Phase-4 peak."""
+    def fn(check, tol):
+        s = scene(check, check)
+        s = s[np.isfinite(s["F_s_mean"])]
+        fit = analysis.fit_shear_off_vs_L(s["L"], s["F_s_mean"], s["F0T_pN"], s["d"])
+        ratio = fit["slope"] / paper
+        add(check, "context: slope of F_s / F_0T (mean largest Phase-4 peak) against L / d, k_on0 d/V = 0.6",
+            paper, fit["slope"], fit["slope"] - 1.96 * fit["stderr"], fit["slope"] + 1.96 * fit["stderr"],
+            rule=(f"context, not a stated number: the paper's slope read as one of the mean largest peak; "
+                  f"ours / paper = {ratio:.2f}, {'inside' if abs(ratio - 1) <= tol else 'outside'} +-{tol:g}"),
+            holds="context",
+            note=(f"r = {fit['r']:.3f}; F_s/F_0T = "
+                  + ", ".join(f"{v:.2f} at {L / d:g} d" for v, L, d in zip(s["F_s_mean"] / s["F0T_pN"], s["L"], s["d"]))))
+    return fn
+
+
+guarded("context_slope_F_s_thin")(slope_largest_peak(0.0073))
+guarded("context_slope_F_s_thick")(slope_largest_peak(0.0037))
+
+
 def front_size(paper):
     def fn(check, tol):
         s = scene(check, check)
@@ -143,9 +165,22 @@ def front_size(paper):
         f = fronts[(fronts["scene"] == z["scene"]) & (fronts["point"] == z["point"]) & (fronts["label"] == "profile")]
         f = f.sort_values("u_nm").iloc[0]
         size = f["front_length_max_nm"] / z["d"]
+        d = z["d"]
+        ell = analysis.shear_lag_length(z["E"], z["H"], d, z["k"])
+        lam = f.get("front_decay_nm", np.nan)
+        if z["H"] < ell:  # a thin strip: the membrane (shear-lag) closed form applies, H / l -> 0
+            closed = (f"; closed-form shear-lag length sqrt(E H b d / k) = F_0T d / f_b = {ell / d:.1f} d "
+                      f"(H / l = {z['H'] / ell:.2f}; the FE tail approaches it as H / l -> 0)")
+            if np.isfinite(lam):
+                closed += (f"; a front {paper:g} d long would reach down to f_b exp(-{paper:g} d / decay) = "
+                           f"{np.exp(-paper * d / lam):.1g} f_b")
+        else:
+            closed = f" (H / l = {z['H'] / ell:.2f}: not a thin strip, no shear-lag closed form)"
         add(check, "size of the single front without re-attachment (d)", paper, size,
             rule=f"|ours / paper - 1| <= {tol:g} (paper: 'close to' 1/slope)", holds=abs(size / paper - 1) <= tol,
-            note=f"at u/L = {f['u_over_L']:.3g}, {int(f['n_fronts'])} front(s); extent where f >= 0.05 f_b")
+            note=(f"at u/L = {f['u_over_L']:.3g}, {int(f['n_fronts'])} front(s); extent where f >= 0.05 f_b "
+                  f"({f.get('front_length_max_1pc_nm', np.nan) / d:.0f} d where f >= 0.01 f_b); tail decay length "
+                  f"{lam / d:.1f} d{closed}"))
     return fn
 
 
