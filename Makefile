@@ -38,7 +38,7 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick bench faithful stale prune
+.PHONY: paper quick bench faithful sensitivity stale prune
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
 	$(SNAKEMAKE) --profile profiles/default
@@ -54,6 +54,10 @@ bench: $(STAMP)  ## speed against error (~20-25 min on 2 cores) -> results/bench
 faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (44 min more)
 	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml --report results/report.html
+
+sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU choices and a longer window -> results/figures/sensitivity.*
+	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml
+	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml --report results/report.html
 
 stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
 	$(PY) workflow/stale.py

@@ -115,6 +115,28 @@ def test_faithful_overlay_gives_every_stochastic_F_point_100_trajectories_and_ke
         assert set(pt.batches) <= set(fplan.points[key].batches), key
 
 
+def test_sensitivity_overlay_adds_its_scenes_and_figure_and_keeps_the_paper_run(full):
+    """config/sensitivity.yaml: the other attachment energies and a longer Phase-4 window at the
+    paper's L sweep, plus a figure with a CSV table; the paper run's points are untouched."""
+    cfg, plan = full
+    scfg = validated(merged(load(), load("sensitivity.yaml")))
+    splan = make_plan(scfg, ROOT / "workflow")
+    for key, pt in plan.points.items():
+        assert splan.points[key].params == pt.params and splan.points[key].batches == pt.batches, key
+    added = {k: v for k, v in splan.points.items() if k not in plan.points}
+    assert {k[0] for k in added} == {"thin_L_dU", "thin_L_window", "thick_L_dU"}
+    dU = {v.params["dU"] for k, v in added.items() if k[0].endswith("_dU")}
+    assert dU == {"relaxed", "total"}
+    assert {v.params["L"] for v in added.values()} >= {1500, 10000} and all(v.n_traj == 20 for v in added.values())
+    fig = scfg["figures"]["sensitivity"]
+    assert fig["table"] is True and set(fig["options"]["series"]) and fig["options"]["paper_slope"]
+    assert all(cfg["figures"][f].get("table") is False for f in cfg["figures"])  # schema default
+    bad = merged(load(), load("sensitivity.yaml"))
+    bad["figures"]["sensitivity"]["options"]["series"]["u <= L"] = ["thin_L_dU", "thin_kon"]
+    with pytest.raises(ConfigError, match=r"figures\.sensitivity\.options\.series\.u <= L: scene\(s\) thin_kon"):
+        make_plan(validated(bad), ROOT / "workflow")
+
+
 def test_k_on0_zero_with_threshold_breaking_runs_once(full):
     cfg, plan = full
     zero = [p for p in plan.points.values() if p.params["k_on0"] == 0]
@@ -213,10 +235,12 @@ def test_bad_config_stops_before_any_job(workdir, case):
 
 
 def test_quick_and_full_dags_build(workdir):
-    for args in ([], ["--configfile", "config/quick.yaml"], ["--configfile", "config/faithful.yaml"]):
+    for args in ([], ["--configfile", "config/quick.yaml"], ["--configfile", "config/faithful.yaml"],
+                 ["--configfile", "config/sensitivity.yaml"]):
         res = snakemake(workdir, "--dry-run", "--quiet", "rules", *args)
         assert res.returncode == 0, res.stderr[-3000:]
         out = res.stdout + res.stderr
         for fig in PAPER_FIGURES:
             assert f"figure_{fig}" in out
         assert "paper_check" in out and "operator" in out
+        assert ("figure_sensitivity" in out) == ("config/sensitivity.yaml" in args)

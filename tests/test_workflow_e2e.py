@@ -205,3 +205,34 @@ def test_stale_files_are_listed_and_moved_aside_not_deleted(run):
     finally:
         shutil.rmtree(fake.parent, ignore_errors=True)
         shutil.rmtree(work / OUT / "stale", ignore_errors=True)
+
+
+def test_sensitivity_figure_fits_the_paper_checks_slopes(run):
+    """The slope-sensitivity figure (config/sensitivity.yaml's registry entry, here over the quick
+    set's own L scenes) runs alone on existing tables, and its CSV repeats the paper check's fits:
+    F_S slope = slope_thin / slope_thick, F_s slope = the context rows."""
+    import matplotlib.image as mpimg
+    import pandas as pd
+
+    work = run[0]
+    spec = yaml.safe_load((ROOT / "config" / "sensitivity.yaml").read_text())["figures"]["sensitivity"]
+    spec["scenes"] = ["thin_L", "thin_L_long", "thick_L", "thick_L_long"]
+    spec["options"]["series"] = {"thin": ["thin_L", "thin_L_long"], "thick": ["thick_L", "thick_L_long"]}
+    args = overlay(work, "sensitivity_quick", {"figures": {"sensitivity": spec}})
+    target = f"{OUT}/figures/sensitivity.png"
+    jobs = planned_jobs(snakemake(work, "--dry-run", target, *args))  # target first: --configfile takes nargs
+    assert [r for r, _ in jobs] == ["figure_sensitivity"], jobs
+    res = snakemake(work, target, *args)
+    assert res.returncode == 0, res.stderr[-3000:]
+    table = pd.read_csv(work / OUT / "figures" / "sensitivity.csv")
+    check = pd.read_csv(work / OUT / "paper_check.csv", keep_default_na=False).set_index("check")
+    paper = {100: 0.0073, 1000: 0.0037}
+    for H, strip in ((100, "thin"), (1000, "thick")):
+        for stat, name in (("F_S", f"slope_{strip}"), ("F_s", f"context_slope_F_s_{strip}")):
+            row = table[(table["H_nm"] == H) & (table["statistic"] == stat)]
+            assert len(row) == 1, table
+            assert row["slope"].iloc[0] == pytest.approx(float(check.loc[name, "ours"]), rel=1e-9)
+            assert row["ours_over_paper"].iloc[0] == pytest.approx(row["slope"].iloc[0] / paper[H], rel=1e-12)
+    img = mpimg.imread(work / target)
+    assert img[..., :3].std() > 0.05
+    assert (work / OUT / "figures" / "sensitivity.pdf").read_bytes()[:5] == b"%PDF-"

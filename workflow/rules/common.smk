@@ -61,7 +61,8 @@ def fronts_file(scene):
 
 
 def figure_files(name):
-    return [f"{R}/figures/{name}.png", f"{R}/figures/{name}.pdf"]
+    exts = ("png", "pdf", "csv") if FIGURES[name].get("table") else ("png", "pdf")
+    return [f"{R}/figures/{name}.{ext}" for ext in exts]
 
 
 def all_figures():

@@ -22,6 +22,7 @@ def _figure_rule(name, spec):
                 labels={"figure": name},
             ),
             pdf=f"{R}/figures/{name}.pdf",
+            **({"csv": f"{R}/figures/{name}.csv"} if spec.get("table") else {}),
         log:
             f"{R}/logs/figures/{name}.log",
         params:

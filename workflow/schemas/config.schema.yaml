@@ -225,6 +225,14 @@ $defs:
       caption:
         type: string
         description: caption file in workflow/report/ (default <figure name>.rst)
+      table:
+        type: boolean
+        default: false
+        description: the script also writes the numbers it draws as <outdir>/figures/<figure name>.csv
+      options:
+        type: object
+        default: {}
+        description: settings of the figure's own script (see the script's docstring)
 
 properties:
   outdir:

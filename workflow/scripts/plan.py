@@ -177,6 +177,15 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
 
     for fig, spec in config["figures"].items():
         _known("figures", fig, spec["scenes"])
+        series = (spec.get("options") or {}).get("series") or {}
+        if not isinstance(series, dict):
+            raise ConfigError(f"config: figures.{fig}.options.series: expected a mapping label -> [scene, ...]")
+        for label, names in series.items():
+            names = [names] if isinstance(names, str) else list(names)
+            outside = [s for s in names if s not in spec["scenes"]]
+            if outside:
+                raise ConfigError(f"config: figures.{fig}.options.series.{label}: scene(s) {', '.join(outside)} "
+                                  f"not among the figure's scenes")
         for key in spec.get("select") or {}:
             if key not in PARAMETERS:
                 raise ConfigError(f"config: figures.{fig}.select.{key}: unknown parameter "

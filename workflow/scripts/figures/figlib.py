@@ -9,7 +9,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # workflow/scripts
-from common import read_scene_table, read_tables, setup_logging  # noqa: E402
+from common import read_scene_table, read_tables, setup_logging, write_text  # noqa: E402
 
 import matplotlib  # noqa: E402
 
@@ -87,6 +87,10 @@ class Figure:
         ax.set_yticks([])
 
     # ------------------------------------------------------------------ output
+    def save_table(self, df: pd.DataFrame):
+        """The numbers drawn, as <figure>.csv (figures with `table: true` in the registry)."""
+        write_text(df.to_csv(index=False), self.sm.output["csv"])
+
     def save(self, fig=None):
         fig = fig or self.fig
         fig.suptitle(self.spec["title"], fontsize="medium")
