@@ -89,7 +89,7 @@ for i, H in enumerate(Hs):
                 xx = np.linspace(x0, float((g0["L"] / g0["d"]).max()), 20)
                 ax.plot(xx, y0 + paper[float(H)] * (xx - x0), color="0.3", ls="--", lw=0.9,
                         label=f"paper's slope {paper[float(H)]:g}")
-        d0 = float(summ["d"].iloc[0])
+        d0 = float(mine[0][1]["d"].iloc[0])
         ax.set_title(f"H = {H / d0:g} d", fontsize="small")
         ax.set_xlabel(r"$L / d$")
         ax.set_ylabel(ylabel, fontsize="x-small")
