@@ -133,6 +133,28 @@ def test_lowrank_updates_do_not_drift(long_run):
     assert tr.drift < 1e-9
 
 
+@pytest.mark.parametrize("H", [100, 1000])
+def test_large_interface_check_interval_keeps_the_invariants(H):
+    """From kr.LARGE_N interface DOFs up the residual check runs every kr.CHECK_EVERY_LARGE events:
+    force balance to 1e-9 after every event, no spring above f_b after an avalanche, and no drift
+    against fresh solves, at L = 500 d (n = 1000, the smallest interface that uses it).
+
+    The force-balance scale here is max(|F|, F_0T), not max(|F|, f_b): the grip reaction is
+    tu u - rb . u_b, two terms of order |tu u| that cancel, so it carries the solution's forward
+    error (drift ~ 1e-13) times |tu u|. On the thick strip right after a large slip (F ~ 10 pN) that
+    is 4e-9 of F (5e-8 pN); measured the same with the check every 64 events."""
+    p = make_params({"L": 5000, "H": H, "k_on0": 3.0})
+    op = build_operator(p)
+    assert op.n_b >= kr.LARGE_N and kr.CHECK_EVERY_LARGE > kr.CHECK_EVERY
+    tr = simulate(p, seed=3, u_max=0.3 * p.L, operator=op, refactor_every=1000)
+    assert len(tr.ev_u) > 3 * kr.CHECK_EVERY_LARGE and tr.n_refactor >= 2
+    scale = np.maximum(np.abs(tr.ev_F_after), p.F0T)
+    assert np.all(np.abs(tr.ev_F_after - tr.ev_F_reaction) <= 1e-9 * scale)
+    last_of_u = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
+    assert np.all(tr.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))
+    assert tr.drift < 1e-9
+
+
 def test_attached_count_and_area_consistent(long_run):
     p, tr = long_run
     n = tr.ev_n_attached
