@@ -386,6 +386,8 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     flg[kr.F_OFF] = off
     if hasattr(kr, "F_ROLLER"):
         flg[kr.F_ROLLER] = 1 if p.grip == "roller" else 0
+    if hasattr(kr, "F_CHECK"):
+        flg[kr.F_CHECK] = sim.default_check_every(op.n_b)
     stv = np.zeros(_size("S_"))
     stv[kr.S_U], stv[kr.S_UP4], stv[kr.S_PK] = float(u0), np.nan, -np.inf
     sti = np.zeros(_size("I_"), np.int64)

@@ -476,6 +476,9 @@ def test_front_decay_length_recovers_the_tail_of_the_largest_front():
     x2, f2, att2 = piled([40, 90], [10, 10], [4.0, 20.0])
     assert front_decay_length(x2, f2, att2, F_B) == pytest.approx(20.0 * D, rel=1e-9)
     assert np.isnan(front_decay_length(x, np.full(x.size, 0.3 * F_B), att, F_B))  # no front
+    # a precomputed fronts table of the same arrays gives the same length
+    fr = find_fronts(x2, f2, att2, F_B, extent_fraction=0.01)
+    assert front_decay_length(x2, f2, att2, F_B, fronts=fr) == front_decay_length(x2, f2, att2, F_B)
 
 
 def test_front_at_interface_end():

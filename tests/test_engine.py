@@ -11,7 +11,7 @@ from frontpile import ModelStateError, ParameterError, make_params
 from frontpile import kernel as kr
 from frontpile.naive import FullSolver
 from frontpile.operator import build_operator, load_operator
-from frontpile.simulate import Record, simulate, simulate_batch, trajectory_seed
+from frontpile.simulate import LARGE_N, Record, default_check_every, simulate, simulate_batch, trajectory_seed
 
 SMALL = {"L": 300, "H": 100, "k_on0": 0}  # 31 springs, thin
 
@@ -135,7 +135,8 @@ def test_lowrank_updates_do_not_drift(long_run):
 
 @pytest.mark.parametrize("H", [100, 1000])
 def test_large_interface_check_interval_keeps_the_invariants(H):
-    """From kr.LARGE_N interface DOFs up the residual check runs every kr.CHECK_EVERY_LARGE events:
+    """From simulate.LARGE_N interface DOFs up the residual check runs less often
+    (simulate.default_check_every):
     force balance to 1e-9 after every event, no spring above f_b after an avalanche, and no drift
     against fresh solves, at L = 500 d (n = 1000, the smallest interface that uses it).
 
@@ -145,9 +146,10 @@ def test_large_interface_check_interval_keeps_the_invariants(H):
     is 4e-9 of F (5e-8 pN); measured the same with the check every 64 events."""
     p = make_params({"L": 5000, "H": H, "k_on0": 3.0})
     op = build_operator(p)
-    assert op.n_b >= kr.LARGE_N and kr.CHECK_EVERY_LARGE > kr.CHECK_EVERY
+    every = default_check_every(op.n_b)
+    assert op.n_b >= LARGE_N and every > default_check_every(LARGE_N - 1)
     tr = simulate(p, seed=3, u_max=0.3 * p.L, operator=op, refactor_every=1000)
-    assert len(tr.ev_u) > 3 * kr.CHECK_EVERY_LARGE and tr.n_refactor >= 2
+    assert len(tr.ev_u) > 3 * every and tr.n_refactor >= 2
     scale = np.maximum(np.abs(tr.ev_F_after), p.F0T)
     assert np.all(np.abs(tr.ev_F_after - tr.ev_F_reaction) <= 1e-9 * scale)
     last_of_u = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]

@@ -735,11 +735,13 @@ def count_fronts(x, f, attached=None, f_b: float = 10.0, **rule) -> int:
     return int(len(find_fronts(x, f, attached, f_b, **rule)))
 
 
-def front_decay_length(x, f, attached=None, f_b: float = 10.0, lo: float = 0.01, hi: float = 0.5, **rule) -> float:
+def front_decay_length(x, f, attached=None, f_b: float = 10.0, lo: float = 0.01, hi: float = 0.5, fronts=None,
+                       **rule) -> float:
     """e-folding length of the tail of the largest front of a profile (units of ``x``).
 
     The front is the one of :func:`find_fronts` (``**rule``; its extent traced down to
-    ``lo * f_b``) with the largest summed load.  Over its springs with load between ``lo * f_b``
+    ``lo * f_b``) with the largest summed load; pass ``fronts`` if that table of the same arrays
+    (``find_fronts(x, f, attached, f_b, extent_fraction=lo, **rule)``) is already at hand.  Over its springs with load between ``lo * f_b``
     and ``hi * f_b``, ``ln |f|`` is fitted linearly against the distance from the tip; the result
     is ``-1 / slope``.  NaN if the profile has no front or fewer than three springs in that band.
     A thin strip's shear-lag front is exponential with the length :func:`shear_lag_length`.
@@ -756,8 +758,7 @@ def front_decay_length(x, f, attached=None, f_b: float = 10.0, lo: float = 0.01,
     att = np.ones(x.size, bool) if attached is None else np.asarray(attached, bool).reshape(-1)
     order = np.argsort(x, kind="stable")
     x, g, att = x[order], g[order], att[order]
-    rule = {"extent_fraction": lo, **rule}
-    fr = find_fronts(x, g, att, f_b, **rule)
+    fr = find_fronts(x, g, att, f_b, **{"extent_fraction": lo, **rule}) if fronts is None else fronts
     if fr.empty:
         return float("nan")
     best = fr.loc[fr["force_sum"].idxmax()]

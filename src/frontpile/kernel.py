@@ -49,14 +49,12 @@ WHY_ROLLER = 1  # a roller grip and the last attached spring breaks: nothing hol
 WHY_ILLCOND = 2  # a Sherman-Morrison denominator vanished: the interface system is numerically singular
 # an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
 ERR_REFACTOR = 1e-11
-# every CHECK_EVERY events (64: measured 14 % faster than 16 at the thin default, same invariants;
-# CHECK_EVERY_LARGE = 256 for n >= LARGE_N interface DOFs, where the check's two passes over the
-# dense Sc dominate: 5-6 % less per event at L = 1000 d, same events and force balance) the
-# relative backward error of the updated solution is measured; above RES_TOL the solution gets
-# up to REFINE_STEPS steps of iterative refinement, and if it is still above, the inverse is rebuilt
-CHECK_EVERY = 64
-CHECK_EVERY_LARGE = 256
-LARGE_N = 1000
+# every flg[F_CHECK] events (frontpile.simulate.default_check_every: 64 below 1000 interface DOFs,
+# measured 14 % faster than 16 at the thin default; 256 from 1000 up, where the check's two passes
+# over the dense Sc weigh more, measured 5-6 % less per event at L = 1000 d on 2026-12-14, same
+# events) the relative backward error of the updated solution is measured; above RES_TOL the
+# solution gets up to REFINE_STEPS steps of iterative refinement, and if it is still above, the
+# inverse is rebuilt
 RES_TOL = 1e-13
 REFINE_STEPS = 3
 
@@ -70,7 +68,7 @@ ST_POOL = 4  # candidate pool full: grow and call again
 # indices into the float constants array ``cst``
 C_K, C_FB, C_KBT, C_KON, C_KOFF, C_V, C_D, C_ECUT, C_PROM, C_TOL, C_DT, C_UMAX, C_SCN = range(13)
 # indices into the int flags array ``flg``
-F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER = range(6)
+F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER, F_CHECK = range(7)
 # float state ``stv``
 S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR, S_TR = range(7)
 # int state ``sti``
@@ -570,8 +568,7 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
             occ[j + off] = i
         if sti[I_SINCE] >= flg[F_REFACT]:
             refactor(Sc, cidx, cval, att, k, P0, Xs, gam, z, r, stv, sti, u)
-        elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % (CHECK_EVERY if Sc.shape[0] < LARGE_N
-                                                            else CHECK_EVERY_LARGE) == 0:
+        elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
             # iterative refinement keeps the updated solution at round-off (O(n^2)): the residual
             # of both rows costs one pass over Sc; only if it is above RES_TOL is z refined, and
             # only if REFINE_STEPS steps do not bring it under RES_TOL (the stored inverse itself

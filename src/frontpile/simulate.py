@@ -260,11 +260,21 @@ def estimated_events(p: Params, u_max: float) -> float:
     return ordinary + N * p.k_on0 * (u_max / p.V) * storm
 
 
+#: interface DOFs from which the exact engine's batch sizes switch to their large-interface values
+LARGE_N = 1000
+
+
 def default_n_updates(n: int) -> int:
     """Stored update terms before a fold, for n interface DOFs. A fold costs ~n^2 per term whatever
     the batch; bigger batches run BLAS faster (measured: ~1.4x from 48 to 128 terms at n >= 1000),
     while each new term costs O(n m) to form, which only matters for small n."""
-    return 48 if n < 1000 else 128
+    return 48 if n < LARGE_N else 128
+
+
+def default_check_every(n: int) -> int:
+    """Events between the periodic residual checks, for n interface DOFs (see frontpile.kernel):
+    each check is two O(n^2) passes over the dense Sc, so large interfaces check less often."""
+    return 64 if n < LARGE_N else 256
 
 
 def simulate(
@@ -354,13 +364,14 @@ def simulate(
     cst[kr.C_DT] = dt if dt is not None else 0.0
     cst[kr.C_UMAX] = u_max
     cst[kr.C_SCN] = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k  # |K_A|_inf bound
-    flg = np.zeros(6, np.int64)
+    flg = np.zeros(7, np.int64)
     flg[kr.F_ROLLER] = 1 if p.grip == "roller" else 0
     flg[kr.F_BELL] = 1 if p.breaking == "bell" else 0
     flg[kr.F_DUMODE] = {"spring": 0, "relaxed": 1, "total": 2}[p.dU]
     flg[kr.F_MAXPEAKS] = int(stop_after_peaks or 0)
     flg[kr.F_REFACT] = int(refactor_every)
     flg[kr.F_OFF] = off
+    flg[kr.F_CHECK] = default_check_every(n)
     stv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
     sti = np.zeros(12, np.int64)
     sti[kr.I_NORIG] = int(orig.sum())

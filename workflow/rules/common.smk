@@ -60,9 +60,14 @@ def fronts_file(scene):
     return f"{R}/data/fronts/scene={scene}/fronts.parquet"
 
 
-def figure_files(name):
+def figure_outputs(name):
+    """{format: path} of a registry figure: PNG, PDF and, with `table: true`, the CSV it draws."""
     exts = ("png", "pdf", "csv") if FIGURES[name].get("table") else ("png", "pdf")
-    return [f"{R}/figures/{name}.{ext}" for ext in exts]
+    return {ext: f"{R}/figures/{name}.{ext}" for ext in exts}
+
+
+def figure_files(name):
+    return list(figure_outputs(name).values())
 
 
 def all_figures():

@@ -16,13 +16,12 @@ def _figure_rule(name, spec):
             **scene_inputs(spec["scenes"], tables),
         output:
             png=report(
-                f"{R}/figures/{name}.png",
+                figure_outputs(name)["png"],
                 caption=f"../report/{spec.get('caption', name + '.rst')}",
                 category="Figures",
                 labels={"figure": name},
             ),
-            pdf=f"{R}/figures/{name}.pdf",
-            **({"csv": f"{R}/figures/{name}.csv"} if spec.get("table") else {}),
+            **{ext: path for ext, path in figure_outputs(name).items() if ext != "png"},
         log:
             f"{R}/logs/figures/{name}.log",
         params:

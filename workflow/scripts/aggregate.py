@@ -63,7 +63,7 @@ if len(pr):
             "n_fronts": int(len(fr)), "front_length_mean_nm": float(fr["length"].mean()) if len(fr) else np.nan,
             "front_length_max_nm": float(fr["length"].max()) if len(fr) else np.nan,
             "front_length_max_1pc_nm": float(fr1["length"].max()) if len(fr1) else np.nan,
-            "front_decay_nm": analysis.front_decay_length(xg, fg, ag, f_b),
+            "front_decay_nm": analysis.front_decay_length(xg, fg, ag, f_b, lo=0.01, fronts=fr1),
             "front_force_sum_pN": float(fr["force_sum"].sum()) if len(fr) else 0.0,
             "total_force_pN": float(np.where(g["attached"], g["f_pN"], 0.0).sum()),
         })

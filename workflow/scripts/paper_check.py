@@ -118,13 +118,21 @@ guarded("saturation_thin")(saturation)
 guarded("saturation_thick")(saturation)
 
 
+def fitted_slope(check, column):
+    """Rows of the check's scenes with a finite `column`, and the fit of column / F_0T against L / d."""
+    s = scene(check, check)
+    s = s[np.isfinite(s[column])]
+    return s, analysis.fit_shear_off_vs_L(s["L"], s[column], s["F0T_pN"], s["d"])
+
+
+def ci95(fit):
+    return fit["slope"] - 1.96 * fit["stderr"], fit["slope"] + 1.96 * fit["stderr"]
+
+
 def slope(paper):
     def fn(check, tol):
-        s = scene(check, check)
-        s = s[np.isfinite(s["F_S"])]
-        fit = analysis.fit_shear_off_vs_L(s["L"], s["F_S"], s["F0T_pN"], s["d"])
-        add(check, "slope of F_S / F_0T against L / d, k_on0 d/V = 0.6", paper, fit["slope"],
-            fit["slope"] - 1.96 * fit["stderr"], fit["slope"] + 1.96 * fit["stderr"],
+        s, fit = fitted_slope(check, "F_S")
+        add(check, "slope of F_S / F_0T against L / d, k_on0 d/V = 0.6", paper, fit["slope"], *ci95(fit),
             rule=f"|ours / paper - 1| <= {tol:g}", holds=abs(fit["slope"] / paper - 1) <= tol,
             note=(f"front size 1/slope = {fit['front_size_d']:.0f} d (paper {1 / paper:.0f} d); r = {fit['r']:.3f}; "
                   f"intercept {fit['intercept']:.2f}; L/d = {', '.join(f'{v:g}' for v in s['L'] / s['d'])}; "
@@ -140,12 +148,10 @@ def slope_largest_peak(paper):
     """Context, not a stated number: the paper's slope against another reading of 'the average of
     the peak forces in Phase 4', the mean over trajectories of each one's largest Phase-4 peak."""
     def fn(check, tol):
-        s = scene(check, check)
-        s = s[np.isfinite(s["F_s_mean"])]
-        fit = analysis.fit_shear_off_vs_L(s["L"], s["F_s_mean"], s["F0T_pN"], s["d"])
+        s, fit = fitted_slope(check, "F_s_mean")
         ratio = fit["slope"] / paper
         add(check, "context: slope of F_s / F_0T (mean largest Phase-4 peak) against L / d, k_on0 d/V = 0.6",
-            paper, fit["slope"], fit["slope"] - 1.96 * fit["stderr"], fit["slope"] + 1.96 * fit["stderr"],
+            paper, fit["slope"], *ci95(fit),
             rule=(f"context, not a stated number: the paper's slope read as one of the mean largest peak; "
                   f"ours / paper = {ratio:.2f}, {'inside' if abs(ratio - 1) <= tol else 'outside'} +-{tol:g}"),
             holds="context",

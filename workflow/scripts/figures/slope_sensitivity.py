@@ -41,9 +41,8 @@ for label, scs in series.items():
     s = summ[summ["scene"].isin(scs)].copy()
     if s.empty:
         continue
-    vary = [c for c in SPLIT if c in s and s.groupby("H")[c].nunique().max() > 1]
     for H, sh in s.groupby("H"):
-        keys = [c for c in vary if sh[c].nunique() > 1]
+        keys = [c for c in SPLIT if c in sh and sh[c].nunique() > 1]
         for vals, g in (sh.groupby(keys) if keys else [((), sh)]):
             vals = vals if isinstance(vals, tuple) else (vals,)
             name = label + "".join(f", {k} = {v:g}" if isinstance(v, float) else f", {k} = {v}"
