@@ -148,13 +148,15 @@ def run_scaling(cfg: dict, model: dict | None = None) -> pd.DataFrame:
                 tr, _, cpu = timed(simulate, p, seed=i, operator=op, u_max=u_max,
                                    stop_after_peaks=int(cfg["stop_after_peaks"]))
                 ne = len(tr.ev_u)
+                fb = (float(np.max(np.abs(tr.ev_F_after - tr.ev_F_reaction) / np.maximum(np.abs(tr.ev_F_after), p.f_b)))
+                      if ne else float("nan"))
                 rows.append({"H_d": H_d, "L_d": L_d, "N": p.n_springs, "n_b": op.n_b, "n_dof": op.n_dof, "seed": i,
                              "operator_s": t_op, "operator_cpu_s": c_op, "setup_s": t_fac, "setup_cpu_s": c_fac,
                              "wall_s": tr.wall_s, "cpu_s": cpu, "n_events": ne,
                              "u_end_nm": tr.u_end, "u_end_d": tr.u_end / p.d, "stop_reason": tr.stop_reason,
                              "us_per_event": cpu / ne * 1e6 if ne else float("nan"),
                              "us_per_event_wall": tr.wall_s / ne * 1e6 if ne else float("nan"),
-                             "fold_us_per_event": fold_us,
+                             "fold_us_per_event": fold_us, "force_balance": fb,
                              "events_per_d": ne / (tr.u_end / p.d) if tr.u_end > 0 else float("nan")})
                 log(f"  scaling H={H_d}d L={L_d}d seed {i}: operator {t_op:.1f} s ({c_op:.1f} s CPU), factorisation "
                     f"{c_fac:.1f} s CPU, {ne} events in {tr.wall_s:.1f} s ({cpu:.1f} s CPU, "
@@ -221,16 +223,18 @@ def markdown_scaling(df: pd.DataFrame, fits: pd.DataFrame) -> str:
         operator_wall=("operator_s", "first"), setup_s=("setup_cpu_s", "first"), cpu=("cpu_s", "sum"),
         wall=("wall_s", "sum"), ev=("n_events", "sum"), u_end_d=("u_end_d", "mean"), traj=("seed", "count"),
         stop=("stop_reason", lambda x: ",".join(sorted(set(x)))),
-        fold=("fold_us_per_event", "first") if "fold_us_per_event" in df else ("cpu_s", lambda x: np.nan))
+        fold=("fold_us_per_event", "first") if "fold_us_per_event" in df else ("cpu_s", lambda x: np.nan),
+        fb=("force_balance", "max") if "force_balance" in df else ("cpu_s", lambda x: np.nan))
     L = ["**Cost against interface size** (exact engine, CPU time of one core; operator built from scratch; "
          "trajectories stopped after their first Phase-4 peaks or a fixed sliding distance):", "",
          "| H/d | L/d | springs N | interface DOFs | operator build (s) | initial factorisation (s) | trajectories | "
-         "events | sliding (d) | us / event | us / event (wall) | of which fold (us) |",
-         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+         "events | sliding (d) | us / event | us / event (wall) | of which fold (us) | force balance (**) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for _, r in agg.iterrows():
         L.append(f"| {r['H_d']:g} | {r['L_d']:g} | {r['N']} | {r['n_b']} | {r['operator_s']:.1f} | "
                  f"{r['setup_s']:.1f} | {r['traj']} | {r['ev'] / r['traj']:.0f} | {r['u_end_d']:.0f} | "
-                 f"{r['cpu'] / r['ev'] * 1e6:.0f} | {r['wall'] / r['ev'] * 1e6:.0f} | {r['fold']:.0f} |")
+                 f"{r['cpu'] / r['ev'] * 1e6:.0f} | {r['wall'] / r['ev'] * 1e6:.0f} | {r['fold']:.0f} | "
+                 f"{r['fb']:.1e} |")
     L += ["", "Fitted exponents q of cost ~ N^q (least squares in log-log; ± standard error):", "",
           "| H/d | measure | all sizes | three largest |", "|---|---|---|---|"]
     names = {"us_per_event": "time per event", "operator_s": "operator build", "setup_s": "initial factorisation",
@@ -245,5 +249,7 @@ def markdown_scaling(df: pd.DataFrame, fits: pd.DataFrame) -> str:
           "the steady-sliding event rate.",
           "Fold: the CPU cost per event of folding the stored rank-1 terms into the dense inverse (BLAS dsyrk + "
           "mirror), timed alone on random data of the same size; it is O(n^2) per event by construction, the floor "
-          "of a dense-inverse engine."]
+          "of a dense-inverse engine.",
+          "(**) The largest |F - F_reaction| / max(|F|, f_b) after any event of the size's trajectories: the spring "
+          "sum against the grip reaction of the condensed system (the force-balance invariant; bound 1e-9)."]
     return "\n".join(L) + "\n"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -64,6 +65,41 @@ def test_operator_save_load_roundtrip(tmp_path):
     a = simulate(p, operator=op)
     b = simulate(p, operator=op2)
     assert np.array_equal(a.ev_u, b.ev_u)
+
+
+@pytest.mark.parametrize("over", [{}, {"coupling": "patch", "refine": 2}, {"grip": "roller"}, {"element": "Q8"}])
+def test_rigid_translation_loads_nothing(over, tmp_path):
+    """A rigid x-translation of the strip (u_b = t u with the grip) is load-free in the stored
+    operator to round-off: Sc t = rb, rb . t = tu. The condensation alone leaves ~1e-13 of |rb|
+    (checked here against schur_complement's direct route), which the reaction turns into a
+    force-balance error growing with u; a file written with the condensed rb, tu is made
+    consistent on load."""
+    from frontpile.fe.assemble import assemble_stiffness
+    from frontpile.operator import (build_mesh, coupling_rows, dof_partition, prescribed_dofs,
+                                    schur_complement, translation_consistent)
+
+    p = make_params({**SMALL, **over})
+    op = build_operator(p)
+    t = (op.b_dofs % 2 == 0).astype(float)
+    scale = np.abs(op.Sc).sum(axis=1).max()
+    assert np.abs(op.Sc @ t - op.rb).max() <= 8 * np.finfo(float).eps * scale
+    assert op.tu == math.fsum(op.rb[t == 1])
+    # the direct Schur complement agrees with the consistent rb, tu to its own round-off
+    mesh = build_mesh(p)
+    pres, g = prescribed_dofs(mesh, p.grip)
+    _, rows = coupling_rows(mesh, p)
+    b, i = dof_partition(mesh.n_dof, pres, rows)
+    K = assemble_stiffness(mesh, p.E, p.nu, p.plane)
+    Sc_d, rb_d, tu_d = schur_complement(K, b, i, pres, g)
+    assert np.abs(rb_d - op.rb).max() <= 1e-10 * np.abs(op.rb).max()
+    assert abs(tu_d - op.tu) <= 1e-10 * abs(op.tu)
+    # idempotent, and an old file (condensed rb, tu) is corrected when loaded
+    rb2, tu2 = translation_consistent(op.Sc, op.b_dofs)
+    assert np.array_equal(rb2, op.rb) and tu2 == op.tu
+    old = dataclasses.replace(op, rb=op.rb * (1 + 1e-13), tu=op.tu * (1 - 1e-13))
+    old.save(tmp_path / "old.npz")
+    new = load_operator(tmp_path / "old.npz", p)
+    assert np.array_equal(new.rb, op.rb) and new.tu == op.tu
 
 
 def test_condensed_operator_is_spd():
@@ -137,20 +173,20 @@ def test_lowrank_updates_do_not_drift(long_run):
 def test_large_interface_check_interval_keeps_the_invariants(H):
     """From simulate.LARGE_N interface DOFs up the residual check runs less often
     (simulate.default_check_every):
-    force balance to 1e-9 after every event, no spring above f_b after an avalanche, and no drift
-    against fresh solves, at L = 500 d (n = 1000, the smallest interface that uses it).
+    force balance to 1e-9 of max(|F|, f_b) after every event, no spring above f_b after an
+    avalanche, and no drift against fresh solves, at L = 500 d (n = 1000, the smallest interface
+    that uses it).
 
-    The force-balance scale here is max(|F|, F_0T), not max(|F|, f_b): the grip reaction is
-    tu u - rb . u_b, two terms of order |tu u| that cancel, so it carries the solution's forward
-    error (drift ~ 1e-13) times |tu u|. On the thick strip right after a large slip (F ~ 10 pN) that
-    is 4e-9 of F (5e-8 pN); measured the same with the check every 64 events."""
+    The strict scale holds on the thick strip only since rb and tu are derived from Sc
+    (operator.translation_consistent): with the condensed ones the reaction carried
+    (tu - t^T Sc t) u, 4e-9 of F right after a large slip (5e-8 pN at u = 1500 nm); now 8e-12."""
     p = make_params({"L": 5000, "H": H, "k_on0": 3.0})
     op = build_operator(p)
     every = default_check_every(op.n_b)
     assert op.n_b >= LARGE_N and every > default_check_every(LARGE_N - 1)
     tr = simulate(p, seed=3, u_max=0.3 * p.L, operator=op, refactor_every=1000)
     assert len(tr.ev_u) > 3 * every and tr.n_refactor >= 2
-    scale = np.maximum(np.abs(tr.ev_F_after), p.F0T)
+    scale = np.maximum(np.abs(tr.ev_F_after), p.f_b)
     assert np.all(np.abs(tr.ev_F_after - tr.ev_F_reaction) <= 1e-9 * scale)
     last_of_u = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
     assert np.all(tr.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))

@@ -10,6 +10,13 @@ the interface DOFs ``b`` that the springs touch, with the grip DOFs ``p`` prescr
 
 so that the free interface displacements solve ``(Sc + k C_A^T C_A) u_b = rb u - k C_A^T (cp u + D)``.
 
+A rigid horizontal translation of the whole strip (``u_b = t u``, ``t`` = 1 on the x DOFs of ``b``)
+loads nothing: ``Sc t = rb`` and ``rb . t = tu``.  The condensation's round-off breaks this by ~1e-13
+of ``|rb|``, and since the interface slides with the grip (``u_b ~ t u``) that slip grows into a
+force-balance error ``(tu - t^T Sc t) u`` (5e-8 pN at u = 1500 nm on a 500 d x 100 d strip).
+:func:`translation_consistent` therefore derives ``rb`` and ``tu`` from ``Sc`` (exact sums of the
+stored ``Sc``, so applying it twice changes nothing); every built or loaded operator goes through it.
+
 A spring ``i`` acts on ``w_i = C_i u_b + cp_i u``: the displacement of its node (``coupling="node"``) or
 the mean displacement of its tributary segment ``[x_i - d/2, x_i + d/2]`` (``coupling="patch"``).
 ``C`` is stored compactly: ``cidx[i, c, a]`` (index into ``b``, -1 = unused) and ``cval[i, c, a]``
@@ -34,7 +41,7 @@ import scipy.sparse.linalg as spla
 
 from .params import Params, geometry_key
 
-__all__ = ["Operator", "build_operator", "load_operator", "get_operator", "coupling_rows", "dof_partition"]
+__all__ = ["Operator", "build_operator", "load_operator", "get_operator", "coupling_rows", "dof_partition", "translation_consistent"]
 
 FORMAT_VERSION = 1
 
@@ -96,9 +103,25 @@ def load_operator(path, params: Params | None = None) -> Operator:
             key=str(z["key"]), Sc=z["Sc"], rb=z["rb"], tu=float(z["tu"]), cidx=z["cidx"], cval=z["cval"],
             cp=z["cp"], X=z["X"], b_dofs=z["b_dofs"], n_dof=int(z["n_dof"]), setup_s=float(z["setup_s"]),
         )
+    # files written before rb and tu were derived from Sc are made consistent the same way (a no-op
+    # on newer files)
+    op.rb, op.tu = translation_consistent(op.Sc, op.b_dofs)
     if params is not None and op.key != geometry_key(params):
         raise ValueError(f"operator file {path} was built for another geometry (key {op.key}, expected {geometry_key(params)})")
     return op
+
+
+def translation_consistent(Sc: np.ndarray, b_dofs: np.ndarray):
+    """(rb, tu) that make a rigid x-translation load-free exactly: rb = Sc t, tu = rb . t, with
+    t = 1 on the x DOFs (even global index) of b.  Each entry is a correctly rounded sum
+    (math.fsum), so the result depends on Sc alone."""
+    import math
+
+    xcols = np.flatnonzero(np.asarray(b_dofs) % 2 == 0)
+    S = np.ascontiguousarray(Sc[:, xcols])
+    rb = np.array([math.fsum(row) for row in S])
+    tu = math.fsum(rb[xcols])
+    return rb, float(tu)
 
 
 # ----------------------------------------------------------------------------- mesh-level pieces
@@ -230,6 +253,7 @@ def build_operator(p: Params, progress=None) -> Operator:
                                                 p.grip)
     if not np.array_equal(b, dofs):
         _, Sc, rb, tu = condense_to(dofs, Sc, rb, tu, b)
+    rb, tu = translation_consistent(Sc, b)  # replaces the condensed ones, which differ by ~1e-13
     pos_b = -np.ones(mesh.n_dof, np.int64)
     pos_b[b] = np.arange(len(b))
     gval = np.zeros(mesh.n_dof)
