@@ -51,7 +51,7 @@ quick: $(STAMP)  ## quick scene set (a few minutes on 2 cores) -> results/quick/
 bench: $(STAMP)  ## speed against error (~20-25 min on 2 cores) -> results/bench/ (tables, figures, bench.md)
 	$(SNAKEMAKE) --profile profiles/default bench
 
-faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (44 min more)
+faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (42 min more)
 	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml --report results/report.html
 

@@ -103,11 +103,11 @@ def load_operator(path, params: Params | None = None) -> Operator:
             key=str(z["key"]), Sc=z["Sc"], rb=z["rb"], tu=float(z["tu"]), cidx=z["cidx"], cval=z["cval"],
             cp=z["cp"], X=z["X"], b_dofs=z["b_dofs"], n_dof=int(z["n_dof"]), setup_s=float(z["setup_s"]),
         )
+    if params is not None and op.key != geometry_key(params):
+        raise ValueError(f"operator file {path} was built for another geometry (key {op.key}, expected {geometry_key(params)})")
     # files written before rb and tu were derived from Sc are made consistent the same way (a no-op
     # on newer files)
     op.rb, op.tu = translation_consistent(op.Sc, op.b_dofs)
-    if params is not None and op.key != geometry_key(params):
-        raise ValueError(f"operator file {path} was built for another geometry (key {op.key}, expected {geometry_key(params)})")
     return op
 
 
