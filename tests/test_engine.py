@@ -98,8 +98,13 @@ def test_rigid_translation_loads_nothing(over, tmp_path):
     assert np.array_equal(rb2, op.rb) and tu2 == op.tu
     old = dataclasses.replace(op, rb=op.rb * (1 + 1e-13), tu=op.tu * (1 - 1e-13))
     old.save(tmp_path / "old.npz")
-    new = load_operator(tmp_path / "old.npz", p)
+    with np.load(tmp_path / "old.npz") as z:  # as a format-1 file (written before the derivation)
+        np.savez(tmp_path / "v1.npz", **{**dict(z), "format_version": 1})
+    new = load_operator(tmp_path / "v1.npz", p)
     assert np.array_equal(new.rb, op.rb) and new.tu == op.tu
+    # a current file is trusted as written (no second derivation at every load)
+    kept = load_operator(tmp_path / "old.npz", p)
+    assert np.array_equal(kept.rb, old.rb) and kept.tu == old.tu
 
 
 def test_condensed_operator_is_spd():

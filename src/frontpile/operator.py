@@ -15,7 +15,8 @@ loads nothing: ``Sc t = rb`` and ``rb . t = tu``.  The condensation's round-off 
 of ``|rb|``, and since the interface slides with the grip (``u_b ~ t u``) that slip grows into a
 force-balance error ``(tu - t^T Sc t) u`` (5e-8 pN at u = 1500 nm on a 500 d x 100 d strip).
 :func:`translation_consistent` therefore derives ``rb`` and ``tu`` from ``Sc`` (exact sums of the
-stored ``Sc``, so applying it twice changes nothing); every built or loaded operator goes through it.
+stored ``Sc``, so applying it twice changes nothing) when the operator is built; files of format
+version 1, written before that, get it when they are loaded.
 
 A spring ``i`` acts on ``w_i = C_i u_b + cp_i u``: the displacement of its node (``coupling="node"``) or
 the mean displacement of its tributary segment ``[x_i - d/2, x_i + d/2]`` (``coupling="patch"``).
@@ -30,6 +31,7 @@ saved to and loaded from an ``.npz`` file so every k_on0, V and seed of a geomet
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import tempfile
 import time
@@ -41,9 +43,11 @@ import scipy.sparse.linalg as spla
 
 from .params import Params, geometry_key
 
-__all__ = ["Operator", "build_operator", "load_operator", "get_operator", "coupling_rows", "dof_partition", "translation_consistent"]
+__all__ = ["Operator", "build_operator", "load_operator", "get_operator", "coupling_rows", "dof_partition",
+           "translation_consistent"]
 
-FORMAT_VERSION = 1
+#: 2: rb and tu derived from Sc (translation_consistent); 1: the condensed ones, corrected on load
+FORMAT_VERSION = 2
 
 
 @dataclasses.dataclass
@@ -97,17 +101,17 @@ class Operator:
 def load_operator(path, params: Params | None = None) -> Operator:
     """Load a saved operator; if ``params`` is given, check it belongs to that geometry."""
     with np.load(path, allow_pickle=False) as z:
-        if int(z["format_version"]) != FORMAT_VERSION:
-            raise ValueError(f"operator file {path}: format version {int(z['format_version'])}, expected {FORMAT_VERSION}")
+        version = int(z["format_version"])
+        if version not in (1, FORMAT_VERSION):
+            raise ValueError(f"operator file {path}: format version {version}, expected {FORMAT_VERSION}")
         op = Operator(
             key=str(z["key"]), Sc=z["Sc"], rb=z["rb"], tu=float(z["tu"]), cidx=z["cidx"], cval=z["cval"],
             cp=z["cp"], X=z["X"], b_dofs=z["b_dofs"], n_dof=int(z["n_dof"]), setup_s=float(z["setup_s"]),
         )
     if params is not None and op.key != geometry_key(params):
         raise ValueError(f"operator file {path} was built for another geometry (key {op.key}, expected {geometry_key(params)})")
-    # files written before rb and tu were derived from Sc are made consistent the same way (a no-op
-    # on newer files)
-    op.rb, op.tu = translation_consistent(op.Sc, op.b_dofs)
+    if version == 1:  # written before rb and tu were derived from Sc: made consistent the same way
+        op.rb, op.tu = translation_consistent(op.Sc, op.b_dofs)
     return op
 
 
@@ -115,8 +119,6 @@ def translation_consistent(Sc: np.ndarray, b_dofs: np.ndarray):
     """(rb, tu) that make a rigid x-translation load-free exactly: rb = Sc t, tu = rb . t, with
     t = 1 on the x DOFs (even global index) of b.  Each entry is a correctly rounded sum
     (math.fsum), so the result depends on Sc alone."""
-    import math
-
     xcols = np.flatnonzero(np.asarray(b_dofs) % 2 == 0)
     S = np.ascontiguousarray(Sc[:, xcols])
     rb = np.array([math.fsum(row) for row in S])
