@@ -1,13 +1,15 @@
 # frontpile: `make test` runs the test suite, `make demo` simulates one trajectory.
 # Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11).
+# The venv holds the exact versions of requirements/lock.txt (`make lock` re-resolves it).
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.frontpile-installed
+LOCK   := requirements/lock.txt
 DEMO   := results/demo
 
-.PHONY: help venv test demo readme clean
+.PHONY: help venv lock test demo readme clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -15,11 +17,34 @@ help:  ## list the targets
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 
-$(STAMP): pyproject.toml | $(PY)
-	$(PY) -m pip install --quiet -e '.[test,workflow]'
-	@touch $@
+# Every package from the lock (hash-checked), then frontpile itself without dependencies, built by
+# the locked setuptools. The stamp holds the lock's sha256 (tests/test_lock.py compares it); it is
+# remade, and the venv re-installed, whenever the lock or pyproject.toml changes. A package the new
+# lock no longer has stays installed (pip does not remove it): `rm -rf .venv` for a clean one.
+$(STAMP): $(LOCK) pyproject.toml | $(PY)
+	@rm -f $@
+	$(PY) -m pip install --quiet --require-hashes -r $(LOCK)
+	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	@$(PY) -c "import hashlib, sys; print(hashlib.sha256(open(sys.argv[1], 'rb').read()).hexdigest(), sys.argv[1])" $(LOCK) > $@
 
-venv: $(STAMP)  ## create .venv and install frontpile with its test and workflow extras
+venv: $(STAMP)  ## create .venv with the exact versions of requirements/lock.txt, frontpile editable
+
+# `make lock` re-resolves the lock from pyproject.toml (dependencies + test and workflow extras) and
+# requirements/lock.in (the SLURM plugin, the build backend) for Python 3.11 on Linux x86-64, with
+# the sha256 of every file, and keeps each pin that still fits; `make lock UPGRADE=1` moves every
+# package to its newest fitting version. uv is needed here only (`make venv` uses pip alone): the
+# uv on PATH, else a pinned one installed into build/uv-venv/.
+UV_VERSION := 0.13.15
+UV ?= $(or $(shell command -v uv),build/uv-venv/bin/uv)
+
+build/uv-venv/bin/uv:
+	$(PYTHON) -m venv build/uv-venv
+	build/uv-venv/bin/python -m pip install --quiet uv==$(UV_VERSION)
+
+lock: | $(UV)  ## re-resolve requirements/lock.txt with uv (keeps pins; UPGRADE=1 upgrades every package)
+	$(UV) pip compile pyproject.toml requirements/lock.in --extra test --extra workflow \
+		--generate-hashes --python-version 3.11 --python-platform x86_64-manylinux_2_28 \
+		--custom-compile-command "make lock" $(if $(UPGRADE),--upgrade) --quiet -o $(LOCK)
 
 test: $(STAMP)  ## run the test suite (fails if no test ran)
 	$(PY) -m pytest -q
