@@ -132,7 +132,10 @@ def test_venv_holds_the_lock():
         f"{sys.prefix} was installed from another lock than requirements/lock.txt: run make venv"
     )
     bad = drift(PINS)
-    assert not bad, f"{sys.prefix} drifted from requirements/lock.txt (make venv):\n" + "\n".join(bad)
+    assert not bad, (
+        f"{sys.prefix} drifted from requirements/lock.txt (re-install: rm {STAMP}; make venv):\n"
+        + "\n".join(bad)
+    )
 
 
 @needs_locked_venv
