@@ -1,22 +1,19 @@
-"""Helpers shared by the workflow's scripts: logging, provenance, atomic Parquet, reading tables."""
+"""Helpers shared by the workflow's scripts: logging, provenance, atomic output (frontpile.io), reading tables."""
 
 from __future__ import annotations
 
-import contextlib
-import json
 import logging
-import os
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import pandas as pd
+import pyarrow as pa
+import pyarrow.dataset as ds
+import pyarrow.parquet as pq
 
 from frontpile import __version__
-from frontpile.params import PARAMETERS
-
-PARAM_NAMES = list(PARAMETERS)
+from frontpile.io import write_parquet_atomic, write_text_atomic
 
 
 def setup_logging(snakemake) -> logging.Logger:
@@ -55,75 +52,39 @@ def provenance(**extra) -> dict:
 
 
 def write_parquet(df: pd.DataFrame, path, metadata: dict) -> None:
-    """Atomic Parquet with metadata (frontpile.io when present, else temp file + os.replace)."""
+    """Atomic Parquet with metadata (frontpile.io.write_parquet_atomic), creating the directory."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    try:
-        from frontpile.io import write_parquet_atomic
-    except ImportError:  # pragma: no cover - older package
-        write_parquet_atomic = None
-    if write_parquet_atomic is not None:
-        write_parquet_atomic(df, path, metadata)
-        return
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    table = pa.Table.from_pandas(df, preserve_index=False)
-    meta = dict(table.schema.metadata or {})
-    meta[b"frontpile"] = json.dumps({k: v if isinstance(v, str) else json.dumps(v) for k, v in metadata.items()},
-                                    sort_keys=True).encode()
-    table = table.replace_schema_metadata(meta)
-    fd, tmp = tempfile.mkstemp(dir=Path(path).parent, prefix=f".{Path(path).name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        pq.write_table(table, tmp)
-        os.replace(tmp, path)
-    finally:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
+    write_parquet_atomic(df, path, metadata)
 
 
 def write_text(text: str, path) -> None:
+    """Atomic text file (frontpile.io.write_text_atomic), creating the directory."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=Path(path).parent, prefix=f".{Path(path).name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        Path(tmp).write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    finally:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-
-
-def with_params(df: pd.DataFrame, params: dict) -> pd.DataFrame:
-    """Append one column per model parameter (constant over the table)."""
-    df = df.copy()
-    for name in PARAM_NAMES:
-        df[name] = pd.Series([params[name]] * len(df), index=df.index, dtype=_dtype(name))
-    return df
-
-
-def _dtype(name):
-    kind = PARAMETERS[name].kind
-    return {float: "float64", int: "int64", str: "string"}[kind]
+    write_text_atomic(text, path)
 
 
 def read_tables(paths, columns=None) -> pd.DataFrame:
-    """Concatenate batch tables, adding the Hive partition values (scene, point, trajs) as columns."""
-    frames = []
-    for path in paths:
-        df = pd.read_parquet(path, columns=columns)
-        for part in Path(path).parent.parts[-2:]:
-            if "=" in part:
-                key, value = part.split("=", 1)
-                df[key] = value
-        stem = Path(path).stem
-        if "=" in stem:
-            df[stem.split("=", 1)[0]] = stem.split("=", 1)[1]
-        frames.append(df)
-    frames = [f for f in frames if len(f)] or frames[:1]
-    if not frames:
+    """Batch tables as one Hive-partitioned pyarrow dataset: the rows of every file, with the partition
+    values scene and point (directories) and trajs (the file name) as columns."""
+    paths = [str(p) for p in paths]
+    if not paths:
         return pd.DataFrame()
-    return pd.concat(frames, ignore_index=True)
+    base = Path(paths[0]).parents[2]  # <outdir>/data/<table>
+    if any(Path(p).parents[2] != base for p in paths):
+        raise ValueError(f"read_tables: the files are not all under {base}")
+    schema = pa.unify_schemas([pq.read_schema(p) for p in paths], promote_options="permissive")
+    keys = pa.schema([("scene", pa.string()), ("point", pa.string())])
+    schema = pa.unify_schemas([schema, keys])
+    part = ds.partitioning(keys, flavor="hive")
+    dataset = ds.dataset(paths, schema=schema, format="parquet", partitioning=part, partition_base_dir=str(base))
+    names = schema.names if columns is None else list(dict.fromkeys([*columns, "scene", "point"]))
+    tables = []
+    for frag in dataset.get_fragments():  # one per file, in the given order
+        t = frag.to_table(schema=dataset.schema, columns=names)
+        trajs = Path(frag.path).stem.split("=", 1)[1]
+        tables.append(t.append_column("trajs", pa.array([trajs] * t.num_rows, pa.string())))
+    df = pa.concat_tables(tables).to_pandas()
+    return df
 
 
 def read_scene_table(paths, scenes=None) -> pd.DataFrame:
