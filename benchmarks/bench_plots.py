@@ -10,10 +10,6 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -35,17 +31,12 @@ def style(plot: dict | None = None) -> dict:
 
 
 def save(fig, png, pdf, dpi: int = 200) -> None:
+    """PNG and PDF of ``fig``, each written atomically (frontpile.io.atomic_path)."""
+    from frontpile.io import atomic_path
+
     for target, fmt in ((png, "png"), (pdf, "pdf")):
-        target = Path(target)
-        target.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.stem}.", suffix=f".{fmt}")
-        os.close(fd)
-        try:
+        with atomic_path(target, suffix=f".{fmt}") as tmp:
             fig.savefig(tmp, dpi=dpi, format=fmt)
-            os.replace(tmp, target)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
     plt.close(fig)
 
 

@@ -240,25 +240,31 @@ plot:
   panel_height: 2.5
   band: 50               # percentile band (%) around mean curves
 
-# MODEL.md "Numbers the paper states": which scenes each check reads and its tolerance.
+# MODEL.md "Numbers the paper states": the one place of every paper value (`paper`, in the unit of
+# the check's `quantity`, or the paper's words for a trend), its tolerance and the scenes each check
+# reads. `kind` names the rule in src/frontpile/checks.py (default: the entry's name); `paper_from`
+# reuses another entry's value. Figures (config/sensitivity.yaml) and captions read them from here.
+# A check whose scenes this config lacks, or has too few points for, is skipped (listed, with why).
 paper_check:
-  kendall: {scenes: [thin_curves], tolerance: 0.02}
-  peak_no_reattachment: {scenes: [thin_curves], tolerance: 0.05}
-  mesh_refinement: {scenes: [mesh_refinement], tolerance: 0.03}
-  exceeds_kendall: {scenes: [thin_kon], tolerance: 0.0}
-  saturation_thin: {scenes: [thin_kon], tolerance: 0.25}
-  saturation_thick: {scenes: [thick_kon], tolerance: 0.25}
-  slope_thin: {scenes: [thin_L, thin_L_long], tolerance: 0.3}
-  slope_thick: {scenes: [thick_L, thick_L_long], tolerance: 0.3}
-  front_size_thin: {scenes: [thin_curves], tolerance: 0.5}
-  front_size_thick: {scenes: [thick_curves], tolerance: 0.5}
-  velocity: {scenes: [velocity], tolerance: 0.0}
-  defects: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}
-  fronts_grow_with_L: {scenes: [thin_profiles_L], tolerance: 0.0}
+  kendall: {scenes: [thin_curves], paper: 130.0, tolerance: 0.02}             # pN
+  peak_no_reattachment: {scenes: [thin_curves], paper: 140.0, tolerance: 0.05}  # pN
+  mesh_refinement: {scenes: [mesh_refinement], paper: "a percent or two", tolerance: 0.03}
+  exceeds_kendall: {scenes: [thin_kon], paper: 2.0, kon_dv: 0.6, tolerance: 0.0}   # F_s / F_0T - 1 > 2
+  saturation_thin: {kind: saturation, scenes: [thin_kon], paper: "grows, saturates", tolerance: 0.25}
+  saturation_thick: {kind: saturation, scenes: [thick_kon], paper: "grows, saturates", tolerance: 0.25}
+  slope_thin: {kind: slope, scenes: [thin_L, thin_L_long], paper: 0.0073, tolerance: 0.3}
+  slope_thick: {kind: slope, scenes: [thick_L, thick_L_long], paper: 0.0037, tolerance: 0.3}
+  front_size_thin: {kind: front_size, scenes: [thin_curves], paper: 137.0, tolerance: 0.5}     # d
+  front_size_thick: {kind: front_size, scenes: [thick_curves], paper: 270.0, tolerance: 0.5}   # d
+  velocity: {scenes: [velocity], paper: "< 0 (slower is higher)", tolerance: 0.0}
+  defects: {scenes: [defects_thin, defects_thick], paper: "<= 0", tolerance: 1.0e-6}
+  fronts_grow_with_L: {scenes: [thin_profiles_L], paper: "> 0", tolerance: 0.0}
   # Context rows (holds = "context", not stated numbers): the slope of the mean largest Phase-4 peak
   # F_s against L, the paper's slope under that other reading of "the average of the peak forces".
-  context_slope_F_s_thin: {scenes: [thin_L, thin_L_long], tolerance: 0.3}
-  context_slope_F_s_thick: {scenes: [thick_L, thick_L_long], tolerance: 0.3}
+  context_slope_F_s_thin: {kind: slope_largest_peak, scenes: [thin_L, thin_L_long], paper_from: slope_thin,
+                           tolerance: 0.3}
+  context_slope_F_s_thick: {kind: slope_largest_peak, scenes: [thick_L, thick_L_long], paper_from: slope_thick,
+                            tolerance: 0.3}
 
 # Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
 # workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;

@@ -41,6 +41,4 @@ figures:
         "paper run, dU = spring": [thin_L, thin_L_long, thick_L, thick_L_long]
         "paper run's window": [thin_L_dU, thick_L_dU]
         "dU = spring, u <= 1.4 L": [thin_L_window]
-      paper_slope:
-        - {H: 100, slope: 0.0073}
-        - {H: 1000, slope: 0.0037}
+      paper_slope: [slope_thin, slope_thick]   # the paper checks whose value is the paper's slope

@@ -60,6 +60,18 @@ def test_schema_knows_exactly_the_simulator_parameters():
         assert default == spec.default, name
 
 
+def test_config_model_block_is_the_simulators_defaults():
+    """config/config.yaml's `model:` block (a file users edit) repeats params.PARAMETERS exactly."""
+    model = load()["model"]
+    unknown = set(model) - set(PARAMETERS)
+    assert not unknown, f"config.yaml model: unknown parameters {sorted(unknown)}"
+    for name, value in model.items():
+        default = PARAMETERS[name].default
+        assert value == default and type(value) is type(default) or (
+            isinstance(default, float) and isinstance(value, int) and float(value) == default), \
+            f"config.yaml model.{name} = {value!r}, params.PARAMETERS default {default!r}"
+
+
 def test_schema_fills_defaults():
     cfg = validated({"scenes": {"s": {"grid": {"k_on0": [1]}}},
                      "figures": {"f": {"script": "x.py", "scenes": ["s"], "title": "t"}}})
@@ -179,8 +191,13 @@ def test_explicit_points_and_unknown_scene():
     bad = merged(cfg, {"figures": {"fig1": {"scenes": ["thin_curves", "nope"]}}})
     with pytest.raises(ConfigError, match=r"figures\.fig1\.scenes: unknown scene 'nope'"):
         make_plan(validated(bad))
-    bad = merged(cfg, {"paper_check": {"kendall": {"scenes": ["nope"], "tolerance": 0.1}}})
-    with pytest.raises(ConfigError, match=r"paper_check\.kendall\.scenes: unknown scene"):
+    # a check whose scene the config lacks is skipped (with the reason), not an error ...
+    gone = merged(cfg, {"paper_check": {"kendall": {"scenes": ["nope"], "tolerance": 0.1}}})
+    plan = make_plan(validated(gone))
+    assert "kendall" not in plan.checks and "nope" in plan.checks_skipped["kendall"]
+    # ... but a rule that does not exist is
+    bad = merged(cfg, {"paper_check": {"kendall": {"kind": "kendal"}}})
+    with pytest.raises(ConfigError, match=r"paper_check\.kendall: unknown kind 'kendal'"):
         make_plan(validated(bad))
 
 

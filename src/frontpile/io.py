@@ -32,8 +32,13 @@ METADATA_KEY = b"frontpile"
 
 
 @contextlib.contextmanager
-def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+def atomic_path(path: str | os.PathLike, suffix: str = ".tmp") -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success move it onto ``path``, else delete it.
+
+    The one atomic writer of the project (tables, text, figures, operators): the directory is
+    created if needed, and the file gets ordinary permissions (``0666`` minus the umask, not
+    ``mkstemp``'s ``0600``).  ``suffix`` ends the temporary name, for writers that choose the
+    format by extension (``np.savez`` appends ``.npz`` to any other name).
 
     Examples
     --------
@@ -46,7 +51,8 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """
     path = Path(path)
     directory = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=directory)
     os.close(fd)
     tmp = Path(tmp)
     try:

@@ -33,7 +33,6 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
-import tempfile
 import time
 from pathlib import Path
 
@@ -82,20 +81,15 @@ class Operator:
         return r
 
     def save(self, path) -> None:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-        os.close(fd)
-        try:
+        """Write the operator to ``path`` (``.npz``) atomically (:func:`frontpile.io.atomic_path`)."""
+        from .io import atomic_path
+
+        with atomic_path(path, suffix=".npz") as tmp:
             np.savez(
                 tmp, format_version=FORMAT_VERSION, key=self.key, Sc=self.Sc, rb=self.rb, tu=self.tu,
                 cidx=self.cidx, cval=self.cval, cp=self.cp, X=self.X, b_dofs=self.b_dofs,
                 n_dof=self.n_dof, setup_s=self.setup_s,
             )
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
 
 
 def load_operator(path, params: Params | None = None) -> Operator:

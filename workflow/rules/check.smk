@@ -1,8 +1,10 @@
-# The paper's numbers (MODEL.md "Numbers the paper states"), checked against ours.
+# The paper's numbers (MODEL.md "Numbers the paper states"), checked against ours: the rules are
+# src/frontpile/checks.py, the values config `paper_check`. Checks the config cannot feed (a scene it
+# lacks, too few points) were set aside while parsing (PLAN.checks_skipped) and are listed as skipped.
 
 
 def _check_scenes():
-    return sorted({s for spec in config["paper_check"].values() for s in spec["scenes"]})
+    return sorted({s for spec in PLAN.checks.values() for s in spec["scenes"]})
 
 
 rule paper_check:
@@ -22,7 +24,9 @@ rule paper_check:
         R + "/logs/paper_check.log",
     params:
         checks=config["paper_check"],
-        model=config["model"],
+        run=PLAN.checks,
+        skipped=PLAN.checks_skipped,
+        confidence_level=config["analysis"]["confidence_level"],
     group:
         "plots"  # submitted together with figures on a cluster (see figures.smk)
     resources:

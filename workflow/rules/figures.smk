@@ -6,6 +6,16 @@
 # submission. Local runs ignore groups.
 
 
+from frontpile import checks  # noqa: E402
+
+
+def _paper_values(spec):
+    """{check: {paper, scenes}} of the checks a figure names in options.paper_slope (config paper_check)."""
+    names = (spec.get("options") or {}).get("paper_slope") or []
+    pc = config["paper_check"]
+    return {n: {"paper": checks.paper_value(n, pc), "scenes": list(pc[n]["scenes"])} for n in names}
+
+
 def _figure_rule(name, spec):
     tables = ("summary", "fronts", "trajectories", "profiles")
 
@@ -28,6 +38,7 @@ def _figure_rule(name, spec):
             name=name,
             figure=spec,
             plot=config["plot"],
+            paper=_paper_values(spec),
         group:
             "plots"
         resources:

@@ -188,12 +188,28 @@ $defs:
     type: object
     additionalProperties: false
     required: [scenes, tolerance]
+    oneOf:
+      - required: [paper]
+      - required: [paper_from]
     properties:
+      kind:
+        type: string
+        description: the rule (a function registered in src/frontpile/checks.py); default the entry's name
       scenes:
         type: array
         minItems: 1
         items: {type: string}
-        description: scenes the check reads (each must exist under `scenes`)
+        description: scenes the check reads (a check whose scenes the config lacks is skipped)
+      paper:
+        type: [number, string]
+        description: the paper's value (in the unit of the check's quantity) or its words for a trend
+      paper_from:
+        type: string
+        description: another check whose `paper` value this one uses
+      kon_dv:
+        type: number
+        exclusiveMinimum: 0
+        description: the k_on0 d/V of the point the check reads (exceeds_kendall)
       tolerance:
         type: number
         minimum: 0
@@ -312,27 +328,12 @@ properties:
              description: "width (%) of the percentile bands drawn around mean curves"}
   paper_check:
     type: object
-    additionalProperties: false
     default: {}
-    description: which scenes each check of MODEL.md's "Numbers the paper states" reads, and its tolerance
-    properties:
-      kendall: {$ref: "#/$defs/check", default: {scenes: [thin_curves], tolerance: 0.02}}
-      peak_no_reattachment: {$ref: "#/$defs/check", default: {scenes: [thin_curves], tolerance: 0.05}}
-      mesh_refinement: {$ref: "#/$defs/check", default: {scenes: [mesh_refinement], tolerance: 0.03}}
-      exceeds_kendall: {$ref: "#/$defs/check", default: {scenes: [thin_kon], tolerance: 0.0}}
-      saturation_thin: {$ref: "#/$defs/check", default: {scenes: [thin_kon], tolerance: 0.25}}
-      saturation_thick: {$ref: "#/$defs/check", default: {scenes: [thick_kon], tolerance: 0.25}}
-      slope_thin: {$ref: "#/$defs/check", default: {scenes: [thin_L, thin_L_long], tolerance: 0.3}}
-      slope_thick: {$ref: "#/$defs/check", default: {scenes: [thick_L, thick_L_long], tolerance: 0.3}}
-      front_size_thin: {$ref: "#/$defs/check", default: {scenes: [thin_curves], tolerance: 0.5}}
-      front_size_thick: {$ref: "#/$defs/check", default: {scenes: [thick_curves], tolerance: 0.5}}
-      velocity: {$ref: "#/$defs/check", default: {scenes: [velocity], tolerance: 0.0}}
-      defects: {$ref: "#/$defs/check", default: {scenes: [defects_thin, defects_thick], tolerance: 1.0e-6}}
-      fronts_grow_with_L: {$ref: "#/$defs/check", default: {scenes: [thin_profiles_L], tolerance: 0.0}}
-      context_slope_F_s_thin: {$ref: "#/$defs/check", default: {scenes: [thin_L, thin_L_long], tolerance: 0.3},
-                               description: "context row (holds = context): slope of the mean largest Phase-4 peak against L"}
-      context_slope_F_s_thick: {$ref: "#/$defs/check", default: {scenes: [thick_L, thick_L_long], tolerance: 0.3},
-                                description: "context row (holds = context): slope of the mean largest Phase-4 peak against L"}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/check"}
+    description: >-
+      MODEL.md's "Numbers the paper states": per check its rule (kind), the scenes it reads, the
+      paper's value and the tolerance (the values live in config/config.yaml, nowhere else)
   debug:
     type: object
     additionalProperties: false

@@ -6,7 +6,8 @@ A *scene* is a set of parameter *points*: the Cartesian product of its ``grid`` 
 ``points``, each on top of ``model`` and the scene's ``params``.  A point is named by the values of
 the scene's swept parameters, written canonically (``snakemake.utils.Paramspace`` pattern
 ``name~value_name~value``; 1 and 1.0 are both ``1``, so they are one point).  Every point is
-validated by :func:`frontpile.make_params` before any job exists.
+validated by :func:`frontpile.make_params` before any job exists.  The paper checks are split here
+into those to run and those the config cannot feed (:func:`frontpile.checks.select`).
 """
 
 from __future__ import annotations
@@ -19,13 +20,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from frontpile import ParameterError, make_params
+from frontpile import ParameterError, checks, make_params
+from frontpile.batch import TABLES
 from frontpile.params import PARAMETERS
 
 __all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES"]
 
-#: per-batch tables written by the simulate rule (one Parquet file each)
-TABLES = ("trajectories", "peaks", "profiles", "stats")
 
 GEOMETRY = [n for n, s in PARAMETERS.items() if s.geometry]
 
@@ -77,6 +77,8 @@ class Plan:
     points: dict  # (scene, point) -> Point
     scenes: dict  # scene -> list of point ids (config order)
     geometries: dict  # geometry id -> parameter dict of the geometry
+    checks: dict = dataclasses.field(default_factory=dict)  # paper checks to run: name -> config entry
+    checks_skipped: dict = dataclasses.field(default_factory=dict)  # name -> why it is skipped
 
     def table(self) -> pd.DataFrame:
         rows = []
@@ -186,6 +188,9 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
             if outside:
                 raise ConfigError(f"config: figures.{fig}.options.series.{label}: scene(s) {', '.join(outside)} "
                                   f"not among the figure's scenes")
+        for check in (spec.get("options") or {}).get("paper_slope") or []:
+            if check not in (config.get("paper_check") or {}):
+                raise ConfigError(f"config: figures.{fig}.options.paper_slope: {check!r} is not a paper_check entry")
         for key in spec.get("select") or {}:
             if key not in PARAMETERS:
                 raise ConfigError(f"config: figures.{fig}.select.{key}: unknown parameter "
@@ -197,9 +202,12 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
             caption = Path(workflow_dir) / "report" / spec.get("caption", f"{fig}.rst")
             if not caption.exists():
                 raise ConfigError(f"config: figures.{fig}.caption: no such caption file {caption}")
-    for check, spec in (config.get("paper_check") or {}).items():
-        _known("paper_check", check, spec["scenes"])
-    return Plan(points=points, scenes=scenes, geometries=geometries)
+    by_scene = {name: [points[(name, pid)].params for pid in pids] for name, pids in scenes.items()}
+    try:
+        run, skipped = checks.select(config.get("paper_check") or {}, by_scene)
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
+    return Plan(points=points, scenes=scenes, geometries=geometries, checks=run, checks_skipped=skipped)
 
 
 def fmt_seconds(s: float) -> str:

@@ -23,7 +23,7 @@ from .bootstrap import METHOD, bootstrap_ci, mean_ci, normal_interval, point_see
 from .fronts import FRONT_COLUMNS, count_fronts, find_fronts, front_decay_length
 from .peaks import PEAK_COLUMNS, default_prominence, find_peaks_F, phase4_peak_summary, shear_off, trajectory_stats
 from .phase4 import mean_over_u, phase4_onset
-from .size_effect import fit_shear_off_vs_L, series_groups, slope_table
+from .size_effect import SLOPE_COLUMNS, SLOPE_STATISTICS, SPLIT, fit_shear_off_vs_L, series_groups, slope_table
 from .summary import fronts_table, summary_table
 from .theory import kendall_force, shear_lag_length
 
@@ -47,6 +47,9 @@ __all__ = [
     "count_fronts",
     "front_decay_length",
     "fit_shear_off_vs_L",
+    "SPLIT",
+    "SLOPE_STATISTICS",
+    "SLOPE_COLUMNS",
     "series_groups",
     "slope_table",
     "fronts_table",

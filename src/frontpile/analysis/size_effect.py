@@ -114,7 +114,7 @@ def slope_table(groups: list, paper_slope: dict | None = None):
     -------
     pandas.DataFrame
         One row per group and statistic with at least two distinct finite L, columns
-        :data:`SLOPE_COLUMNS`.
+        :data:`SLOPE_COLUMNS`, ordered by H, then statistic, then series.
     """
     import pandas as pd
 
@@ -133,4 +133,6 @@ def slope_table(groups: list, paper_slope: dict | None = None):
                          "r": fit["r"], "n_L": fit["n"], "L_d": " ".join(f"{v:g}" for v in x),
                          "trajectories": " ".join(str(int(n)) for n in g1["n_run"]),
                          "paper_slope": p, "ours_over_paper": fit["slope"] / p})
+    order = list(SLOPE_STATISTICS)
+    rows.sort(key=lambda r: (r["H_nm"], order.index(r["statistic"])))  # stable: series order kept
     return pd.DataFrame(rows, columns=list(SLOPE_COLUMNS))

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import os
 import string
 import sys
-import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # workflow/scripts
@@ -18,6 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
+
+from frontpile.io import atomic_path  # noqa: E402
 
 __all__ = ["Figure", "kon_dv", "fmt_num"]
 
@@ -94,17 +94,9 @@ class Figure:
     def save(self, fig=None):
         fig = fig or self.fig
         fig.suptitle(self.spec["title"], fontsize="medium")
-        for key, ext in (("png", ".png"), ("pdf", ".pdf")):
-            target = Path(self.sm.output[key])
-            target.parent.mkdir(parents=True, exist_ok=True)
-            fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.stem}.", suffix=ext)
-            os.close(fd)
-            try:
-                fig.savefig(tmp, dpi=self.plot["dpi"], format=ext[1:])
-                os.replace(tmp, target)
-            finally:
-                if os.path.exists(tmp):
-                    os.unlink(tmp)
+        for key in ("png", "pdf"):
+            with atomic_path(self.sm.output[key], suffix=f".{key}") as tmp:
+                fig.savefig(tmp, dpi=self.plot["dpi"], format=key)
         plt.close(fig)
         self.log.info("wrote %s", ", ".join(self.sm.output))
 

@@ -1,0 +1,392 @@
+"""The paper checks: a registry of rules that set our summary tables against the paper's numbers.
+
+Where things live
+-----------------
+* **Values**: every paper value, tolerance and scene list is written once, in the config
+  (``config/config.yaml``, key ``paper_check``)::
+
+      slope_thin: {kind: slope, scenes: [thin_L, thin_L_long], paper: 0.0073, tolerance: 0.3}
+      context_slope_F_s_thin: {kind: slope_largest_peak, scenes: [...], paper_from: slope_thin, ...}
+
+  ``kind`` names the rule (default: the entry's own name); ``paper`` is the paper's number (or
+  its words, for a trend); ``paper_from`` reuses another entry's ``paper``; further keys are the
+  rule's options (e.g. ``kon_dv``).  Figures and captions read the same values
+  (:func:`paper_value`; captions through ``snakemake.config``).
+* **Rules**: one function per kind here, registered with :func:`register`, with a ``needs``
+  function that tells from the planned points alone whether the config can feed it.  A new check
+  is one function plus one config entry.
+
+Outcomes
+--------
+:func:`select` (at parse time) splits the configured checks into those to run and those
+*skipped*, with the reason (a scene the config does not have, too few points for the rule, e.g.
+the quick set's single L per strip for a slope).  :func:`evaluate` runs the others; a rule that
+finds its data lacking raises :class:`NotEvaluable` (a row with ``holds = n/a`` and the reason);
+any other exception propagates and fails the run.  Intervals are at the config's
+``confidence_level``: the trajectory bootstrap of the summary tables, or
+``+- z(confidence_level)`` standard errors of a fit.
+
+Table columns (:data:`COLUMNS`): check, quantity, paper, ours, ours_lo, ours_hi, tolerance, rule,
+holds (yes / no / context / n/a / skipped), scenes, note.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Mapping
+
+import numpy as np
+import pandas as pd
+from scipy import stats as sps
+
+from . import analysis
+
+__all__ = ["COLUMNS", "NotEvaluable", "Context", "REGISTRY", "register", "paper_value", "select", "evaluate",
+           "skipped_rows", "to_markdown"]
+
+#: Columns of the check table, in order.
+COLUMNS = ("check", "quantity", "paper", "ours", "ours_lo", "ours_hi", "tolerance", "rule", "holds", "scenes",
+           "note")
+
+
+class NotEvaluable(RuntimeError):
+    """The check's data lack what its rule needs (reported as a row, not a failure)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Kind:
+    fn: Callable  # (Context) -> None, adds rows
+    needs: Callable  # (points: list of param dicts, spec) -> reason or None
+
+
+#: kind -> :class:`Kind`.
+REGISTRY: dict[str, Kind] = {}
+
+
+def register(kind: str, needs: Callable | None = None):
+    """Decorator: register ``fn(ctx)`` as the rule of ``kind``; ``needs(points, spec)`` gives a skip reason."""
+    def deco(fn):
+        REGISTRY[kind] = Kind(fn, needs or (lambda points, spec: None))
+        return fn
+    return deco
+
+
+def kind_of(name: str, spec: Mapping) -> str:
+    return spec.get("kind", name)
+
+
+def paper_value(name: str, checks: Mapping):
+    """The paper's value of check ``name`` (following ``paper_from``)."""
+    seen = []
+    while "paper" not in checks[name]:
+        seen.append(name)
+        name = checks[name].get("paper_from")
+        if name is None or name in seen or name not in checks:
+            raise KeyError(f"paper_check.{seen[0]}: no `paper` value (paper_from: {name!r})")
+    return checks[name]["paper"]
+
+
+# ------------------------------------------------------------------------------------ selection
+def select(checks: Mapping, scenes: Mapping[str, list]) -> tuple[dict, dict]:
+    """Split the configured checks into (to run, skipped: name -> reason).
+
+    Parameters
+    ----------
+    checks : mapping
+        Config ``paper_check``.
+    scenes : mapping
+        Scene name -> the parameter dicts of its planned points (every scene of the config).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``kind`` or a missing paper value, naming the entry.
+    """
+    run, skipped = {}, {}
+    for name, spec in checks.items():
+        kind = kind_of(name, spec)
+        if kind not in REGISTRY:
+            raise ValueError(f"config: paper_check.{name}: unknown kind {kind!r} (known: {', '.join(REGISTRY)})")
+        try:
+            paper_value(name, checks)
+        except KeyError as e:
+            raise ValueError(f"config: {e.args[0]}") from None
+        missing = [s for s in spec["scenes"] if s not in scenes]
+        if missing:
+            skipped[name] = f"scene(s) {', '.join(missing)} not in this config"
+            continue
+        reason = REGISTRY[kind].needs([p for s in spec["scenes"] for p in scenes[s]], spec)
+        if reason:
+            skipped[name] = reason
+        else:
+            run[name] = spec
+    return run, skipped
+
+
+def _distinct(points, key, where=lambda p: True) -> int:
+    return len({p[key] for p in points if where(p)})
+
+
+def _need(n_min: int, key: str, where=lambda p: True, what: str = ""):
+    def needs(points, spec):
+        n = _distinct(points, key, where)
+        return None if n >= n_min else f"needs {n_min} values of {key}{what}, the config has {n}"
+    return needs
+
+
+def _kdv(p) -> float:
+    return p["k_on0"] * p["d"] / p["V"]
+
+
+def _need_kdv(points, spec):
+    if any(np.isclose(_kdv(p), spec.get("kon_dv", 0.6)) for p in points):
+        return None
+    return f"needs a point with k_on0 d/V = {spec.get('kon_dv', 0.6):g}"
+
+
+def _need_defects(points, spec):
+    clean = any(p["defect_fraction"] == 0 and not str(p["defects"]).strip() for p in points)
+    other = any(p["defect_fraction"] > 0 or str(p["defects"]).strip() for p in points)
+    return None if clean and other else "needs a defect-free point and one with defects"
+
+
+_need_k0 = _need(1, "k_on0", lambda p: p["k_on0"] == 0, " equal to 0")
+
+
+# ------------------------------------------------------------------------------------ evaluation
+@dataclasses.dataclass
+class Context:
+    """What a rule sees: its name and config entry, the summary and fronts tables, the CI level."""
+
+    name: str
+    spec: Mapping
+    checks: Mapping
+    summary: pd.DataFrame
+    fronts: pd.DataFrame
+    confidence_level: float
+    rows: list
+
+    @property
+    def tol(self) -> float:
+        return float(self.spec["tolerance"])
+
+    @property
+    def paper(self):
+        return paper_value(self.name, self.checks)
+
+    def scene(self) -> pd.DataFrame:
+        s = self.summary[self.summary["scene"].isin(self.spec["scenes"])]
+        if s.empty:
+            raise NotEvaluable(f"no summary rows for scenes {self.spec['scenes']}")
+        return s.copy()
+
+    def add(self, quantity, ours, lo=np.nan, hi=np.nan, rule="", holds=None, note=""):
+        h = "n/a" if holds is None else holds if isinstance(holds, str) else ("yes" if holds else "no")
+        self.rows.append({"check": self.name, "quantity": quantity, "paper": self.paper, "ours": ours,
+                          "ours_lo": lo, "ours_hi": hi, "tolerance": self.tol, "rule": rule, "holds": h,
+                          "scenes": " ".join(self.spec["scenes"]), "note": note})
+
+
+def evaluate(checks: Mapping, run: Mapping, summary: pd.DataFrame, fronts: pd.DataFrame,
+             confidence_level: float) -> list[dict]:
+    """Rows of the checks in ``run`` (a :func:`select` result); exceptions other than NotEvaluable propagate."""
+    rows: list[dict] = []
+    for name, spec in run.items():
+        ctx = Context(name, spec, checks, summary, fronts, confidence_level, rows)
+        try:
+            REGISTRY[kind_of(name, spec)].fn(ctx)
+        except NotEvaluable as e:
+            ctx.add("-", np.nan, rule="not evaluable", note=str(e))
+    return rows
+
+
+def skipped_rows(checks: Mapping, skipped: Mapping[str, str]) -> list[dict]:
+    """One row per skipped check (holds = skipped, the reason in rule)."""
+    return [{"check": name, "quantity": "-", "paper": paper_value(name, checks), "ours": np.nan, "ours_lo": np.nan,
+             "ours_hi": np.nan, "tolerance": checks[name]["tolerance"], "rule": f"skipped: {reason}",
+             "holds": "skipped", "scenes": " ".join(checks[name]["scenes"]), "note": ""}
+            for name, reason in skipped.items()]
+
+
+def _cell(v) -> str:
+    if isinstance(v, (float, np.floating)):
+        return "" if not np.isfinite(v) else f"{v:.4g}"
+    return str(v).replace("|", "\\|")
+
+
+def to_markdown(rows: list[dict], confidence_level: float) -> str:
+    """The check table as Markdown, then the rule and note of every row."""
+    lines = [f"| check | quantity | paper | ours ({confidence_level * 100:g} % interval) | tolerance | holds |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        ours = _cell(r["ours"])
+        if np.isfinite(r["ours_lo"]) and np.isfinite(r["ours_hi"]):
+            ours += f" ({_cell(r['ours_lo'])} to {_cell(r['ours_hi'])})"
+        lines.append(f"| {r['check']} | {_cell(r['quantity'])} | {_cell(r['paper'])} | {ours} | "
+                     f"{_cell(r['tolerance'])} | {r['holds']} |")
+    notes = [f"- **{r['check']}**: {r['rule']}. {r['note']}".rstrip() for r in rows]
+    return "# Paper check\n\n" + "\n".join(lines) + "\n\nRules and notes:\n\n" + "\n".join(notes) + "\n"
+
+
+# ------------------------------------------------------------------------------------ the rules
+def _ratio_holds(ours, paper, tol) -> bool:
+    return abs(ours / paper - 1) <= tol
+
+
+@register("kendall", _need_k0)
+def kendall(c: Context):
+    z = c.scene().query("k_on0 == 0").iloc[0]
+    c.add("Kendall F_0T = f_b sqrt(E H b/(k d)), thin (pN)", z["F0T_pN"], rule=f"|ours / paper - 1| <= {c.tol:g}",
+          holds=_ratio_holds(z["F0T_pN"], c.paper, c.tol),
+          note=f"closed form {analysis.kendall_force(z['f_b'], z['E'], z['H'], z['k'], z['d']):.2f} pN with b = 1 nm")
+
+
+@register("peak_no_reattachment", _need_k0)
+def peak_no_reattachment(c: Context):
+    z = c.scene().query("k_on0 == 0").iloc[0]
+    c.add("peak friction without re-attachment, thin L = 150 d (pN)", z["F_max"],
+          rule=f"|ours / paper - 1| <= {c.tol:g}", holds=_ratio_holds(z["F_max"], c.paper, c.tol),
+          note=f"ours / F_0T = {z['F_max'] / z['F0T_pN']:.3f}; Q4, element size d, node coupling")
+
+
+@register("mesh_refinement", _need(2, "refine"))
+def mesh_refinement(c: Context):
+    s = c.scene().sort_values(["coupling", "refine"])
+    parts, holds, worst = [], True, 0.0
+    for coupling, g in s.groupby("coupling"):
+        vals = g.set_index("refine")["F_max"]
+        parts.append(f"{coupling}: " + ", ".join(f"r={r}: {v:.1f}" for r, v in vals.items()))
+        change = vals.iloc[-1] / vals.iloc[0] - 1
+        if coupling == "node":
+            worst = change
+        holds &= abs(change) <= c.tol
+    c.add("peak without re-attachment: change from r = 1 to the finest r (node coupling)", worst,
+          rule=f"|F(r_max) / F(r=1) - 1| <= {c.tol:g} for every coupling", holds=bool(holds),
+          note="; ".join(parts) + " pN")
+
+
+@register("exceeds_kendall", _need_kdv)
+def exceeds_kendall(c: Context):
+    s = c.scene()
+    kdv = c.spec.get("kon_dv", 0.6)
+    r = s[np.isclose(s["k_on0"] * s["d"] / s["V"], kdv)].iloc[0]
+    ours, lo, hi = (r["F_s_mean"] / r["F0T_pN"] - 1, r["F_s_lo"] / r["F0T_pN"] - 1, r["F_s_hi"] / r["F0T_pN"] - 1)
+    c.add(f"largest Phase-4 peak over Kendall, F_s / F_0T - 1, thin, k_on0 d/V = {kdv:g}", ours, lo, hi,
+          rule=f"lower CI bound > paper - {c.tol:g}", holds=bool(lo > float(c.paper) - c.tol),
+          note=f"{int(r['n_traj_phase4'])} trajectories")
+
+
+@register("saturation", _need(3, "k_on0", lambda p: p["k_on0"] > 0, " above 0"))
+def saturation(c: Context):
+    s = c.scene().query("k_on0 > 0").sort_values("k_on0")
+    y, lo, hi = s["F_s_mean"].to_numpy(), s["F_s_lo"].to_numpy(), s["F_s_hi"].to_numpy()
+    rho = sps.spearmanr(s["k_on0"], y).statistic
+    grows = lo[-1] > hi[0]
+    frac = (y[-1] - y[-2]) / (y[-1] - y[0])
+    vals = ", ".join(f"{k:g}: {v / f:.2f}" for k, v, f in zip(s["k_on0"] * s["d"] / s["V"], y, s["F0T_pN"]))
+    c.add("F_s grows with k_on0 and saturates: share of the rise in the last grid step", frac,
+          rule=f"F_s(max k) CI above F_s(min k) CI, and last-step share <= {c.tol:g}",
+          holds=bool(grows and frac <= c.tol), note=f"Spearman rho = {rho:.2f}; F_s/F_0T at k_on0 d/V = {vals}")
+
+
+def _fitted_slope(c: Context, column: str):
+    s = c.scene()
+    s = s[np.isfinite(s[column])]
+    if (s["L"] / s["d"]).nunique() < 2:
+        raise NotEvaluable(f"fewer than two L with a finite {column}")
+    fit = analysis.fit_shear_off_vs_L(s["L"], s[column], s["F0T_pN"], s["d"])
+    return s, fit, analysis.normal_interval(fit["slope"], fit["stderr"], c.confidence_level)
+
+
+@register("slope", _need(2, "L"))
+def slope(c: Context):
+    s, fit, (lo, hi) = _fitted_slope(c, "F_S")
+    paper = float(c.paper)
+    c.add("slope of F_S / F_0T against L / d, k_on0 d/V = 0.6", fit["slope"], lo, hi,
+          rule=f"|ours / paper - 1| <= {c.tol:g}", holds=_ratio_holds(fit["slope"], paper, c.tol),
+          note=(f"front size 1/slope = {fit['front_size_d']:.0f} d (paper {1 / paper:.0f} d); r = {fit['r']:.3f}; "
+                f"intercept {fit['intercept']:.2f}; L/d = {', '.join(f'{v:g}' for v in s['L'] / s['d'])}; "
+                f"trajectories {', '.join(str(int(n)) for n in s['n_traj_phase4'])}"))
+
+
+@register("slope_largest_peak", _need(2, "L"))
+def slope_largest_peak(c: Context):
+    """Context, not a stated number: the paper's slope against another reading of 'the average of
+    the peak forces in Phase 4', the mean over trajectories of each one's largest Phase-4 peak."""
+    s, fit, (lo, hi) = _fitted_slope(c, "F_s_mean")
+    ratio = fit["slope"] / float(c.paper)
+    c.add("context: slope of F_s / F_0T (mean largest Phase-4 peak) against L / d, k_on0 d/V = 0.6",
+          fit["slope"], lo, hi,
+          rule=(f"context, not a stated number: the paper's slope read as one of the mean largest peak; "
+                f"ours / paper = {ratio:.2f}, {'inside' if abs(ratio - 1) <= c.tol else 'outside'} +-{c.tol:g}"),
+          holds="context",
+          note=(f"r = {fit['r']:.3f}; F_s/F_0T = "
+                + ", ".join(f"{v:.2f} at {L / d:g} d" for v, L, d in zip(s["F_s_mean"] / s["F0T_pN"], s["L"], s["d"]))))
+
+
+def _closed_form_note(z, lam, paper) -> str:
+    d = z["d"]
+    ell = analysis.shear_lag_length(z["E"], z["H"], d, z["k"])
+    if z["H"] >= ell:
+        return f" (H / l = {z['H'] / ell:.2f}: not a thin strip, no shear-lag closed form)"
+    note = (f"; closed-form shear-lag length sqrt(E H b d / k) = F_0T d / f_b = {ell / d:.1f} d "
+            f"(H / l = {z['H'] / ell:.2f}; the FE tail approaches it as H / l -> 0)")
+    if np.isfinite(lam):
+        note += f"; a front {paper:g} d long would reach down to f_b exp(-{paper:g} d / decay) = " \
+                f"{np.exp(-paper * d / lam):.1g} f_b"
+    return note
+
+
+@register("front_size", _need_k0)
+def front_size(c: Context):
+    z = c.scene().query("k_on0 == 0").iloc[0]
+    fr = c.fronts
+    f = fr[(fr["scene"] == z["scene"]) & (fr["point"] == z["point"]) & (fr["label"] == "profile")]
+    if f.empty:
+        raise NotEvaluable(f"no stored profile at point {z['point']} of scene {z['scene']}")
+    f = f.sort_values("u_nm").iloc[0]
+    paper, d = float(c.paper), z["d"]
+    size = f["front_length_max_nm"] / d
+    lam = f.get("front_decay_nm", np.nan)
+    c.add("size of the single front without re-attachment (d)", size,
+          rule=f"|ours / paper - 1| <= {c.tol:g} (paper: 'close to' 1/slope)", holds=_ratio_holds(size, paper, c.tol),
+          note=(f"at u/L = {f['u_over_L']:.3g}, {int(f['n_fronts'])} front(s); extent where f >= 0.05 f_b "
+                f"({f.get('front_length_max_1pc_nm', np.nan) / d:.0f} d where f >= 0.01 f_b); tail decay length "
+                f"{lam / d:.1f} d{_closed_form_note(z, lam, paper)}"))
+
+
+@register("velocity", _need(2, "V"))
+def velocity(c: Context):
+    s = c.scene().sort_values("V")
+    rho = sps.spearmanr(s["V"], s["F_S"]).statistic
+    sep = s["F_S_lo"].iloc[0] > s["F_S_hi"].iloc[-1]
+    c.add("F_S against V: Spearman rank correlation", rho,
+          rule="rho < 0 and CI of F_S at the smallest V above that at the largest", holds=bool(rho < -c.tol and sep),
+          note="F_S/F_0T at V = " + ", ".join(f"{v:g}: {f / t:.2f}" for v, f, t in zip(s["V"], s["F_S"], s["F0T_pN"])))
+
+
+@register("defects", _need_defects)
+def defects(c: Context):
+    worst, parts = -np.inf, []
+    for name, g in c.scene().groupby("scene"):
+        clean = g[(g["defect_fraction"] == 0) & (g["defects"].astype(str).str.strip() == "")]
+        if clean.empty or len(clean) == len(g):
+            raise NotEvaluable(f"scene {name} lacks a defect-free point or one with defects")
+        ref = float(clean["F_max"].iloc[0])
+        others = g.drop(clean.index)
+        worst = max(worst, float((others["F_max"] / ref).max()) - 1)
+        parts.append(f"{name}: defect-free {ref:.1f} pN, samples {', '.join(f'{v:.1f}' for v in others['F_max'])}")
+    c.add("max over defect samples of F_max / F_max(defect-free) - 1, k_on0 = 0", worst,
+          rule=f"ours <= {c.tol:g}", holds=worst <= c.tol, note="; ".join(parts))
+
+
+@register("fronts_grow_with_L", _need(2, "L"))
+def fronts_grow_with_L(c: Context):
+    s = c.scene()
+    s = s[s["k_on0"] == s["k_on0"].max()].sort_values("L")
+    if s["L"].nunique() < 2:
+        raise NotEvaluable("fewer than two L at the highest k_on0")
+    n0, n1 = s["fronts_mean"].iloc[0], s["fronts_mean"].iloc[-1]
+    c.add("mean number of fronts at the largest L minus at the smallest L (highest k_on0)", n1 - n0,
+          rule=f"difference > {c.tol:g}", holds=bool((n1 - n0) > c.tol),
+          note=", ".join(f"L = {L / d:g} d: {n:.2f}" for L, d, n in zip(s["L"], s["d"], s["fronts_mean"])))
