@@ -552,3 +552,84 @@ def test_k_separated_fronts_are_counted(spec, noise, mirror, seed):
     if mirror:
         x = -x
     assert count_fronts(x, f, att, F_B) == len(spec)
+
+
+# --------------------------------------------------------------------------------------------------
+# One CI method, per-point bootstrap seeds (the scene summary)
+# --------------------------------------------------------------------------------------------------
+def _scene_tables(points, n_traj=12, seed=0):
+    """Synthetic stats and peaks tables of a scene: every model parameter, the stats columns the
+    summary reads, per trajectory a few Phase-4 peaks."""
+    from frontpile.params import PARAMETERS
+
+    rng = np.random.default_rng(seed)
+    stats_rows, peak_rows = [], []
+    for k, point in enumerate(points):
+        for tr in range(n_traj):
+            stats_rows.append({"point": point, "traj": tr, **{n: s.default for n, s in PARAMETERS.items()},
+                               "F0T_pN": 129.1, "F_max": rng.normal(300 + k, 20), "F_mean": rng.normal(200, 10),
+                               "A_mean_nm": rng.normal(1000, 50), "u_phase4": rng.normal(150, 5),
+                               "wall_s": 0.1, "n_events": 100})
+            peak_rows += [{"point": point, "traj": tr, "F_peak": v, "phase4": True}
+                          for v in rng.normal(250 + 10 * k, 15, rng.integers(1, 6))]
+    return pd.DataFrame(stats_rows), pd.DataFrame(peak_rows)
+
+
+CFG = {"confidence_level": 0.95, "n_resamples": 500, "bootstrap_seed": 0}
+NO_FRONTS = pd.DataFrame({"point": pd.Series(dtype=str), "label": pd.Series(dtype=str),
+                          "n_fronts": pd.Series(dtype=float), "front_length_mean_nm": pd.Series(dtype=float)})
+
+
+def test_adding_a_point_leaves_the_other_summary_rows_bit_unchanged():
+    from frontpile.analysis import summary_table
+
+    st3, pk3 = _scene_tables(["a", "b", "c"])
+    two = {p: {"k_on0": p} for p in ("a", "c")}
+    three = {p: {"k_on0": p} for p in ("a", "b", "c")}  # "b" inserted before "c"
+    s2 = summary_table("scene", two, st3[st3["point"] != "b"], pk3[pk3["point"] != "b"], NO_FRONTS, CFG)
+    s3 = summary_table("scene", three, st3, pk3, NO_FRONTS, CFG)
+    pd.testing.assert_frame_equal(s2.set_index("point"), s3.set_index("point").loc[["a", "c"]], check_exact=True)
+    # the rows carry real intervals (not collapsed), and each statistic has its own stream
+    row = s3.set_index("point").loc["c"]
+    assert row["F_S_lo"] < row["F_S"] < row["F_S_hi"] and row["F_max_lo"] < row["F_max"] < row["F_max_hi"]
+    # another base seed moves the intervals, not the estimates
+    other = summary_table("scene", two, st3[st3["point"] != "b"], pk3[pk3["point"] != "b"], NO_FRONTS,
+                          {**CFG, "bootstrap_seed": 1}).set_index("point")
+    assert other.loc["c", "F_S"] == row["F_S"] and other.loc["c", "F_S_lo"] != row["F_S_lo"]
+
+
+def test_summary_means_use_the_same_bca_interval_as_shear_off():
+    from scipy import stats as sps
+
+    from frontpile.analysis import METHOD, mean_ci, point_seed
+
+    x = np.random.default_rng(5).lognormal(0, 1, 40)  # skewed: BCa and percentile differ
+    m, lo, hi = mean_ci(x, 0.9, 999, rng=point_seed(0, "s", "p", "F_max"))
+    ref = sps.bootstrap((x,), np.mean, method=METHOD, confidence_level=0.9, n_resamples=999,
+                        rng=point_seed(0, "s", "p", "F_max")).confidence_interval
+    assert METHOD == "BCa" and (lo, hi) == (ref.low, ref.high) and m == x.mean()
+    wide = mean_ci(x, 0.99, 999, rng=1)
+    assert wide[1] < lo and wide[2] > hi  # honours confidence_level
+
+
+def test_normal_interval_follows_the_confidence_level():
+    from frontpile.analysis import normal_interval, z_value
+
+    assert z_value(0.95) == pytest.approx(1.959964, abs=1e-6)
+    assert normal_interval(1.0, 0.1, 0.95) == pytest.approx((1 - 0.1959964, 1 + 0.1959964), abs=1e-6)
+    assert normal_interval(1.0, 0.1, 0.5)[1] == pytest.approx(1 + 0.1 * 0.6744898, abs=1e-6)
+    with pytest.raises(ValueError, match="confidence_level"):
+        z_value(95)
+
+
+def test_slope_table_fits_each_series():
+    from frontpile.analysis import series_groups, slope_table
+
+    L = np.array([1500.0, 3000.0, 5000.0])
+    s = pd.DataFrame({"scene": "x", "H": 100.0, "L": L, "d": 10.0, "F0T_pN": 130.0, "n_run": 5,
+                      "F_S": 130.0 * (1 + 0.007 * L / 10), "F_s_mean": 130.0 * (2 + 0.01 * L / 10),
+                      "dU": ["spring"] * 3})
+    t = slope_table(series_groups(s, {"run": ["x"]}), {100.0: 0.0073})
+    assert list(t["statistic"]) == ["F_S", "F_s"] and list(t["series"]) == ["run", "run"]
+    assert t["slope"].to_numpy() == pytest.approx([0.007, 0.01])
+    assert t["ours_over_paper"].iloc[0] == pytest.approx(0.007 / 0.0073)

@@ -313,6 +313,37 @@ def test_text_and_json_writers(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json", "a.txt"]
 
 
+def test_every_writer_gives_ordinary_permissions(tmp_path):
+    """Figures (the workflow's and the benchmarks'), operators and tables all go through
+    io.atomic_path: a new directory is made, the file is 0666 minus the umask, no temp file is left."""
+    import sys
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from frontpile import make_params
+    from frontpile.io import atomic_path
+    from frontpile.operator import build_operator
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    import bench_plots
+
+    fig, _ = plt.subplots()
+    bench_plots.save(fig, tmp_path / "figs" / "a.png", tmp_path / "figs" / "a.pdf", dpi=20)
+    op = build_operator(make_params({"L": 100, "H": 20, "k_on0": 0}))
+    op.save(tmp_path / "ops" / "g.npz")
+    with atomic_path(tmp_path / "x" / "t.csv", suffix=".csv") as tmp:
+        assert tmp.name.endswith(".csv")
+        tmp.write_text("a\n")
+    want = 0o666 & ~_umask()
+    for path in ("figs/a.png", "figs/a.pdf", "ops/g.npz", "x/t.csv"):
+        assert os.stat(tmp_path / path).st_mode & 0o777 == want, path
+    assert sorted(p.name for d in ("figs", "ops", "x") for p in (tmp_path / d).iterdir()) == \
+        ["a.pdf", "a.png", "g.npz", "t.csv"]
+
+
 # ----------------------------------------------------------------------------------- progress bar
 def test_progress_bar_silent_before_delay_then_draws_and_ends_line():
     quiet = io.StringIO()

@@ -5,7 +5,7 @@ Where things live
 * **Values**: every paper value, tolerance and scene list is written once, in the config
   (``config/config.yaml``, key ``paper_check``)::
 
-      slope_thin: {kind: slope, scenes: [thin_L, thin_L_long], paper: 0.0073, tolerance: 0.3}
+      slope_thin: {kind: slope, scenes: [thin_L, thin_L_long], paper: <the slope>, tolerance: 0.3}
       context_slope_F_s_thin: {kind: slope_largest_peak, scenes: [...], paper_from: slope_thin, ...}
 
   ``kind`` names the rule (default: the entry's own name); ``paper`` is the paper's number (or
