@@ -161,17 +161,8 @@ min_separation, ends_detached
             stop = np.flatnonzero((loads < extent_level) | (loads > running_min + rise))
             n_ext = int(stop[0]) if stop.size else len(run)
             members = [i] + run[:n_ext]
-            fronts.append(
-                {
-                    "i_tip": int(i),
-                    "x_tip": x[i],
-                    "f_tip": g[i],
-                    "direction": s,
-                    "n_tail": n_tail,
-                    "i_first": int(min(members)),
-                    "i_last": int(max(members)),
-                }
-            )
+            fronts.append({"i_tip": int(i), "x_tip": x[i], "f_tip": g[i], "direction": s, "n_tail": n_tail,
+                           "i_first": int(min(members)), "i_last": int(max(members))})
     fronts.sort(key=lambda r: r["x_tip"])
     if min_separation > 0:
         fronts = _merge_close(fronts, min_separation)

@@ -1,0 +1,222 @@
+"""The workflow's plan: from the validated config to parameter points, batches and geometries.
+
+Plain Python (snakemake only for its ``Paramspace`` naming, when installed), used by
+``workflow/rules/common.smk`` (through the shim ``workflow/scripts/plan.py``) and by the tests.
+
+A *scene* is a set of parameter *points*: the Cartesian product of its ``grid`` plus its explicit
+``points``, each on top of ``model`` and the scene's ``params``.  A point is named by the values of
+the scene's swept parameters, written canonically (``snakemake.utils.Paramspace`` pattern
+``name~value_name~value``; 1 and 1.0 are both ``1``, so they are one point).  Every point is
+validated by :func:`frontpile.make_params` before any job exists.  The paper checks are split here
+into those to run and those the config cannot feed (:func:`frontpile.checks.select`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import json
+import math
+from pathlib import Path
+
+import pandas as pd
+
+from . import checks
+from .batch import TABLES
+from .params import PARAMETERS, ParameterError, make_params
+
+__all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES"]
+
+
+GEOMETRY = [n for n, s in PARAMETERS.items() if s.geometry]
+
+
+class ConfigError(ValueError):
+    """The configuration is inconsistent; the message names the offending key."""
+
+
+def canonical(params) -> dict[str, str]:
+    """Canonical string of every parameter of a validated :class:`~frontpile.params.Params`."""
+    return {k: str(v) for k, v in json.loads(params.canonical()).items()}
+
+
+def batches(n_traj: int, batch_size: int) -> list[tuple[int, int]]:
+    """Inclusive seed ranges of the jobs of a point: (0, b-1), (b, 2b-1), ... up to n_traj - 1.
+
+    The ranges depend only on ``batch_size`` for all but the last, so raising ``n_traj`` keeps
+    every full batch and adds new ones.
+
+    >>> batches(5, 2)
+    [(0, 1), (2, 3), (4, 4)]
+    """
+    return [(a, min(a + batch_size, n_traj) - 1) for a in range(0, n_traj, batch_size)]
+
+
+def is_deterministic(p) -> bool:
+    """Threshold breaking without re-attachment: every seed gives the same trajectory."""
+    return p.breaking == "threshold" and p.k_on0 == 0
+
+
+@dataclasses.dataclass(frozen=True)
+class Point:
+    scene: str
+    point: str  # readable id, Paramspace pattern of the swept values
+    swept: dict  # swept name -> canonical string
+    params: dict  # every parameter, typed values (as make_params gives them)
+    canon: dict  # every parameter, canonical strings
+    geometry: str  # readable id of the condensed operator
+    n_traj: int
+    batch_size: int
+
+    @property
+    def batches(self) -> list[str]:
+        return [f"{a}-{b}" for a, b in batches(self.n_traj, self.batch_size)]
+
+
+@dataclasses.dataclass
+class Plan:
+    points: dict  # (scene, point) -> Point
+    scenes: dict  # scene -> list of point ids (config order)
+    geometries: dict  # geometry id -> parameter dict of the geometry
+    checks: dict = dataclasses.field(default_factory=dict)  # paper checks to run: name -> config entry
+    checks_skipped: dict = dataclasses.field(default_factory=dict)  # name -> why it is skipped
+
+    def table(self) -> pd.DataFrame:
+        rows = []
+        for p in self.points.values():
+            rows.append({"scene": p.scene, "point": p.point, "geometry": p.geometry, "n_traj": p.n_traj,
+                         "batches": len(p.batches), **p.canon})
+        return pd.DataFrame(rows)
+
+
+def _paramspace_ids(df: pd.DataFrame) -> list[str]:
+    """Readable ids via ``snakemake.utils.Paramspace`` when available (same pattern otherwise)."""
+    try:
+        from snakemake.utils import Paramspace
+    except ImportError:  # pragma: no cover - the workflow always has snakemake
+        return ["_".join(f"{c}~{v}" for c, v in row.items()) for _, row in df.iterrows()]
+    return list(Paramspace(df, filename_params="*", param_sep="~").instance_patterns)
+
+
+def geometry_id(canon: dict) -> str:
+    return "_".join(f"{n}~{canon[n]}" for n in GEOMETRY)
+
+
+def _scene_points(name: str, scene: dict, model: dict) -> list[tuple[dict, dict]]:
+    """(overrides, swept-values) pairs of a scene, grid product first, then explicit points."""
+    grid = scene.get("grid") or {}
+    out = []
+    keys = list(grid)
+    for key, values in grid.items():
+        if not values:
+            raise ConfigError(f"config: scenes.{name}.grid.{key}: empty grid (give at least one value)")
+    for combo in itertools.product(*(grid[k] for k in keys)):
+        out.append(dict(zip(keys, combo)))
+    for i, pt in enumerate(scene.get("points") or []):
+        if not pt:
+            raise ConfigError(f"config: scenes.{name}.points[{i}]: empty point")
+        out.append(dict(pt))
+    if not out:
+        raise ConfigError(f"config: scenes.{name}: no grid and no points")
+    return out
+
+
+def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
+    """Expand every scene of a (schema-validated) config; raise :class:`ConfigError` on nonsense."""
+    model = dict(config.get("model") or {})
+    try:
+        make_params(model)
+    except ParameterError as e:
+        raise ConfigError(f"config: model: {e}") from None
+    scenes_cfg = config["scenes"]
+    points: dict = {}
+    scenes: dict = {}
+    geometries: dict = {}
+    for name, scene in scenes_cfg.items():
+        fixed = dict(scene.get("params") or {})
+        overrides = _scene_points(name, scene, model)
+        swept_keys: list[str] = []
+        for ov in overrides:
+            for k in ov:
+                if k not in swept_keys:
+                    swept_keys.append(k)
+        rows, metas = [], []
+        for ov in overrides:
+            values = {**model, **fixed, **ov}
+            try:
+                p = make_params(values)
+            except ParameterError as e:
+                where = ", ".join(f"{k}={v}" for k, v in ov.items())
+                raise ConfigError(f"config: scenes.{name} (point {where}): {e}") from None
+            canon = canonical(p)
+            rows.append({k: canon[k] for k in swept_keys})
+            metas.append((p, canon))
+        df = pd.DataFrame(rows, columns=swept_keys).astype(str)
+        ids = _paramspace_ids(df)
+        scenes[name] = []
+        for pid, (p, canon), (_, row) in zip(ids, metas, df.iterrows()):
+            if pid in scenes[name]:
+                continue  # the same point written twice (e.g. 1 and 1.0)
+            n_traj = 1 if is_deterministic(p) else int(scene.get("trajectories", 1))
+            geo = geometry_id(canon)
+            geometries[geo] = {n: getattr(p, n) for n in GEOMETRY}
+            points[(name, pid)] = Point(
+                scene=name, point=pid, swept=dict(row), params=p.as_dict(), canon=canon, geometry=geo,
+                n_traj=n_traj, batch_size=int(scene.get("batch_size", 25)),
+            )
+            scenes[name].append(pid)
+        for k, v in (scene.get("record") or {}).items():
+            if k == "profiles_at" and any(x > scene.get("u_max", 1.4) * (1 + 1e-12) for x in v):
+                raise ConfigError(f"config: scenes.{name}.record.profiles_at: values beyond u_max = "
+                                  f"{scene.get('u_max', 1.4)} (in units of L) are never reached")
+        if scene.get("min_phase4_peaks", 0) and not scene.get("stop_after_peaks"):
+            raise ConfigError(f"config: scenes.{name}.min_phase4_peaks needs stop_after_peaks")
+
+    def _known(kind: str, key: str, names):
+        for s in names:
+            if s not in scenes_cfg:
+                raise ConfigError(f"config: {kind}.{key}.scenes: unknown scene {s!r} "
+                                  f"(known: {', '.join(scenes_cfg)})")
+
+    for fig, spec in config["figures"].items():
+        _known("figures", fig, spec["scenes"])
+        series = (spec.get("options") or {}).get("series") or {}
+        if not isinstance(series, dict):
+            raise ConfigError(f"config: figures.{fig}.options.series: expected a mapping label -> [scene, ...]")
+        for label, names in series.items():
+            names = [names] if isinstance(names, str) else list(names)
+            outside = [s for s in names if s not in spec["scenes"]]
+            if outside:
+                raise ConfigError(f"config: figures.{fig}.options.series.{label}: scene(s) {', '.join(outside)} "
+                                  f"not among the figure's scenes")
+        for check in (spec.get("options") or {}).get("paper_slope") or []:
+            if check not in (config.get("paper_check") or {}):
+                raise ConfigError(f"config: figures.{fig}.options.paper_slope: {check!r} is not a paper_check entry")
+        for key in spec.get("select") or {}:
+            if key not in PARAMETERS:
+                raise ConfigError(f"config: figures.{fig}.select.{key}: unknown parameter "
+                                  f"(known: {' '.join(PARAMETERS)})")
+        if workflow_dir is not None:
+            script = Path(workflow_dir) / "scripts" / "figures" / spec["script"]
+            if not script.exists():
+                raise ConfigError(f"config: figures.{fig}.script: no such script {script}")
+            caption = Path(workflow_dir) / "report" / spec.get("caption", f"{fig}.rst")
+            if not caption.exists():
+                raise ConfigError(f"config: figures.{fig}.caption: no such caption file {caption}")
+    by_scene = {name: [points[(name, pid)].params for pid in pids] for name, pids in scenes.items()}
+    try:
+        run, skipped = checks.select(config.get("paper_check") or {}, by_scene)
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
+    return Plan(points=points, scenes=scenes, geometries=geometries, checks=run, checks_skipped=skipped)
+
+
+def fmt_seconds(s: float) -> str:
+    return f"{s:.0f} s" if s < 120 else f"{s / 60:.1f} min"
+
+
+def runtime_minutes(p: Point, scene: dict) -> int:
+    """Rough wall-time request of one batch (SLURM profiles): grows like N^3.5 with the springs."""
+    n = p.params["L"] / p.params["d"] + 1
+    per_traj = 0.2 * (n / 150.0) ** 3.5 * (1 + 0.3 * p.params["k_on0"])
+    return max(2, int(math.ceil(3 * per_traj * min(p.batch_size, p.n_traj) / 60)))
