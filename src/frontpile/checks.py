@@ -272,7 +272,7 @@ def exceeds_kendall(c: Context):
     r = s[np.isclose(s["k_on0"] * s["d"] / s["V"], kdv)].iloc[0]
     ours, lo, hi = (r["F_s_mean"] / r["F0T_pN"] - 1, r["F_s_lo"] / r["F0T_pN"] - 1, r["F_s_hi"] / r["F0T_pN"] - 1)
     c.add(f"largest Phase-4 peak over Kendall, F_s / F_0T - 1, thin, k_on0 d/V = {kdv:g}", ours, lo, hi,
-          rule=f"lower CI bound > paper - {c.tol:g}", holds=bool(lo > float(c.paper) - c.tol),
+          rule=f"lower CI bound > {float(c.paper):g} - {c.tol:g}", holds=bool(lo > float(c.paper) - c.tol),
           note=f"{int(r['n_traj_phase4'])} trajectories")
 
 

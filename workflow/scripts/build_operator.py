@@ -15,5 +15,5 @@ p = make_params(snakemake.params.geometry)  # noqa: F821
 log.info("building the operator of %s", snakemake.params.geometry)  # noqa: F821
 t0 = time.perf_counter()
 op = build_operator(p)
-op.save(snakemake.output.operator)  # noqa: F821  (atomic: temp file + os.replace)
+op.save(snakemake.output.operator)  # noqa: F821  (atomic: frontpile.io.atomic_path)
 log.info("done in %.1f s: %d interface DOFs, %d DOFs in total", time.perf_counter() - t0, op.n_b, op.n_dof)
