@@ -1,7 +1,7 @@
 """The paper workflow's plan and config checks (fast: no simulation).
 
-The planning code (workflow/scripts/plan.py) is tested directly; the config checks are tested
-through real Snakemake, which must stop while parsing, before any job, naming the bad key.
+The planning code (frontpile.plan, imported as workflow/scripts/plan.py) is tested directly; the
+config checks are tested through real Snakemake, which must stop while parsing, before any job, naming the bad key.
 """
 
 from __future__ import annotations

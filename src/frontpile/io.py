@@ -83,7 +83,7 @@ def write_parquet_atomic(df, path: str | os.PathLike, metadata: Mapping[str, Any
     df : pandas.DataFrame
         the table (the index is not stored).
     path : path-like
-        the target; its directory must exist.
+        the target; its directory is created if needed.
     metadata : mapping of str to str
         stored as JSON under the schema-metadata key ``b"frontpile"``; non-string values are
         JSON-encoded first.
