@@ -63,38 +63,41 @@ def write_text(text: str, path) -> None:
     write_text_atomic(text, path)
 
 
-def read_tables(paths, columns=None) -> pd.DataFrame:
-    """Batch tables as one Hive-partitioned pyarrow dataset: the rows of every file, with the partition
-    values scene and point (directories) and trajs (the file name) as columns."""
+def _read_hive(paths, keys: list[str], columns=None, file_key: str | None = None) -> pd.DataFrame:
+    """Files of one Hive-partitioned table (``<table>/<k1>=<v1>/.../file``) as one pyarrow dataset,
+    read in the given order; the partition values ``keys`` (directories) and, with ``file_key``, the
+    value in the file name become columns. Schemas are unified (a column missing in a file is null)."""
     paths = [str(p) for p in paths]
     if not paths:
         return pd.DataFrame()
-    base = Path(paths[0]).parents[2]  # <outdir>/data/<table>
-    if any(Path(p).parents[2] != base for p in paths):
-        raise ValueError(f"read_tables: the files are not all under {base}")
-    schema = pa.unify_schemas([pq.read_schema(p) for p in paths], promote_options="permissive")
-    keys = pa.schema([("scene", pa.string()), ("point", pa.string())])
-    schema = pa.unify_schemas([schema, keys])
-    part = ds.partitioning(keys, flavor="hive")
-    dataset = ds.dataset(paths, schema=schema, format="parquet", partitioning=part, partition_base_dir=str(base))
-    names = schema.names if columns is None else list(dict.fromkeys([*columns, "scene", "point"]))
+    base = Path(paths[0]).parents[len(keys)]
+    if any(Path(p).parents[len(keys)] != base for p in paths):
+        raise ValueError(f"tables not all under {base}: {paths}")
+    part_schema = pa.schema([(k, pa.string()) for k in keys])
+    schema = pa.unify_schemas([*(pq.read_schema(p) for p in paths), part_schema], promote_options="permissive")
+    dataset = ds.dataset(paths, schema=schema, format="parquet", partition_base_dir=str(base),
+                         partitioning=ds.partitioning(part_schema, flavor="hive"))
+    names = schema.names if columns is None else list(dict.fromkeys([*columns, *keys]))
     tables = []
     for frag in dataset.get_fragments():  # one per file, in the given order
         t = frag.to_table(schema=dataset.schema, columns=names)
-        trajs = Path(frag.path).stem.split("=", 1)[1]
-        tables.append(t.append_column("trajs", pa.array([trajs] * t.num_rows, pa.string())))
-    df = pa.concat_tables(tables).to_pandas()
-    return df
+        if file_key:
+            value = Path(frag.path).stem.split("=", 1)[1]
+            t = t.append_column(file_key, pa.array([value] * t.num_rows, pa.string()))
+        tables.append(t)
+    return pa.concat_tables(tables).to_pandas()
+
+
+def read_tables(paths, columns=None) -> pd.DataFrame:
+    """Batch tables (``<table>/scene=<s>/point=<p>/trajs=<a>-<b>.parquet``) through pyarrow.dataset,
+    with the partition values scene, point and trajs as columns."""
+    return _read_hive(paths, ["scene", "point"], columns, file_key="trajs")
 
 
 def read_scene_table(paths, scenes=None) -> pd.DataFrame:
-    """Summary / fronts tables of several scenes (one file per scene) with a `scene` column."""
-    frames = []
-    for path in paths:
-        df = pd.read_parquet(path)
-        df["scene"] = Path(path).parent.name.split("=", 1)[1]
-        frames.append(df)
-    out = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+    """Summary / fronts tables of several scenes (``<table>/scene=<s>/<table>.parquet``) through
+    pyarrow.dataset, with a `scene` column."""
+    out = _read_hive(paths, ["scene"])
     if scenes is not None and len(out):
         out = out[out["scene"].isin(scenes)]
     return out
