@@ -24,7 +24,6 @@ import pandas as pd
 
 from . import analysis, make_params
 from .params import PARAMETERS
-from .simulate import Record, simulate, trajectory_seed
 
 __all__ = ["TABLES", "TABLE_SCHEMAS", "run_batch", "run_trajectory", "stats_row", "with_params"]
 
@@ -53,6 +52,8 @@ def run_trajectory(p, spec: Mapping, seed: int, *, u_max: float, prominence: flo
     tuple
         ``(trajectory, peaks table, runs, stop_after_peaks used)``.
     """
+    from .simulate import simulate  # the engine loads only when a batch runs (the plan imports TABLES)
+
     stop = spec["stop_after_peaks"]
     runs = 0
     while True:
@@ -71,6 +72,8 @@ def run_trajectory(p, spec: Mapping, seed: int, *, u_max: float, prominence: flo
 
 def stats_row(p, traj, seed: int, st: dict, runs: int, stop, prominence: float) -> dict:
     """The stats table's row of one trajectory (``st``: :func:`frontpile.analysis.trajectory_stats`)."""
+    from .simulate import trajectory_seed
+
     sm = traj.summary()
     return {
         "traj": seed, "rng_seed": trajectory_seed(p, seed), **st,
@@ -132,6 +135,8 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
         ``({table name: DataFrame}, metadata)``: the :data:`TABLES` with the parameter columns,
         and the batch's metadata (scene, point, parameters, engine, seeds, stop rule, record).
     """
+    from .simulate import Record, trajectory_seed
+
     p = make_params(spec["params"])
     rec = spec["record"]
     record = Record(profiles_at=tuple(rec["profiles_at"]), kymograph=int(rec["kymograph"]))
