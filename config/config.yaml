@@ -1,5 +1,6 @@
 # frontpile: the paper's parametric study, one scene per figure (checked by
-# workflow/schemas/config.schema.yaml, which also holds every default).
+# workflow/schemas/config.schema.yaml, which also holds every default; the paper's values and the
+# check tolerances live only here, under `paper_check`).
 #
 # Units are the simulator's: nm, pN, s (E in MPa = pN/nm^2). With d = 10 nm and V = 50 nm/s the
 # paper's dimensionless re-attachment rate is k_on0 d / V = k_on0 / 5, so
@@ -14,6 +15,7 @@
 outdir: results
 
 # The paper's Extended Data Table 1 and the model options (MODEL.md): the default of every point.
+# These repeat frontpile.params.PARAMETERS, the source (tests/test_workflow.py fails if they differ).
 model:
   L: 1500
   H: 100
