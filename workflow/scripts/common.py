@@ -1,22 +1,19 @@
-"""Helpers shared by the workflow's scripts: logging, provenance, atomic Parquet, reading tables."""
+"""Helpers shared by the workflow's scripts: logging, provenance, atomic output (frontpile.io), reading tables."""
 
 from __future__ import annotations
 
-import contextlib
-import json
 import logging
-import os
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import pandas as pd
+import pyarrow as pa
+import pyarrow.dataset as ds
+import pyarrow.parquet as pq
 
 from frontpile import __version__
-from frontpile.params import PARAMETERS
-
-PARAM_NAMES = list(PARAMETERS)
+from frontpile.io import write_parquet_atomic, write_text_atomic
 
 
 def setup_logging(snakemake) -> logging.Logger:
@@ -55,85 +52,52 @@ def provenance(**extra) -> dict:
 
 
 def write_parquet(df: pd.DataFrame, path, metadata: dict) -> None:
-    """Atomic Parquet with metadata (frontpile.io when present, else temp file + os.replace)."""
+    """Atomic Parquet with metadata (frontpile.io.write_parquet_atomic), creating the directory."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    try:
-        from frontpile.io import write_parquet_atomic
-    except ImportError:  # pragma: no cover - older package
-        write_parquet_atomic = None
-    if write_parquet_atomic is not None:
-        write_parquet_atomic(df, path, metadata)
-        return
-    import pyarrow as pa
-    import pyarrow.parquet as pq
-
-    table = pa.Table.from_pandas(df, preserve_index=False)
-    meta = dict(table.schema.metadata or {})
-    meta[b"frontpile"] = json.dumps({k: v if isinstance(v, str) else json.dumps(v) for k, v in metadata.items()},
-                                    sort_keys=True).encode()
-    table = table.replace_schema_metadata(meta)
-    fd, tmp = tempfile.mkstemp(dir=Path(path).parent, prefix=f".{Path(path).name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        pq.write_table(table, tmp)
-        os.replace(tmp, path)
-    finally:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
+    write_parquet_atomic(df, path, metadata)
 
 
 def write_text(text: str, path) -> None:
+    """Atomic text file (frontpile.io.write_text_atomic), creating the directory."""
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=Path(path).parent, prefix=f".{Path(path).name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        Path(tmp).write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    finally:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
+    write_text_atomic(text, path)
 
 
-def with_params(df: pd.DataFrame, params: dict) -> pd.DataFrame:
-    """Append one column per model parameter (constant over the table)."""
-    df = df.copy()
-    for name in PARAM_NAMES:
-        df[name] = pd.Series([params[name]] * len(df), index=df.index, dtype=_dtype(name))
-    return df
-
-
-def _dtype(name):
-    kind = PARAMETERS[name].kind
-    return {float: "float64", int: "int64", str: "string"}[kind]
+def _read_hive(paths, keys: list[str], columns=None, file_key: str | None = None) -> pd.DataFrame:
+    """Files of one Hive-partitioned table (``<table>/<k1>=<v1>/.../file``) as one pyarrow dataset,
+    read in the given order; the partition values ``keys`` (directories) and, with ``file_key``, the
+    value in the file name become columns. Schemas are unified (a column missing in a file is null)."""
+    paths = [str(p) for p in paths]
+    if not paths:
+        return pd.DataFrame()
+    base = Path(paths[0]).parents[len(keys)]
+    if any(Path(p).parents[len(keys)] != base for p in paths):
+        raise ValueError(f"tables not all under {base}: {paths}")
+    part_schema = pa.schema([(k, pa.string()) for k in keys])
+    schema = pa.unify_schemas([*(pq.read_schema(p) for p in paths), part_schema], promote_options="permissive")
+    dataset = ds.dataset(paths, schema=schema, format="parquet", partition_base_dir=str(base),
+                         partitioning=ds.partitioning(part_schema, flavor="hive"))
+    names = schema.names if columns is None else list(dict.fromkeys([*columns, *keys]))
+    tables = []
+    for frag in dataset.get_fragments():  # one per file, in the given order
+        t = frag.to_table(schema=dataset.schema, columns=names)
+        if file_key:
+            value = Path(frag.path).stem.split("=", 1)[1]
+            t = t.append_column(file_key, pa.array([value] * t.num_rows, pa.string()))
+        tables.append(t)
+    return pa.concat_tables(tables).to_pandas()
 
 
 def read_tables(paths, columns=None) -> pd.DataFrame:
-    """Concatenate batch tables, adding the Hive partition values (scene, point, trajs) as columns."""
-    frames = []
-    for path in paths:
-        df = pd.read_parquet(path, columns=columns)
-        for part in Path(path).parent.parts[-2:]:
-            if "=" in part:
-                key, value = part.split("=", 1)
-                df[key] = value
-        stem = Path(path).stem
-        if "=" in stem:
-            df[stem.split("=", 1)[0]] = stem.split("=", 1)[1]
-        frames.append(df)
-    frames = [f for f in frames if len(f)] or frames[:1]
-    if not frames:
-        return pd.DataFrame()
-    return pd.concat(frames, ignore_index=True)
+    """Batch tables (``<table>/scene=<s>/point=<p>/trajs=<a>-<b>.parquet``) through pyarrow.dataset,
+    with the partition values scene, point and trajs as columns."""
+    return _read_hive(paths, ["scene", "point"], columns, file_key="trajs")
 
 
 def read_scene_table(paths, scenes=None) -> pd.DataFrame:
-    """Summary / fronts tables of several scenes (one file per scene) with a `scene` column."""
-    frames = []
-    for path in paths:
-        df = pd.read_parquet(path)
-        df["scene"] = Path(path).parent.name.split("=", 1)[1]
-        frames.append(df)
-    out = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+    """Summary / fronts tables of several scenes (``<table>/scene=<s>/<table>.parquet``) through
+    pyarrow.dataset, with a `scene` column."""
+    out = _read_hive(paths, ["scene"])
     if scenes is not None and len(out):
         out = out[out["scene"].isin(scenes)]
     return out
