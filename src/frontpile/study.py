@@ -23,7 +23,6 @@ import copy
 import dataclasses
 import itertools
 import json
-import math
 import sys
 from pathlib import Path
 
@@ -279,8 +278,11 @@ def load_study(path, model: dict, schema_dir, engine: str = "exact") -> Study:
 
 
 # ------------------------------------------------------------------------------- summary table
-def summary_table(rows, study: Study):
+def summary_table(rows, varied: list):
     """The study's summary: one row per point, from the paper aggregation's per-point rows.
+
+    ``rows`` are one-row tables of :func:`frontpile.analysis.summary_table` (one per point, in the
+    study's order); ``varied`` the study's varied parameters (:attr:`Study.varied`).
 
     Columns: ``point``, every varied parameter (named as the parameter, typed), for each of
     :data:`STATISTICS` ``<stat>``, ``<stat>_lo``, ``<stat>_hi``, the :data:`COUNTS`, then every
@@ -291,14 +293,12 @@ def summary_table(rows, study: Study):
     import pandas as pd
 
     df = pd.concat(list(rows), ignore_index=True).rename(columns=RENAME)
-    order = {p.point: i for i, p in enumerate(study.points)}
-    df = df.iloc[df["point"].map(order).argsort(kind="stable")].reset_index(drop=True)
     stats = [c for s in STATISTICS for c in (s, f"{s}_lo", f"{s}_hi")]
     missing = [c for c in [*stats, *COUNTS, *PARAMETERS] if c not in df.columns]
     if missing:
-        raise KeyError(f"study {study.name}: the per-point summaries lack column(s) {' '.join(missing)}")
-    others = [n for n in PARAMETERS if n not in study.varied]
-    cols = ["point", *study.varied, *stats, *COUNTS, *others]
+        raise KeyError(f"study summary: the per-point summaries lack column(s) {' '.join(missing)}")
+    others = [n for n in PARAMETERS if n not in varied]
+    cols = ["point", *varied, *stats, *COUNTS, *others]
     return df[cols + [c for c in df.columns if c not in cols and not c.startswith("swept_")]]
 
 

@@ -1,0 +1,189 @@
+# frontpile: one parametric study of your own (docs/study.md), on its own: no paper scene, figure
+# or check is planned.  From the repository's root:
+#
+#   snakemake -s workflow/study.smk --profile profiles/default --config study=config/studies/e_kon.yaml
+#   snakemake -s workflow/study.smk --profile profiles/default --config study=config/studies/e_kon.yaml \
+#       --report results/studies/e_kon/report.html                        # (`make study` runs both)
+#   on SLURM:  --profile profiles/slurm --workflow-profile none           (as the paper, docs/cluster)
+#
+# The study file sits on top of config/config.yaml (model defaults, engine, analysis, plot style).
+# It is validated while this file is parsed (frontpile.study.load_study: one line naming the
+# culprit, exit status 1, no job).  Outputs go to <outdir>/studies/<name>/; operators are shared
+# with the paper run (<outdir>/operators/, the paper's own operator rule).
+import sys
+import types
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+
+from frontpile.study import StudyError, load_study
+
+
+configfile: "config/config.yaml"
+
+
+report: "report/study/workflow.rst"
+
+
+sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
+from plan import runtime_minutes  # noqa: E402  (workflow/scripts/plan.py: the paper's batch runtime)
+
+if not config.get("study"):
+    sys.stderr.write("workflow/study.smk: name the study file: --config study=path/to/study.yaml\n")
+    sys.exit(1)
+try:
+    STUDY = load_study(config["study"], config.get("model") or {}, Path(workflow.basedir) / "schemas",
+                       config.get("engine", "exact"))
+except StudyError as e:  # one line, and no job starts
+    sys.stderr.write(f"{e}\n")
+    sys.exit(1)
+
+R = str(config.get("outdir", "results")).rstrip("/")
+S = f"{R}/studies/{STUDY.name}"
+SPEC = STUDY.spec
+PLAN = types.SimpleNamespace(geometries=STUDY.geometries)  # what rules/operators.smk reads
+TABLES = ("trajectories", "peaks", "profiles", "stats")
+
+
+wildcard_constraints:
+    point="[^/]+",
+    trajs=r"\d+-\d+",
+    geometry="[^/]+",
+
+
+def batch_file(table, point, trajs):
+    """Hive-partitioned, as the paper's: data/<table>/scene=<study>/point=<point>/trajs=<a>-<b>.parquet."""
+    return f"{S}/data/{table}/scene={STUDY.name}/point={point}/trajs={trajs}.parquet"
+
+
+def point_batch_files(table, point):
+    return [batch_file(table, point, trajs) for trajs in STUDY.point(point).batches]
+
+
+def simulate_spec(wildcards):
+    """The batch spec (frontpile.batch): everything a batch depends on, nothing else."""
+    p = STUDY.point(wildcards.point)
+    first, last = (int(x) for x in wildcards.trajs.split("-"))
+    return {
+        "scene": STUDY.name, "point": p.point, "params": p.params, "first": first, "last": last,
+        "engine": SPEC["engine"], "u_max": SPEC["u_max"], "stop_after_peaks": SPEC["stop_after_peaks"],
+        "min_phase4_peaks": SPEC["min_phase4_peaks"], "record": SPEC["record"],
+        "prominence": config["analysis"]["prominence"],
+    }
+
+
+def operator_mem_mb(wildcards):
+    g = PLAN.geometries[wildcards.geometry]
+    nodes = (g["L"] / g["d"] * g["refine"] + 1) * (g["H"] / g["d"] * g["refine"] + 1)
+    return int(500 + 0.03 * nodes)
+
+
+include: "rules/operators.smk"  # rule `operator`: <outdir>/operators/<geometry>.npz, shared with the paper
+
+
+rule study:
+    input:
+        S + "/summary.csv",
+        S + "/summary.parquet",
+        S + "/fronts.parquet",
+        S + f"/figures/{STUDY.name}.png",
+        S + f"/figures/{STUDY.name}.pdf",
+    default_target: True
+
+
+rule study_simulate:
+    input:
+        operator=lambda wc: f"{R}/operators/{STUDY.point(wc.point).geometry}.npz",
+    output:
+        **{t: batch_file(t, "{point}", "{trajs}") for t in TABLES},
+    log:
+        S + "/logs/simulate/point={point}/trajs={trajs}.log",
+    params:
+        spec=simulate_spec,
+    group:
+        "short"
+    resources:
+        mem_mb=1000,
+        runtime=lambda wc: runtime_minutes(STUDY.point(wc.point), SPEC),
+        cpus_per_task=1,
+    threads: 1
+    script:
+        "scripts/study/simulate.py"
+
+
+rule study_point:
+    input:
+        stats=lambda wc: point_batch_files("stats", wc.point),
+        peaks=lambda wc: point_batch_files("peaks", wc.point),
+        profiles=lambda wc: point_batch_files("profiles", wc.point),
+    output:
+        summary=S + "/points/{point}/summary.parquet",
+        fronts=S + "/points/{point}/fronts.parquet",
+    log:
+        S + "/logs/points/{point}.log",
+    params:
+        scene=STUDY.name,
+        swept=lambda wc: STUDY.point(wc.point).swept,
+        analysis=config["analysis"],
+    group:
+        "summaries"
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    threads: 1
+    script:
+        "scripts/study/point.py"
+
+
+rule study_summary:
+    input:
+        summary=[f"{S}/points/{p.point}/summary.parquet" for p in STUDY.points],
+        fronts=[f"{S}/points/{p.point}/fronts.parquet" for p in STUDY.points],
+    output:
+        csv=report(S + "/summary.csv", caption="report/study/summary.rst", category="Study",
+                   labels={"table": "summary"}),
+        parquet=S + "/summary.parquet",
+        fronts=S + "/fronts.parquet",
+    log:
+        S + "/logs/summary.log",
+    params:
+        name=STUDY.name,
+        varied=STUDY.varied,
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    threads: 1
+    script:
+        "scripts/study/summary.py"
+
+
+rule study_figure:
+    input:
+        summary=S + "/summary.parquet",
+    output:
+        png=report(S + f"/figures/{STUDY.name}.png", caption="report/study/figure.rst", category="Study",
+                   labels={"figure": STUDY.name}),
+        pdf=S + f"/figures/{STUDY.name}.pdf",
+    log:
+        S + "/logs/figure.log",
+    params:
+        plot=STUDY.plot,
+        style=config.get("plot", {}),
+        title=SPEC["description"],
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    threads: 1
+    script:
+        "scripts/study/figure.py"
+
+
+# On a cluster, as the paper's workflow (rules/common.smk: check_cluster_cores): the SLURM plugin
+# runs a group's jobs one after another, so groups must be sized for one core.
+onstart:
+    _plugin = getattr(workflow.executor_plugin, "name", "") or ""
+    _cores = workflow.global_resources.get("_cores")
+    _cores = getattr(_cores, "value", _cores)
+    if _plugin.endswith("slurm") and _cores not in (None, 1):
+        raise WorkflowError(f"--executor slurm with cores={_cores}: run with `--profile profiles/slurm "
+                            "--workflow-profile none` (profiles/default sets cores: all) or pass --cores 1.")
