@@ -38,7 +38,7 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick bench faithful sensitivity stale prune
+.PHONY: paper quick bench faithful sensitivity study stale prune
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
 	$(SNAKEMAKE) --profile profiles/default
@@ -58,6 +58,13 @@ faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at 
 sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU choices and a longer window -> results/figures/sensitivity.*
 	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml --report results/report.html
+
+study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon.yaml -> results/studies/<name>/ (+ report.html)
+	@test -n "$(STUDY)" || { echo "make study: name the study file, e.g. make study STUDY=config/studies/e_kon.yaml" >&2; exit 2; }
+	@$(PY) -m frontpile.study $(STUDY) >/dev/null
+	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY)
+	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY) \
+		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
 
 stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
 	$(PY) workflow/stale.py

@@ -268,8 +268,9 @@ def load_study(path, model: dict, schema_dir, engine: str = "exact") -> Study:
         raise StudyError(f"{where}: cannot read the study file ({e.strerror})") from None
     except yaml.YAMLError as e:
         raise StudyError(f"{where}: not valid YAML ({str(e).splitlines()[0]})") from None
+    if isinstance(data, dict) and "engine" not in data:
+        data["engine"] = engine  # the config's engine, before the schema's default
     spec = validate_spec(data, schema_dir, where)
-    spec.setdefault("engine", engine)
     spec.setdefault("params", {})
     _scene_checks(spec, where)
     varied, points, geometries = _points(spec, dict(model or {}), where)

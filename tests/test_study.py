@@ -1,0 +1,257 @@
+"""Your own study (frontpile.study, workflow/study.smk, `make study`).
+
+Fast: a bad study file gets one line naming the culprit, from load_study and from snakemake, and no
+job starts; points, geometries and batches are the paper planner's; defaults are the paper's scene
+defaults.  Slow (real Snakemake, a temporary directory holding a copy of config/): the tiny study
+(config/studies/tiny.yaml, 4 points x 3 trajectories, L = 60 d) runs with its summary, figure and
+report; its NaN rules hold; adding one grid value reruns only the new points and leaves the old
+rows bit-identical; more trajectories plan only the new batches.  Wall times are printed, not
+asserted.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from frontpile.params import PARAMETERS
+from frontpile.study import COUNTS, STATISTICS, StudyError, load_study
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMAS = ROOT / "workflow" / "schemas"
+MODEL = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["model"]
+TINY = yaml.safe_load((ROOT / "config" / "studies" / "tiny.yaml").read_text())
+TIMEOUT_S = 900
+
+
+def write_study(tmp_path, data, name="study.yaml"):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def base(**changes):
+    data = {"name": "bad", "grid": {"k_on0": [1, 3]}, "trajectories": 2}
+    data.update(changes)
+    return data
+
+
+# ------------------------------------------------------------------------------------ validation
+BAD = [
+    (base(grid={"kon": [1, 3]}), "grid.kon: unknown key"),
+    (base(params={"kk": 1}), "params.kk: unknown key"),
+    (base(grid={"nu": [0.6]}), "grid.nu.0"),
+    (base(grid={"L": [605]}), "point L=605: parameter L: must be a positive multiple of d"),
+    (base(grid={"k_on0": []}), "grid.k_on0"),
+    (base(trajectoires=3), "trajectoires: unknown key"),
+    (base(trajectories=0), "trajectories"),
+    (base(engine="fast"), "engine"),
+    (base(plot={"y": ["F_x"]}), "plot.y: unknown statistic 'F_x'"),
+    (base(plot={"x": "V"}), "plot.x: 'V' is not a varied parameter"),
+    (base(plot={"colour": "k"}), "plot.colour: unknown key"),
+    (base(record={"profiles_at": [2.0]}), "record.profiles_at: 2 is beyond u_max"),
+    (base(min_phase4_peaks=2), "min_phase4_peaks needs stop_after_peaks"),
+    ({"name": "bad", "trajectories": 2}, "give `grid` and/or `points`"),
+    (base(name="no spaces"), "name"),
+    (base(grid={"k_on0": [1], "k": [1], "E": [1], "V": [1]}), "have no place in the figure"),
+]
+
+
+@pytest.mark.parametrize("data, culprit", BAD, ids=[c for _, c in BAD])
+def test_bad_study_gets_one_line_naming_the_culprit(tmp_path, data, culprit):
+    path = write_study(tmp_path, data)
+    with pytest.raises(StudyError) as err:
+        load_study(path, MODEL, SCHEMAS)
+    msg = str(err.value)
+    assert "\n" not in msg and msg.startswith(str(path)) and culprit in msg, msg
+
+
+def test_bad_yaml_and_missing_file(tmp_path):
+    (tmp_path / "broken.yaml").write_text("name: x\ngrid: {k: [1\n")
+    for path in (tmp_path / "broken.yaml", tmp_path / "missing.yaml"):
+        with pytest.raises(StudyError) as err:
+            load_study(path, MODEL, SCHEMAS)
+        assert "\n" not in str(err.value) and str(path) in str(err.value)
+
+
+def test_defaults_are_the_paper_scene_defaults(tmp_path):
+    study = load_study(write_study(tmp_path, {"name": "d", "grid": {"k": [0.3]}}), MODEL, SCHEMAS, engine="stepped")
+    scene = yaml.safe_load((SCHEMAS / "config.schema.yaml").read_text())["$defs"]["scene"]["properties"]
+    for key in ("trajectories", "batch_size", "u_max", "stop_after_peaks", "min_phase4_peaks"):
+        assert study.spec[key] == scene[key]["default"], key
+    assert study.spec["record"] == {k: v["default"] for k, v in scene["record"]["properties"].items()}
+    assert study.spec["engine"] == "stepped"  # the config's engine when the study names none
+    assert study.plot == {"x": "k", "hue": None, "panels": None, "y": ["F_S", "F_s", "F_max", "F_mean"], "logx": None}
+
+
+def test_points_geometries_and_batches_are_the_paper_planners(tmp_path):
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    from plan import make_plan
+
+    data = {"name": "s", "params": {"L": 600}, "grid": {"k_on0": [0, 1, 3.0], "E": [5, 10]},
+            "points": [{"k_on0": 2, "H": 200}, {"k_on0": 1.0, "E": 5}], "trajectories": 7, "batch_size": 3}
+    study = load_study(write_study(tmp_path, data), MODEL, SCHEMAS)
+    scene = {k: v for k, v in data.items() if k != "name"}
+    plan = make_plan({"model": MODEL, "scenes": {"s": scene}, "figures": {}})
+    assert [p.point for p in study.points] == plan.scenes["s"]  # the repeated point counted once
+    for p in study.points:
+        q = plan.points[("s", p.point)]
+        assert (p.swept, p.params, p.geometry, p.n_traj, p.batches) == (q.swept, q.params, q.geometry, q.n_traj,
+                                                                          q.batches)
+    assert study.geometries == plan.geometries
+    assert study.varied == ["k_on0", "E", "H"] and study.plot["panels"] == "H"
+    assert study.point("k_on0~0_E~5_H~100").n_traj == 1  # deterministic: one trajectory
+
+
+# ------------------------------------------------------------------------------- through snakemake
+def snakemake(work, study, *args, timeout=TIMEOUT_S):
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
+           str(work), "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", "--config", f"study={study}",
+           *args]
+    return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout)
+
+
+def planned_jobs(res) -> list[tuple[str, dict]]:
+    """(rule, wildcards) of every job of a dry run, without the target rule `study`."""
+    jobs = []
+    for line in (res.stdout + res.stderr).splitlines():
+        m = re.match(r"^(?:local)?rule (\S+):$", line.strip())
+        if m:
+            jobs.append((m.group(1), {}))
+            continue
+        m = re.match(r"^wildcards: (.*)$", line.strip())
+        if m and jobs:
+            jobs[-1][1].update(dict(kv.split("=", 1) for kv in m.group(1).split(", ")))
+    return [(r, w) for r, w in jobs if r != "study"]
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory):
+    pytest.importorskip("snakemake")
+    work = tmp_path_factory.mktemp("study")
+    shutil.copytree(ROOT / "config", work / "config")
+    return work
+
+
+def test_bad_study_starts_no_job(work):
+    bad = write_study(work, base(grid={"kon": [1, 3]}), "bad.yaml")
+    res = snakemake(work, bad.name)
+    assert res.returncode != 0
+    lines = [ln for ln in (res.stdout + res.stderr).splitlines() if ln.strip()]
+    assert lines[-1] == f"{bad.name}: grid.kon: unknown key (known: {' '.join(PARAMETERS)})", lines
+    assert all(ln.startswith(("Using profile", "Config file")) for ln in lines[:-1]), lines  # snakemake's own
+    assert not (work / "results").exists()
+    res = subprocess.run([sys.executable, "-m", "frontpile.study", bad.name, "--schemas", str(SCHEMAS)], cwd=work,
+                         capture_output=True, text=True)
+    assert res.returncode == 2 and res.stderr.strip() == lines[-1] and not res.stdout
+
+
+@pytest.fixture(scope="module")
+def tiny_run(work):
+    """The tiny study, run for real, then its report (wall time of both printed)."""
+    t0 = time.perf_counter()
+    res = snakemake(work, "config/studies/tiny.yaml")
+    assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
+    rep = snakemake(work, "config/studies/tiny.yaml", "--report", "results/studies/tiny/report.html")
+    assert rep.returncode == 0, (rep.stdout + rep.stderr)[-3000:]
+    elapsed = time.perf_counter() - t0
+    print(f"[tiny study] 4 points x 3 trajectories (L = 60 d), run + report: {elapsed:.1f} s")
+    return work / "results" / "studies" / "tiny", res
+
+
+@pytest.mark.slow
+def test_tiny_study_runs_only_its_own_rules(tiny_run):
+    out, res = tiny_run
+    rules = {r for r, _ in planned_jobs(res)}
+    assert rules == {"operator", "study_simulate", "study_point", "study_summary", "study_figure"}, rules
+    assert not (out.parents[1] / "data").exists() and not (out.parents[1] / "figures").exists()
+    assert (out.parents[1] / "operators").is_dir()  # shared with the paper's run
+
+
+@pytest.mark.slow
+def test_tiny_summary_columns_and_nan_rules(tiny_run):
+    import pandas as pd
+
+    out, _ = tiny_run
+    summary = pd.read_parquet(out / "summary.parquet")
+    stats = [c for s in STATISTICS for c in (s, f"{s}_lo", f"{s}_hi")]
+    assert list(summary.columns[:3 + len(stats)]) == ["point", "k_on0", "k", *stats]
+    assert set(COUNTS) | set(PARAMETERS) <= set(summary.columns)
+    assert not any(c.startswith("swept_") for c in summary.columns)
+    assert list(summary["point"]) == ["k_on0~0_k~0.3", "k_on0~0_k~0.6", "k_on0~3_k~0.3", "k_on0~3_k~0.6"]
+    csv = pd.read_csv(out / "summary.csv")
+    pd.testing.assert_frame_equal(csv[stats + ["k_on0", "k"]], summary[stats + ["k_on0", "k"]], check_exact=True)
+    det = summary[summary["k_on0"] == 0]
+    assert (det["n_run"] == 1).all()  # deterministic: one trajectory, so no interval
+    assert det[[c for c in stats if c.endswith(("_lo", "_hi"))]].isna().all().all()
+    for _, row in summary.iterrows():
+        assert np.isnan(row["F_S"]) == (row["n_peaks_phase4"] == 0) == np.isnan(row["F_s"])
+    kon = summary[summary["k_on0"] == 3]
+    assert (kon["n_run"] == 3).all() and (kon["n_peaks_phase4"] > 0).all()
+    for s in ("F_max", "F_S", "F_s", "A_mean"):
+        assert (kon[f"{s}_lo"] <= kon[s]).all() and (kon[s] <= kon[f"{s}_hi"]).all(), s
+    peaks = pd.read_parquet(out / "data" / "peaks")  # Hive dataset, as the paper's tables
+    assert set(peaks["point"]) == set(summary["point"]) and peaks["traj"].max() == 2
+
+
+@pytest.mark.slow
+def test_tiny_figure_and_report(tiny_run):
+    import matplotlib.image as mpimg
+
+    out, _ = tiny_run
+    img = mpimg.imread(out / "figures" / "tiny.png")
+    assert img.shape[1] > 1000 and img[..., :3].std() > 0.05
+    assert (out / "figures" / "tiny.pdf").read_bytes()[:5] == b"%PDF-"
+    assert (out / "report.html").stat().st_size > 100_000
+
+
+@pytest.mark.slow
+def test_one_more_value_reruns_only_the_new_points(tiny_run):
+    import pandas as pd
+
+    out, _ = tiny_run
+    work = out.parents[2]
+    old = pd.read_parquet(out / "summary.parquet")
+    old_files = {p: p.stat().st_mtime_ns for p in (out / "points").rglob("*.parquet")}
+    old_files.update({p: p.stat().st_mtime_ns for p in (out / "data").rglob("*.parquet")})
+    more = dict(TINY, grid={"k_on0": [0, 1, 3], "k": [0.3, 0.6]})
+    study = write_study(work / "config" / "studies", more, "tiny_more.yaml").relative_to(work)
+    dry = snakemake(work, study, "--dry-run")
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    jobs = planned_jobs(dry)
+    new = {"k_on0~1_k~0.3", "k_on0~1_k~0.6"}
+    assert sorted(r for r, _ in jobs) == sorted(["study_simulate"] * 2 + ["study_point"] * 2
+                                                 + ["study_summary", "study_figure"]), jobs
+    assert {w["point"] for r, w in jobs if r in ("study_simulate", "study_point")} == new
+    t0 = time.perf_counter()
+    res = snakemake(work, study)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
+    print(f"[tiny study] one more k_on0 value (2 new points): {time.perf_counter() - t0:.1f} s")
+    assert {p: p.stat().st_mtime_ns for p in old_files} == old_files  # no old batch or row rewritten
+    now = pd.read_parquet(out / "summary.parquet")
+    assert len(now) == 6 and set(now["point"]) - set(old["point"]) == new
+    kept = now[now["point"].isin(old["point"])].reset_index(drop=True)
+    pd.testing.assert_frame_equal(kept, old, check_exact=True)
+
+
+@pytest.mark.slow
+def test_more_trajectories_plan_only_the_new_batches(tiny_run):
+    out, _ = tiny_run
+    work = out.parents[2]
+    study = write_study(work / "config" / "studies", dict(TINY, trajectories=6), "tiny_6.yaml").relative_to(work)
+    dry = snakemake(work, study, "--dry-run")
+    assert dry.returncode == 0, dry.stderr[-3000:]
+    sims = [w for r, w in planned_jobs(dry) if r == "study_simulate"]
+    det = {"k_on0~0_k~0.3", "k_on0~0_k~0.6"}  # deterministic: still one trajectory, nothing to add
+    assert sorted((w["point"], w["trajs"]) for w in sims) == [("k_on0~3_k~0.3", "3-5"), ("k_on0~3_k~0.6", "3-5")]
+    assert {w["point"] for r, w in planned_jobs(dry) if r == "study_point"} == {"k_on0~3_k~0.3", "k_on0~3_k~0.6"}
+    assert not det & {w["point"] for w in sims}
