@@ -16,6 +16,7 @@ from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
 
+from frontpile.batch import TABLES
 from frontpile.study import StudyError, load_study
 
 
@@ -42,7 +43,6 @@ R = str(config.get("outdir", "results")).rstrip("/")
 S = f"{R}/studies/{STUDY.name}"
 SPEC = STUDY.spec
 PLAN = types.SimpleNamespace(geometries=STUDY.geometries)  # what rules/operators.smk reads
-TABLES = ("trajectories", "peaks", "profiles", "stats")
 
 
 wildcard_constraints:
