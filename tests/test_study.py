@@ -155,6 +155,22 @@ def test_bad_study_starts_no_job(work):
     assert res.returncode == 2 and res.stderr.strip() == lines[-1] and not res.stdout
 
 
+def test_slurm_profile_plans_the_study_alone(work):
+    """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
+    pytest.importorskip("snakemake_executor_plugin_slurm")
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
+           str(work), "--profile", str(ROOT / "profiles" / "slurm"), "--workflow-profile", "none", "--dry-run",
+           "--config", "study=config/studies/tiny.yaml"]
+    res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=TIMEOUT_S)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
+    rules = sorted(r for r, _ in planned_jobs(res))
+    assert rules == sorted(["operator"] + ["study_simulate"] * 4 + ["study_point"] * 4
+                           + ["study_summary", "study_figure"]), rules
+    assert "slurm_partition=debug" in res.stdout + res.stderr
+    assert not (work / "results").exists()
+
+
 @pytest.fixture(scope="module")
 def tiny_run(work):
     """The tiny study, run for real, then its report (wall time of both printed)."""

@@ -146,6 +146,8 @@ rule study_summary:
         fronts=S + "/fronts.parquet",
     log:
         S + "/logs/summary.log",
+    group:
+        "plots"  # the summary and the figure: one submission on a cluster (profiles/slurm)
     params:
         name=STUDY.name,
         varied=STUDY.varied,
@@ -166,6 +168,8 @@ rule study_figure:
         pdf=S + f"/figures/{STUDY.name}.pdf",
     log:
         S + "/logs/figure.log",
+    group:
+        "plots"
     params:
         plot=STUDY.plot,
         style=config.get("plot", {}),
