@@ -111,6 +111,49 @@ def test_points_geometries_and_batches_are_the_paper_planners(tmp_path):
     assert study.point("k_on0~0_E~5_H~100").n_traj == 1  # deterministic: one trajectory
 
 
+def synthetic_summary(varied: dict):
+    """A summary table over the product of ``varied`` with made-up statistics (some NaN)."""
+    import itertools
+
+    import pandas as pd
+
+    rng = np.random.default_rng(1)
+    rows = []
+    for combo in itertools.product(*varied.values()):
+        row = dict(zip(varied, combo))
+        for s in STATISTICS:
+            m = rng.uniform(50, 150)
+            row.update({s: m, f"{s}_lo": m - rng.uniform(0, 10), f"{s}_hi": m + rng.uniform(0, 10)})
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    df.loc[0, ["F_S", "F_S_lo", "F_S_hi"]] = np.nan  # a point without Phase-4 peaks
+    df.loc[1, ["F_s_lo", "F_s_hi"]] = np.nan  # a point with one trajectory
+    return df
+
+
+def test_sweep_plot_with_panels_and_a_categorical_x(tmp_path):
+    import matplotlib.image as mpimg
+
+    from frontpile.study import plot_study
+
+    summary = synthetic_summary({"coupling": ["node", "patch"], "k_on0": [0.1, 1.0, 10.0], "E": [2.0, 5.0]})
+    plot = {"x": "coupling", "hue": "k_on0", "panels": "E", "y": ["F_S", "F_s", "A_mean"], "logx": None}
+    plot_study(summary, plot, tmp_path / "a.png", tmp_path / "a.pdf", title="synthetic")
+    img = mpimg.imread(tmp_path / "a.png")
+    assert img.shape[0] > 500 and img.shape[1] > 1000 and img[..., :3].std() > 0.05
+    assert (tmp_path / "a.pdf").read_bytes()[:5] == b"%PDF-"
+    plot_study(summary, dict(plot, x="k_on0", hue="coupling"), tmp_path / "b.png", tmp_path / "b.pdf")  # log x
+    assert not list(tmp_path.glob(".*.tmp"))  # atomic writes leave no temporary file
+
+
+def test_summary_table_names_a_missing_statistic():
+    from frontpile.study import summary_table
+
+    row = synthetic_summary({"k": [0.3]}).assign(point="k~0.3").drop(columns=["A_mean_hi"])
+    with pytest.raises(KeyError, match="A_mean_hi"):
+        summary_table([row], ["k"])
+
+
 # ------------------------------------------------------------------------------- through snakemake
 def snakemake(work, study, *args, timeout=TIMEOUT_S):
     exe = Path(sys.executable).with_name("snakemake")
