@@ -84,12 +84,12 @@ class Study:
     geometries: dict  # geometry id -> geometry parameters
     plot: dict  # resolved: x, y, hue, panels, logx
 
-    def point(self, pid: str) -> StudyPoint:
-        return self._by_id[pid]
+    def __post_init__(self):
+        object.__setattr__(self, "_by_id", {p.point: p for p in self.points})
 
-    @property
-    def _by_id(self) -> dict:
-        return {p.point: p for p in self.points}
+    def point(self, pid: str) -> StudyPoint:
+        """The point named ``pid`` (KeyError if the study has none)."""
+        return self._by_id[pid]
 
 
 # ---------------------------------------------------------------------------------- validation
