@@ -237,6 +237,23 @@ def test_tiny_study_runs_only_its_own_rules(tiny_run):
 
 
 @pytest.mark.slow
+def test_the_paper_workflow_reuses_the_study_operator(tiny_run):
+    """One operator per geometry: the paper's Snakefile finds the study's operator up to date."""
+    out, _ = tiny_run
+    work = out.parents[2]
+    (work / "geo.yaml").write_text(yaml.safe_dump({"scenes": {"geo_probe": {"params": TINY["params"],
+                                                                            "grid": {"k": [0.3]}}}}))
+    (operator,) = (work / "results" / "operators").glob("*.npz")
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
+           "--profile", str(ROOT / "profiles" / "default"), "--cores", "1", "--dry-run",
+           "--configfile", "config/config.yaml", "geo.yaml", "--", str(operator.relative_to(work))]
+    res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=TIMEOUT_S)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
+    assert "Nothing to be done" in res.stdout + res.stderr, (res.stdout + res.stderr)[-3000:]
+
+
+@pytest.mark.slow
 def test_tiny_summary_columns_and_nan_rules(tiny_run):
     import pandas as pd
 
