@@ -57,10 +57,11 @@ BAD = [
     (base(plot={"y": ["F_x"]}), "plot.y: unknown statistic 'F_x'"),
     (base(plot={"x": "V"}), "plot.x: 'V' is not a varied parameter"),
     (base(plot={"colour": "k"}), "plot.colour: unknown key"),
-    (base(record={"profiles_at": [2.0]}), "record.profiles_at: 2 is beyond u_max"),
+    (base(record={"profiles_at": [2.0]}), "record.profiles_at: values beyond u_max = 1.4"),
     (base(min_phase4_peaks=2), "min_phase4_peaks needs stop_after_peaks"),
     ({"name": "bad", "trajectories": 2}, "give `grid` and/or `points`"),
     (base(name="no spaces"), "name"),
+    (base(points=[{}]), "points[0]: empty point"),
     (base(grid={"k_on0": [1], "k": [1], "E": [1], "V": [1]}), "have no place in the figure"),
 ]
 
@@ -93,8 +94,7 @@ def test_defaults_are_the_paper_scene_defaults(tmp_path):
 
 
 def test_points_geometries_and_batches_are_the_paper_planners(tmp_path):
-    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
-    from plan import make_plan
+    from frontpile.plan import make_plan
 
     data = {"name": "s", "params": {"L": 600}, "grid": {"k_on0": [0, 1, 3.0], "E": [5, 10]},
             "points": [{"k_on0": 2, "H": 200}, {"k_on0": 1.0, "E": 5}], "trajectories": 7, "batch_size": 3}

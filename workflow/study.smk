@@ -17,6 +17,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from frontpile.batch import TABLES
+from frontpile.plan import runtime_minutes
 from frontpile.study import StudyError, load_study
 
 
@@ -25,9 +26,6 @@ configfile: "config/config.yaml"
 
 report: "report/study/workflow.rst"
 
-
-sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
-from plan import runtime_minutes  # noqa: E402  (workflow/scripts/plan.py: the paper's batch runtime)
 
 if not config.get("study"):
     sys.stderr.write("workflow/study.smk: name the study file: --config study=path/to/study.yaml\n")

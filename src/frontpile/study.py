@@ -7,10 +7,9 @@ study's ``params``, exactly as the paper's scenes do. :func:`load_study` checks 
 of the paper's ``config.schema.yaml``), then every point with :func:`frontpile.make_params`, then
 the ``plot`` block; any problem raises :class:`StudyError` with one line naming the culprit.
 
-Points are named and batched as the paper's planner does (``workflow/scripts/plan.py``;
-``tests/test_study.py`` checks that both give the same ids, geometries and batches), so a point's
-batch files, its seeds (:func:`frontpile.simulate.trajectory_seed`) and its operator are the ones
-the paper would use. :func:`summary_table` turns the per-point summary rows of the paper's
+The points are expanded, named, validated and batched by the paper's planner
+(:func:`frontpile.plan.make_plan`, the study being one scene), so a point's batch files, its seeds
+(:func:`frontpile.simulate.trajectory_seed`) and its operator are the ones the paper would use. :func:`summary_table` turns the per-point summary rows of the paper's
 aggregation into the study's ``summary.csv`` columns; :func:`plot_study` draws the sweep figure.
 
 Run as ``python -m frontpile.study STUDY.yaml`` it validates the file and prints the study's
@@ -21,17 +20,17 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import itertools
-import json
+import re
 import sys
 from pathlib import Path
 
 import yaml
 
-from .params import PARAMETERS, ParameterError, make_params
+from .params import PARAMETERS
+from .plan import ConfigError, make_plan
 
-__all__ = ["StudyError", "StudyPoint", "Study", "STATISTICS", "COUNTS", "load_study", "validate_spec",
-           "summary_table", "default_plot", "plot_study", "batches"]
+__all__ = ["StudyError", "Study", "STATISTICS", "COUNTS", "load_study", "validate_spec", "summary_table",
+           "default_plot", "plot_study"]
 
 #: per-point statistics of the paper's summary rows, each with ``<stat>_lo``/``<stat>_hi`` (CI)
 STATISTICS = ("F_max", "F_s", "F_S", "F_mean", "A_mean", "u_phase4")
@@ -41,36 +40,13 @@ COUNTS = ("n_run", "n_traj_phase4", "n_peaks_phase4", "F_max_max", "fronts_mean"
 #: names of the paper's summary rows that the study spells differently
 RENAME = {"F_s_mean": "F_s"}
 DEFAULT_Y = ("F_S", "F_s", "F_max", "F_mean")
-GEOMETRY = [n for n, s in PARAMETERS.items() if s.geometry]
+#: the study keys that make its scene for the paper's planner
+SCENE_KEYS = ("params", "grid", "points", "trajectories", "batch_size", "u_max", "stop_after_peaks",
+              "min_phase4_peaks", "record")
 
 
 class StudyError(ValueError):
     """The study file is invalid; the message (one line) names the file and the culprit."""
-
-
-def batches(n_traj: int, batch_size: int) -> list[tuple[int, int]]:
-    """Inclusive seed ranges (0, b-1), (b, 2b-1), ... of a point's jobs (as the paper's planner).
-
-    >>> batches(5, 2)
-    [(0, 1), (2, 3), (4, 4)]
-    """
-    return [(a, min(a + batch_size, n_traj) - 1) for a in range(0, n_traj, batch_size)]
-
-
-@dataclasses.dataclass(frozen=True)
-class StudyPoint:
-    """One parameter point of a study (the attribute names of the paper planner's ``Point``)."""
-
-    point: str  # id: ``name~value`` of every varied parameter, joined by ``_``
-    swept: dict  # varied name -> canonical string
-    params: dict  # every parameter, typed
-    geometry: str  # id of the condensed operator (shared with the paper run)
-    n_traj: int
-    batch_size: int
-
-    @property
-    def batches(self) -> list[str]:
-        return [f"{a}-{b}" for a, b in batches(self.n_traj, self.batch_size)]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -80,14 +56,14 @@ class Study:
     name: str
     spec: dict  # the study file with every default filled in
     varied: list  # varied parameter names, in file order
-    points: list  # StudyPoint, grid product first, then explicit points
+    points: list  # frontpile.plan.Point, grid product first, then explicit points
     geometries: dict  # geometry id -> geometry parameters
     plot: dict  # resolved: x, y, hue, panels, logx
 
     def __post_init__(self):
         object.__setattr__(self, "_by_id", {p.point: p for p in self.points})
 
-    def point(self, pid: str) -> StudyPoint:
+    def point(self, pid: str):
         """The point named ``pid`` (KeyError if the study has none)."""
         return self._by_id[pid]
 
@@ -155,58 +131,23 @@ def validate_spec(data, schema_dir, where: str = "study") -> dict:
 
 
 # ----------------------------------------------------------------------------------- expansion
-def _overrides(spec: dict, where: str) -> list[dict]:
-    grid = spec.get("grid") or {}
-    out = [dict(zip(grid, combo)) for combo in itertools.product(*grid.values())] if grid else []
-    for i, pt in enumerate(spec.get("points") or []):
-        if not pt:
-            raise StudyError(f"{where}: points.{i}: empty point (give at least one parameter)")
-        out.append(dict(pt))
-    return out
+def _expand(spec: dict, model: dict, where: str):
+    """The study as one scene of the paper's planner: its points, varied parameters and geometries.
 
-
-def _canon(p) -> dict[str, str]:
-    return {k: str(v) for k, v in json.loads(p.canonical()).items()}
-
-
-def _deterministic(p) -> bool:
-    return p.breaking == "threshold" and p.k_on0 == 0
-
-
-def _points(spec: dict, model: dict, where: str) -> tuple[list, list, dict]:
+    The planner (:func:`frontpile.plan.make_plan`) names, validates (:func:`frontpile.make_params`)
+    and batches the points exactly as it does the paper's scenes; its one-line errors are re-worded
+    to name the study file instead of ``config: scenes.<name>``.
+    """
+    name = spec["name"]
+    scene = {k: spec[k] for k in SCENE_KEYS if k in spec}
     try:
-        make_params(model)
-    except ParameterError as e:
-        raise StudyError(f"{where}: config model: {e}") from None
-    overrides = _overrides(spec, where)
-    varied = list(dict.fromkeys(k for ov in overrides for k in ov))
-    points, geometries = [], {}
-    for ov in overrides:
-        try:
-            p = make_params({**model, **spec.get("params", {}), **ov})
-        except ParameterError as e:
-            at = ", ".join(f"{k}={v}" for k, v in ov.items())
-            raise StudyError(f"{where}: point {at}: {e}") from None
-        canon = _canon(p)
-        swept = {k: canon[k] for k in varied}
-        pid = "_".join(f"{k}~{v}" for k, v in swept.items())
-        if any(q.point == pid for q in points):
-            continue  # the same point written twice (1 and 1.0)
-        geo = "_".join(f"{n}~{canon[n]}" for n in GEOMETRY)
-        geometries[geo] = {n: getattr(p, n) for n in GEOMETRY}
-        n_traj = 1 if _deterministic(p) else int(spec["trajectories"])
-        points.append(StudyPoint(pid, swept, p.as_dict(), geo, n_traj, int(spec["batch_size"])))
-    return varied, points, geometries
-
-
-def _scene_checks(spec: dict, where: str) -> None:
-    """The paper planner's checks of a scene's stop and record keys."""
-    beyond = [x for x in spec["record"].get("profiles_at", []) if x > spec["u_max"] * (1 + 1e-12)]
-    if beyond:
-        raise StudyError(f"{where}: record.profiles_at: {beyond[0]:g} is beyond u_max = {spec['u_max']:g} "
-                         "(in units of L) and is never reached")
-    if spec["min_phase4_peaks"] and not spec["stop_after_peaks"]:
-        raise StudyError(f"{where}: min_phase4_peaks needs stop_after_peaks")
+        plan = make_plan({"model": model, "scenes": {name: scene}, "figures": {}})
+    except ConfigError as e:
+        msg = re.sub(rf"^config: scenes\.{re.escape(name)} \(point (.*?)\): ", rf"{where}: point \1: ", str(e))
+        msg = re.sub(rf"^config: scenes\.{re.escape(name)}[.:]\s*", f"{where}: ", msg)
+        raise StudyError(msg.replace("config: model:", f"{where}: config model:")) from None
+    points = [plan.points[(name, pid)] for pid in plan.scenes[name]]
+    return list(points[0].swept), points, plan.geometries
 
 
 def default_plot(varied: list, points: list) -> dict:
@@ -272,8 +213,7 @@ def load_study(path, model: dict, schema_dir, engine: str = "exact") -> Study:
         data["engine"] = engine  # the config's engine, before the schema's default
     spec = validate_spec(data, schema_dir, where)
     spec.setdefault("params", {})
-    _scene_checks(spec, where)
-    varied, points, geometries = _points(spec, dict(model or {}), where)
+    varied, points, geometries = _expand(spec, dict(model or {}), where)
     plot = _resolve_plot(spec.get("plot") or {}, varied, points, where)
     return Study(name=spec["name"], spec=spec, varied=varied, points=points, geometries=geometries, plot=plot)
 
