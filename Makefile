@@ -7,7 +7,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.frontpile-installed
 DEMO   := results/demo
 
-.PHONY: help venv test demo readme clean
+.PHONY: help venv test demo docs readme clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -29,8 +29,11 @@ demo: $(STAMP)  ## one trajectory of the thin default (L = 150 d, H = 10 d) -> r
 	$(VENV)/bin/frontpile simulate --set L=1500 --set H=100 --json \
 		--out $(DEMO)/traj.parquet --plot $(DEMO)/traj.png
 
-readme: $(STAMP)  ## regenerate the parameter table in README.md from frontpile.params
-	$(PY) -c "from frontpile.cli import update_readme_table as u; u('README.md')"
+RESULTS ?= results
+docs: $(STAMP)  ## regenerate the generated blocks of README.md and docs/ (params, bench tables, findings of RESULTS=results)
+	$(PY) docs/generate.py --results $(RESULTS)
+
+readme: docs  ## the same as `make docs`
 
 clean:  ## remove results/demo (never .venv)
 	rm -rf $(DEMO)

@@ -25,7 +25,7 @@ from typing import Any
 
 from .params import PARAMETERS, ModelStateError, ParameterError, Params, make_params, parse_assignment
 
-__all__ = ["main", "build_parser", "validate_simulate", "params_table", "update_readme_table", "UsageError"]
+__all__ = ["main", "build_parser", "validate_simulate", "params_table", "UsageError"]
 
 PROG = "frontpile"
 ENGINES = ("exact", "stepped", "naive")
@@ -274,23 +274,6 @@ def params_table(markdown: bool = False) -> str:
     widths = [max(len(r[i]) for r in [header, *rows]) for i in range(3)]
     lines = ["  ".join(c.ljust(w) for c, w in zip(r[:3], widths)) + "  " + r[3] for r in [header, *rows]]
     return "\n".join(line.rstrip() for line in lines)
-
-
-def update_readme_table(readme: str | os.PathLike = "README.md") -> bool:
-    """Rewrite the parameter table between the README markers; True if the file changed."""
-    from .io import write_text_atomic
-
-    path = Path(readme)
-    text = path.read_text(encoding="utf-8")
-    try:
-        head, rest = text.split(README_BEGIN, 1)
-        _, tail = rest.split(README_END, 1)
-    except ValueError:
-        raise UsageError(f"{path}: parameter-table markers not found") from None
-    new = f"{head}{README_BEGIN}\n{params_table(markdown=True)}\n{README_END}{tail}"
-    if new != text:
-        write_text_atomic(new, path)
-    return new != text
 
 
 # ----------------------------------------------------------------------------------- main

@@ -1,0 +1,189 @@
+"""The findings blocks of docs/findings.md, from a paper run's own tables (used by docs/generate.py).
+
+Sources, all under the run's results/ directory, read by column name (a missing column is an
+error naming the file and the column):
+
+* ``paper_check.csv``: one row per check (:data:`CHECK_COLUMNS`);
+* ``data/summary/scene=*/summary.parquet``: one row per parameter point (:data:`SUMMARY_COLUMNS`),
+  whose Parquet metadata records ``git_commit`` and ``frontpile_version`` of the run;
+* ``figures/sensitivity.csv`` if ``make sensitivity`` ran (:data:`SENSITIVITY_COLUMNS`).
+
+The tables record no date, so the run's date is the modification time of paper_check.csv (the
+provenance block says so).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import math
+from pathlib import Path
+
+import pandas as pd
+
+__all__ = ["CHECK_COLUMNS", "SUMMARY_COLUMNS", "SENSITIVITY_COLUMNS", "SLOPE_CHECKS", "read_checks",
+           "read_summaries", "provenance", "blocks"]
+
+CHECK_COLUMNS = ("check", "quantity", "paper", "ours", "ours_lo", "ours_hi", "tolerance", "rule", "holds",
+                 "scenes", "note")
+SUMMARY_COLUMNS = ("scene", "L", "d", "H", "F0T_pN", "n_run", "F_S", "F_S_lo", "F_S_hi", "F_s_mean", "F_s_lo",
+                   "F_s_hi", "wall_s")
+SENSITIVITY_COLUMNS = ("H_d", "series", "statistic", "slope", "stderr")
+#: the checks whose scenes give the F_S(L) table
+SLOPE_CHECKS = ("slope_thin", "slope_thick")
+PAPER = "Cao, Yao & Chen (the paper, as quoted in the paper check's `paper` column)"
+
+
+def _need(df: pd.DataFrame, columns, where) -> pd.DataFrame:
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise KeyError(f"{where}: column(s) {', '.join(missing)} missing (docs/findings.py reads them by name)")
+    return df
+
+
+def read_checks(results: Path) -> pd.DataFrame:
+    """paper_check.csv, every column of :data:`CHECK_COLUMNS` present."""
+    path = Path(results) / "paper_check.csv"
+    df = pd.read_csv(path, keep_default_na=False, na_values=[""])
+    _need(df, CHECK_COLUMNS, path)
+    df["holds"] = df["holds"].astype(str)
+    return df
+
+
+def read_summaries(results: Path) -> tuple[pd.DataFrame, list[dict]]:
+    """Every scene's summary rows (with a ``scene`` column) and each file's Parquet metadata."""
+    import pyarrow.parquet as pq
+
+    files = sorted((Path(results) / "data" / "summary").glob("scene=*/summary.parquet"))
+    if not files:
+        raise OSError(f"{results}/data/summary: no scene=*/summary.parquet")
+    frames, metas = [], []
+    for f in files:
+        df = pd.read_parquet(f)
+        df["scene"] = f.parent.name.split("=", 1)[1]
+        frames.append(_need(df, SUMMARY_COLUMNS, f))
+        raw = pq.read_schema(f).metadata or {}
+        metas.append({k.decode(): v.decode() for k, v in raw.items() if k != b"pandas"})
+    return pd.concat(frames, ignore_index=True), metas
+
+
+def provenance(results: Path, summary: pd.DataFrame, metas: list[dict]) -> str:
+    """Which run the blocks come from: commit and version (metadata), date (file time), cost."""
+    commits = sorted({m.get("git_commit", "unknown") for m in metas})
+    versions = sorted({m.get("frontpile_version", "unknown") for m in metas})
+    when = _dt.datetime.fromtimestamp((Path(results) / "paper_check.csv").stat().st_mtime, _dt.timezone.utc)
+    commit = ", ".join(f"`{c[:12]}{'-dirty' if c.endswith('-dirty') else ''}`" for c in commits)
+    return (f"From a paper run (`make paper`) of commit {commit}, frontpile {', '.join(versions)}: the commit "
+            f"and version are read from the Parquet metadata of `results/data/summary`; the date, "
+            f"{when:%Y-%m-%d %H:%M} UTC, is the modification time of `results/paper_check.csv` (the tables "
+            f"record no date). The run holds {int(summary['n_run'].sum())} trajectories in "
+            f"{summary['scene'].nunique()} scenes ({len(summary)} points); their trajectories took "
+            f"{summary['wall_s'].sum():.0f} core-seconds (column `wall_s` of `results/data/summary`).")
+
+
+def _num(v) -> str:
+    if isinstance(v, str):
+        try:
+            v = float(v)
+        except ValueError:
+            return v.replace("|", "\\|")
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return f"{v:.4g}"
+
+
+def _ours(r) -> str:
+    s = _num(r["ours"])
+    if _num(r["ours_lo"]) and _num(r["ours_hi"]):
+        s += f" ({_num(r['ours_lo'])} to {_num(r['ours_hi'])})"
+    return s
+
+
+def _ratio(r) -> str:
+    try:
+        p, o = float(r["paper"]), float(r["ours"])
+    except (TypeError, ValueError):
+        return ""
+    return f"{o / p:.2f}" if p and math.isfinite(o) and math.isfinite(p) else ""
+
+
+def _tally(checks: pd.DataFrame) -> tuple[int, int, list[str]]:
+    stated = checks[checks["holds"].isin(["yes", "no", "n/a"])]
+    return int((stated["holds"] == "yes").sum()), len(stated), list(stated.loc[stated["holds"] != "yes", "check"])
+
+
+def _checks_table(checks: pd.DataFrame) -> str:
+    lines = ["| check | quantity | paper's value | ours (interval) | ours / paper | tolerance | holds |",
+             "|---|---|---|---|---|---|---|"]
+    for _, r in checks.iterrows():
+        lines.append(f"| `{r['check']}` | {_num(r['quantity'])} | {_num(r['paper'])} | {_ours(r)} | {_ratio(r)} | "
+                     f"{_num(r['tolerance'])} | {r['holds']} |")
+    return "\n".join(lines)
+
+
+def _notes(checks: pd.DataFrame, which) -> str:
+    rows = checks[checks["holds"].isin(which)]
+    if rows.empty:
+        return "None in this run."
+    return "\n".join(f"- **`{r['check']}`** ({_num(r['quantity'])}): paper's value {_num(r['paper'])}, ours "
+                     f"{_ours(r)}. Rule: {_num(r['rule'])}. {_num(r['note'])}".rstrip() for _, r in rows.iterrows())
+
+
+def _shear_off(checks: pd.DataFrame, summary: pd.DataFrame) -> str:
+    lines = ["| check | scene | H / d | L / d | trajectories | F_S (pN, interval) | F_S / F_0T | "
+             "F_s (pN, interval) | F_s / F_0T |", "|---|---|---|---|---|---|---|---|---|"]
+    for _, c in checks[checks["check"].isin(SLOPE_CHECKS)].iterrows():
+        s = summary[summary["scene"].isin(str(c["scenes"]).split())].sort_values("L")
+        for _, r in s.iterrows():
+            lines.append(
+                f"| `{c['check']}` | {r['scene']} | {r['H'] / r['d']:g} | {r['L'] / r['d']:g} | {int(r['n_run'])} | "
+                f"{_num(r['F_S'])} ({_num(r['F_S_lo'])} to {_num(r['F_S_hi'])}) | {_num(r['F_S'] / r['F0T_pN'])} | "
+                f"{_num(r['F_s_mean'])} ({_num(r['F_s_lo'])} to {_num(r['F_s_hi'])}) | "
+                f"{_num(r['F_s_mean'] / r['F0T_pN'])} |")
+    return "\n".join(lines) if len(lines) > 2 else f"This run has none of the checks {', '.join(SLOPE_CHECKS)}."
+
+
+def _sensitivity(results: Path) -> str:
+    path = Path(results) / "figures" / "sensitivity.csv"
+    if not path.exists():
+        return ("This run has no `results/figures/sensitivity.csv`: `make sensitivity` (after `make paper`) "
+                "adds it, and `make docs` then fills this table.")
+    df = _need(pd.read_csv(path), SENSITIVITY_COLUMNS, path)
+    df["cell"] = [f"{_num(s)} ± {_num(e)}" for s, e in zip(df["slope"], df["stderr"])]
+    df["column"] = [f"H = {h:g} d, {st}" for h, st in zip(df["H_d"], df["statistic"])]
+    wide = df.pivot_table(index="series", columns="column", values="cell", aggfunc="first", sort=False).fillna("")
+    lines = ["| series | " + " | ".join(wide.columns) + " |", "|---" * (len(wide.columns) + 1) + "|"]
+    lines += [f"| {i} | " + " | ".join(row) + " |" for i, row in zip(wide.index, wide.to_numpy())]
+    if "paper_slope" in df.columns:
+        paper = df.drop_duplicates("H_d").set_index("H_d")["paper_slope"]
+        lines.append("\nThe paper's slopes (" + PAPER.split(" (")[0] + "): " + ", ".join(
+            f"{_num(v)} at H = {h:g} d" for h, v in paper.items() if math.isfinite(v)) + ".")
+    return "Slopes of F / F_0T against L / d (± standard error of the fit; `results/figures/sensitivity.csv`):\n\n" \
+        + "\n".join(lines)
+
+
+def blocks(results: Path) -> dict[str, str]:
+    """Block name -> Markdown, for docs/findings.md (and ``findings:tally_short`` for the README)."""
+    results = Path(results)
+    checks = read_checks(results)
+    summary, metas = read_summaries(results)
+    held, stated, missed = _tally(checks)
+    miss = ", ".join(f"`{c}`" for c in missed) or "none"
+    return {
+        "findings:run": provenance(results, summary, metas),
+        "findings:tally": f"**{held} of {stated}** stated checks hold; the ones that do not: {miss}. "
+                          f"{int((checks['holds'] == 'context').sum())} context rows add another reading.",
+        "findings:tally_short": f"In the last run documented, **{held} of {stated}** of the paper's stated "
+                                f"checks hold (not: {miss}).",
+        "findings:checks": _checks_table(checks),
+        "findings:misses": _notes(checks, ("no", "n/a")),
+        "findings:context": _notes(checks, ("context",)),
+        "findings:shear_off": _shear_off(checks, summary),
+        "findings:sensitivity": _sensitivity(results),
+    }
+
+
+if __name__ == "__main__":  # print the blocks of a results directory: python docs/findings.py results
+    import sys
+
+    print(json.dumps(blocks(Path(sys.argv[1] if len(sys.argv) > 1 else "results")), indent=1))

@@ -1,0 +1,181 @@
+"""Regenerate the generated blocks of README.md and docs/*.md: ``make docs``.
+
+A generated block sits between two markers and is rewritten whole; everything outside the markers
+is prose that people edit::
+
+    <!-- NAME -->
+    ...generated...
+    <!-- /NAME -->
+
+(the parameter table keeps the markers of :data:`frontpile.cli.README_BEGIN` / ``README_END``).
+
+========================  ==========================================  =====================
+block                     source                                      page
+========================  ==========================================  =====================
+parameter table           :data:`frontpile.params.PARAMETERS`         README.md
+``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
+``bench:dt``,             (written by ``python benchmarks/bench.py
+``bench:engines``         readme`` after ``make bench``)
+``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
+                          paper_check.csv, data/summary, figures/     README.md (tally)
+docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
+========================  ==========================================  =====================
+
+The first two sources are committed, so ``tests/test_docs.py`` checks those blocks against them.
+results/ is not committed: without ``<results>/paper_check.csv`` the findings blocks and the
+picture are left as they are (and the script says so).
+
+This tool lives in docs/ beside the pages it writes: it is neither part of the installed package
+(nothing in ``frontpile`` needs it) nor a Snakemake script (no rule runs it).
+
+Usage: ``python docs/generate.py [--results DIR] [--check]``; ``--check`` writes nothing and exits
+with status 1 if a block would change.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+import findings  # noqa: E402
+
+__all__ = ["BENCH_SECTIONS", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
+           "expected", "regenerate", "copy_figure", "main"]
+
+#: bench block name -> the start of its section heading in benchmarks/bench_results.md
+BENCH_SECTIONS = {
+    "bench:accuracy": "Deterministic accuracy",
+    "bench:dt": "Time-step accuracy",
+    "bench:engines": "Engines side by side",
+}
+BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
+FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
+FIGURE_WIDTH_PX = 900
+_BLOCK = re.compile(r"<!-- (?P<name>[a-z_]+:[a-z_0-9]+) -->\n(?P<body>.*?)<!-- /(?P=name) -->", re.S)
+
+
+def replace_block(text: str, name: str, body: str, where: str = "text") -> str:
+    """``text`` with the block ``name`` replaced by ``body``; ValueError if its markers are missing."""
+    from frontpile import cli
+
+    if name == "parameters":
+        begin, end = cli.README_BEGIN, cli.README_END
+    else:
+        begin, end = f"<!-- {name} -->", f"<!-- /{name} -->"
+    if text.count(begin) != 1 or text.count(end) != 1 or text.index(begin) > text.index(end):
+        raise ValueError(f"{where}: needs exactly one block {begin} ... {end}")
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    return f"{head}{begin}\n{body.strip(chr(10))}\n{end}{tail}"
+
+
+def read_blocks(text: str) -> dict[str, str]:
+    """Every generated block of ``text``: name -> body (the parameter table under 'parameters')."""
+    from frontpile import cli
+
+    out = {m["name"]: m["body"].strip("\n") for m in _BLOCK.finditer(text)}
+    if cli.README_BEGIN in text and cli.README_END in text:
+        out["parameters"] = text.split(cli.README_BEGIN, 1)[1].split(cli.README_END, 1)[0].strip("\n")
+    return out
+
+
+def parameter_block() -> str:
+    """The parameter table, from :data:`frontpile.params.PARAMETERS`."""
+    from frontpile.cli import params_table
+
+    return params_table(markdown=True)
+
+
+def bench_blocks(path: Path = BENCH_RESULTS) -> dict[str, str]:
+    """The bench blocks: the body of each ``## `` section of benchmarks/bench_results.md."""
+    text = Path(path).read_text(encoding="utf-8")
+    sections = {}
+    for part in re.split(r"^## ", text, flags=re.M)[1:]:
+        title, _, body = part.partition("\n")
+        sections[title.strip()] = body.strip("\n")
+    out = {}
+    for name, start in BENCH_SECTIONS.items():
+        hits = [body for title, body in sections.items() if title.startswith(start)]
+        if len(hits) != 1:
+            raise ValueError(f"{path}: needs one section '## {start}...' for block {name}, found {len(hits)}")
+        out[name] = hits[0]
+    return out
+
+
+def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
+    """Page -> block name -> body, for every block whose source is at hand."""
+    pages = {ROOT / "README.md": {"parameters": parameter_block()},
+             HERE / "benchmarks.md": bench_blocks()}
+    if results is not None and (Path(results) / "paper_check.csv").exists():
+        fb = findings.blocks(Path(results))
+        pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}
+        pages[ROOT / "README.md"]["findings:tally"] = fb["findings:tally_short"]
+    return pages
+
+
+def regenerate(results: Path | None = None, check: bool = False) -> list[Path]:
+    """Rewrite the blocks (atomically, only pages that change); return the pages that differ."""
+    from frontpile.io import write_text_atomic
+
+    changed = []
+    for page, blocks in expected(results).items():
+        old = page.read_text(encoding="utf-8")
+        new = old
+        for name, body in blocks.items():
+            new = replace_block(new, name, body, where=str(page.relative_to(ROOT)))
+        if new != old:
+            changed.append(page)
+            if not check:
+                write_text_atomic(new, page)
+    return changed
+
+
+def copy_figure(results: Path, width_px: int = FIGURE_WIDTH_PX) -> Path | None:
+    """Downscaled copy of the run's ``figures/fig1.png`` as docs/img/fig1.png (None if absent)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from frontpile.io import atomic_path
+
+    src, dst = Path(results) / FIGURE[0], FIGURE[1]
+    if not src.exists():
+        return None
+    img = plt.imread(src)
+    h, w = img.shape[:2]
+    step = max(1, -(-w // width_px))  # keep every step-th pixel: a plain, dependency-free downscale
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(dst) as tmp:
+        plt.imsave(tmp, img[::step, ::step], format="png")
+    return dst
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="regenerate the generated blocks of README.md and docs/*.md")
+    ap.add_argument("--results", type=Path, default=ROOT / "results",
+                    help="results/ of a paper run, for the findings blocks and the picture (default: ./results)")
+    ap.add_argument("--check", action="store_true", help="write nothing; exit 1 if a block would change")
+    a = ap.parse_args(argv)
+    try:
+        if not (a.results / "paper_check.csv").exists():
+            print(f"docs: {a.results}/paper_check.csv not found: findings blocks and picture left as they are "
+                  "(give --results DIR of a `make paper` run)", file=sys.stderr)
+        elif not a.check and copy_figure(a.results) is None:
+            print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
+        changed = regenerate(a.results, check=a.check)
+    except (ValueError, KeyError, OSError) as exc:
+        print(f"docs: error: {exc}", file=sys.stderr)
+        return 2
+    for page in changed:
+        print(f"docs: {'would change' if a.check else 'rewrote'} {page.relative_to(ROOT)}")
+    return 1 if (a.check and changed) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
