@@ -52,7 +52,7 @@ def read_checks(results: Path) -> pd.DataFrame:
 
 def read_summaries(results: Path) -> tuple[pd.DataFrame, list[dict]]:
     """Every scene's summary rows (with a ``scene`` column) and each file's Parquet metadata."""
-    import pyarrow.parquet as pq
+    from frontpile.io import read_parquet_metadata
 
     files = sorted((Path(results) / "data" / "summary").glob("scene=*/summary.parquet"))
     if not files:
@@ -62,8 +62,7 @@ def read_summaries(results: Path) -> tuple[pd.DataFrame, list[dict]]:
         df = pd.read_parquet(f)
         df["scene"] = f.parent.name.split("=", 1)[1]
         frames.append(_need(df, SUMMARY_COLUMNS, f))
-        raw = pq.read_schema(f).metadata or {}
-        metas.append({k.decode(): v.decode() for k, v in raw.items() if k != b"pandas"})
+        metas.append(read_parquet_metadata(f))
     return pd.concat(frames, ignore_index=True), metas
 
 

@@ -1,0 +1,203 @@
+"""README.md and docs/: size, links, and generated blocks equal to what ``make docs`` makes.
+
+The generator is docs/generate.py (findings: docs/findings.py). Blocks whose source is committed
+(the parameter table, the bench tables) are compared with a fresh generation; the findings come
+from a run's results/, which is not committed, so their generator is tested on a synthetic run.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCS = ROOT / "docs"
+sys.path.insert(0, str(DOCS))
+
+import findings  # noqa: E402
+import generate  # noqa: E402
+
+README = ROOT / "README.md"
+PAGES = [README, *sorted(DOCS.glob("*.md"))]
+README_LIMIT = 16_000
+FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:checks", "findings:misses", "findings:context",
+                   "findings:shear_off", "findings:sensitivity"}
+
+
+def _text(path: Path) -> str:
+    return path.read_text(encoding="utf-8")
+
+
+def _links(path: Path) -> list[str]:
+    """Relative link targets of a Markdown page (no URLs, no pure anchors), anchors cut."""
+    targets = re.findall(r"\]\(([^)\s]+)\)", _text(path))
+    return [t.split("#", 1)[0] for t in targets if not re.match(r"[a-z]+:", t) and not t.startswith("#")]
+
+
+def _prose(text: str) -> str:
+    """``text`` without generated blocks, fenced code and inline code spans."""
+    text = re.sub(r"<!-- ([a-z_]+:[a-z_0-9]+) -->.*?<!-- /\1 -->", "", text, flags=re.S)
+    text = re.sub(r"```.*?```", "", text, flags=re.S)
+    return re.sub(r"`[^`]*`", "", text)
+
+
+# ----------------------------------------------------------------------------------- the pages
+def test_readme_is_at_most_16000_characters():
+    assert len(_text(README)) <= README_LIMIT, f"README.md has {len(_text(README))} characters (limit {README_LIMIT})"
+
+
+def test_readme_links_the_docs_pages():
+    linked = {t for t in _links(README) if t.startswith("docs/") and t.endswith(".md")}
+    assert linked >= {"docs/model.md", "docs/simulator.md", "docs/benchmarks.md", "docs/findings.md",
+                      "docs/cluster.md"}
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_local_link_exists(page):
+    missing = [t for t in _links(page) if t and not (page.parent / t).exists()]
+    assert not missing, f"{page.relative_to(ROOT)} links missing files: {missing}"
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_no_page_cites_the_uncommitted_MODEL_md(page):
+    assert "MODEL.md" not in _text(page), f"{page.name} cites MODEL.md; the model is docs/model.md"
+
+
+def test_model_page_covers_every_option_parameter():
+    """docs/model.md decides every modelling choice: each choice parameter and its values appear."""
+    from frontpile.params import PARAMETERS
+
+    text = _text(DOCS / "model.md")
+    for spec in PARAMETERS.values():
+        if spec.choices:
+            for value in spec.choices:
+                assert f"{spec.name}={value}" in text or f"`{value}`" in text, (spec.name, value)
+
+
+# ----------------------------------------------------------------------------------- generated blocks
+def test_blocks_from_committed_sources_are_up_to_date():
+    """The parameter table (frontpile.params) and the bench tables (benchmarks/bench_results.md)."""
+    for page, blocks in generate.expected(results=None).items():
+        have = generate.read_blocks(_text(page))
+        for name, body in blocks.items():
+            assert name in have, f"{page.name} lost its block {name}"
+            assert have[name] == body.strip("\n"), f"{page.name}: block {name} is stale; run `make docs`"
+
+
+def test_regenerate_check_mode_reports_nothing_to_change():
+    assert generate.regenerate(results=None, check=True) == []
+
+
+def test_every_block_on_a_page_is_one_the_generator_writes():
+    known = set(generate.BENCH_SECTIONS) | FINDINGS_BLOCKS | {"parameters", "findings:tally"}
+    for page in PAGES:
+        unknown = set(generate.read_blocks(_text(page))) - known
+        assert not unknown, f"{page.name} has blocks no generator writes: {unknown}"
+
+
+def test_bench_tables_live_in_one_place():
+    for name in generate.BENCH_SECTIONS:
+        holders = [p.name for p in PAGES if name in generate.read_blocks(_text(p))]
+        assert holders == ["benchmarks.md"], (name, holders)
+
+
+def test_replace_block_names_the_page_when_markers_are_missing():
+    with pytest.raises(ValueError, match="page.md: needs exactly one block <!-- bench:dt -->"):
+        generate.replace_block("no markers here\n", "bench:dt", "x", where="page.md")
+
+
+def test_bench_blocks_fail_clearly_on_a_missing_section(tmp_path):
+    f = tmp_path / "bench_results.md"
+    f.write_text("# Speed\n\n## Deterministic accuracy (F_0)\n\nA\n\n## Engines side by side\n\nB\n")
+    with pytest.raises(ValueError, match=r"Time-step accuracy.*bench:dt"):
+        generate.bench_blocks(f)
+
+
+# ----------------------------------------------------------------------------------- findings
+def test_findings_prose_holds_no_typed_number():
+    """Numbers on docs/findings.md come from generated blocks; digits inside names (F_0T, k_on0,
+    Q4, Phase 4) and code spans are not numbers."""
+    prose = re.sub(r"Phase[- ]4", "Phase", _prose(_text(DOCS / "findings.md")))
+    numbers = re.findall(r"(?<![A-Za-z_\d.])\d[\d.,]*", prose)
+    assert not numbers, f"docs/findings.md has typed numbers outside generated blocks: {numbers}"
+
+
+def test_findings_page_has_every_findings_block():
+    assert set(generate.read_blocks(_text(DOCS / "findings.md"))) >= FINDINGS_BLOCKS
+
+
+def test_readme_tally_and_findings_tally_come_from_one_run():
+    short = generate.read_blocks(_text(README)).get("findings:tally", "")
+    full = generate.read_blocks(_text(DOCS / "findings.md")).get("findings:tally", "")
+    pick = re.compile(r"\*\*(\d+) of (\d+)\*\*")
+    assert (pick.search(short) is None) == (pick.search(full) is None)
+    if pick.search(full):
+        assert pick.search(short).groups() == pick.search(full).groups()
+
+
+def _fake_run(root: Path, drop: str | None = None) -> Path:
+    from frontpile.io import write_parquet_atomic
+
+    rows = [
+        {"check": "kendall", "quantity": "F_0T (pN)", "paper": "130", "ours": 129.1, "tolerance": 0.02,
+         "holds": "yes", "scenes": "thin_curves"},
+        {"check": "slope_thin", "quantity": "slope", "paper": "0.0073", "ours": 0.002, "ours_lo": 0.001,
+         "ours_hi": 0.003, "tolerance": 0.3, "holds": "no", "scenes": "thin_L"},
+        {"check": "velocity", "quantity": "rho", "paper": "< 0", "ours": np.nan, "tolerance": 0.0, "holds": "n/a",
+         "scenes": "velocity"},
+        {"check": "context_slope_F_s_thin", "quantity": "slope", "paper": "0.0073", "ours": 0.004,
+         "tolerance": 0.3, "holds": "context", "scenes": "thin_L"},
+    ]
+    df = pd.DataFrame(rows).reindex(columns=list(findings.CHECK_COLUMNS))
+    df["rule"], df["note"] = "a rule", "a note"
+    if drop:
+        df = df.drop(columns=[drop])
+    root.mkdir(parents=True, exist_ok=True)
+    df.to_csv(root / "paper_check.csv", index=False)
+    summ = pd.DataFrame({"L": [1500.0, 3000.0], "d": 10.0, "H": 100.0, "F0T_pN": 129.1, "n_run": [100, 30],
+                         "F_S": [270.0, 340.0], "F_S_lo": [260.0, 330.0], "F_S_hi": [280.0, 350.0],
+                         "F_s_mean": [450.0, 600.0], "F_s_lo": [440.0, 590.0], "F_s_hi": [460.0, 610.0],
+                         "wall_s": [10.0, 20.0]})
+    d = root / "data" / "summary" / "scene=thin_L"
+    d.mkdir(parents=True)
+    write_parquet_atomic(summ, d / "summary.parquet", {"git_commit": "0123456789abcdef", "frontpile_version": "9.9"})
+    return root
+
+
+def test_findings_from_a_run(tmp_path):
+    b = findings.blocks(_fake_run(tmp_path / "results"))
+    assert "**1 of 3**" in b["findings:tally"] and "`slope_thin`, `velocity`" in b["findings:tally"]
+    assert "`0123456789ab`" in b["findings:run"] and "frontpile 9.9" in b["findings:run"]
+    assert "130 trajectories" in b["findings:run"] and "modification time" in b["findings:run"]
+    assert "0.002 (0.001 to 0.003)" in b["findings:checks"] and "| 0.27 |" in b["findings:checks"]
+    assert "`slope_thin`" in b["findings:misses"] and "`kendall`" not in b["findings:misses"]
+    assert "context_slope_F_s_thin" in b["findings:context"]
+    assert b["findings:shear_off"].count("| `slope_thin` | thin_L |") == 2
+    assert "make sensitivity" in b["findings:sensitivity"]  # no sensitivity.csv in this run
+
+
+@pytest.mark.parametrize("column", ["holds", "paper", "scenes"])
+def test_findings_fail_clearly_on_a_missing_column(tmp_path, column):
+    with pytest.raises(KeyError, match=rf"paper_check.csv: column\(s\) {column} missing"):
+        findings.blocks(_fake_run(tmp_path / "results", drop=column))
+
+
+def test_generator_writes_findings_into_copies_of_the_pages(tmp_path, monkeypatch):
+    """regenerate() with a run fills docs/findings.md and the README tally (on copies)."""
+    run = _fake_run(tmp_path / "results")
+    for page in ("README.md", "docs/findings.md", "docs/benchmarks.md"):
+        (tmp_path / "repo" / page).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / "repo" / page).write_text(_text(ROOT / page))
+    monkeypatch.setattr(generate, "ROOT", tmp_path / "repo")
+    monkeypatch.setattr(generate, "HERE", tmp_path / "repo" / "docs")
+    changed = generate.regenerate(run)
+    assert tmp_path / "repo" / "docs" / "findings.md" in changed
+    fb = generate.read_blocks(_text(tmp_path / "repo" / "docs" / "findings.md"))
+    assert "**1 of 3**" in fb["findings:tally"]
+    assert "**1 of 3**" in generate.read_blocks(_text(tmp_path / "repo" / "README.md"))["findings:tally"]
+    assert generate.regenerate(run, check=True) == []
