@@ -137,22 +137,22 @@ def regenerate(results: Path | None = None, check: bool = False) -> list[Path]:
 
 
 def copy_figure(results: Path, width_px: int = FIGURE_WIDTH_PX) -> Path | None:
-    """Downscaled copy of the run's ``figures/fig1.png`` as docs/img/fig1.png (None if absent)."""
-    import matplotlib
+    """Copy of the run's ``figures/fig1.png`` as docs/img/fig1.png, at most ``width_px`` wide
+    (Lanczos resampling with Pillow, which matplotlib requires); None if the run has no figure."""
+    from PIL import Image
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from frontpile.io import atomic_path
 
     src, dst = Path(results) / FIGURE[0], FIGURE[1]
     if not src.exists():
         return None
-    img = plt.imread(src)
-    h, w = img.shape[:2]
-    step = max(1, -(-w // width_px))  # keep every step-th pixel: a plain, dependency-free downscale
-    dst.parent.mkdir(parents=True, exist_ok=True)
-    with atomic_path(dst) as tmp:
-        plt.imsave(tmp, img[::step, ::step], format="png")
+    with Image.open(src) as im:
+        im = im.convert("RGB")
+        if im.width > width_px:
+            im = im.resize((width_px, round(im.height * width_px / im.width)), Image.LANCZOS)
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        with atomic_path(dst) as tmp:
+            im.save(tmp, format="PNG", optimize=True)
     return dst
 
 

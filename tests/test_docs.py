@@ -201,3 +201,15 @@ def test_generator_writes_findings_into_copies_of_the_pages(tmp_path, monkeypatc
     assert "**1 of 3**" in fb["findings:tally"]
     assert "**1 of 3**" in generate.read_blocks(_text(tmp_path / "repo" / "README.md"))["findings:tally"]
     assert generate.regenerate(run, check=True) == []
+
+
+def test_copy_figure_downscales_the_runs_fig1(tmp_path, monkeypatch):
+    from PIL import Image
+
+    (tmp_path / "results" / "figures").mkdir(parents=True)
+    Image.new("RGB", (1800, 1200), "white").save(tmp_path / "results" / "figures" / "fig1.png")
+    monkeypatch.setattr(generate, "FIGURE", ("figures/fig1.png", tmp_path / "img" / "fig1.png"))
+    out = generate.copy_figure(tmp_path / "results", width_px=900)
+    with Image.open(out) as im:
+        assert im.size == (900, 600)
+    assert generate.copy_figure(tmp_path / "nothing") is None
