@@ -9,7 +9,9 @@ error naming the file and the column):
 * ``figures/sensitivity.csv`` if ``make sensitivity`` ran (:data:`SENSITIVITY_COLUMNS`).
 
 The tables record no date, so the run's date is the modification time of paper_check.csv (the
-provenance block says so).
+provenance block says so). Text quoted from the run (rules, notes) is copied as written, except
+that a citation of the model page written before it was committed, ``MODEL.md``, reads
+``docs/model.md``.
 """
 
 from __future__ import annotations
@@ -85,7 +87,7 @@ def _num(v) -> str:
         try:
             v = float(v)
         except ValueError:
-            return v.replace("|", "\\|")
+            return v.replace("MODEL.md", "docs/model.md").replace("|", "\\|")
     if v is None or (isinstance(v, float) and not math.isfinite(v)):
         return ""
     return f"{v:.4g}"

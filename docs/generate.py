@@ -138,7 +138,8 @@ def regenerate(results: Path | None = None, check: bool = False) -> list[Path]:
 
 def copy_figure(results: Path, width_px: int = FIGURE_WIDTH_PX) -> Path | None:
     """Copy of the run's ``figures/fig1.png`` as docs/img/fig1.png, at most ``width_px`` wide
-    (Lanczos resampling with Pillow, which matplotlib requires); None if the run has no figure."""
+    (Lanczos resampling and a 256-colour palette, with Pillow, which matplotlib requires); None if
+    the run has no figure."""
     from PIL import Image
 
     from frontpile.io import atomic_path
@@ -152,7 +153,7 @@ def copy_figure(results: Path, width_px: int = FIGURE_WIDTH_PX) -> Path | None:
             im = im.resize((width_px, round(im.height * width_px / im.width)), Image.LANCZOS)
         dst.parent.mkdir(parents=True, exist_ok=True)
         with atomic_path(dst) as tmp:
-            im.save(tmp, format="PNG", optimize=True)
+            im.quantize(colors=256).save(tmp, format="PNG", optimize=True)  # a palette PNG: a third the size
     return dst
 
 
