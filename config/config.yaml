@@ -14,7 +14,7 @@
 
 outdir: results
 
-# The paper's Extended Data Table 1 and the model options (MODEL.md): the default of every point.
+# The paper's Extended Data Table 1 and the model options (docs/model.md): the default of every point.
 # These repeat frontpile.params.PARAMETERS, the source (tests/test_workflow.py fails if they differ).
 model:
   L: 1500
@@ -242,7 +242,7 @@ plot:
   panel_height: 2.5
   band: 50               # percentile band (%) around mean curves
 
-# MODEL.md "Numbers the paper states": the one place of every paper value (`paper`, in the unit of
+# docs/model.md "Numbers the paper states": the one place of every paper value (`paper`, in the unit of
 # the check's `quantity`, or the paper's words for a trend), its tolerance and the scenes each check
 # reads. `kind` names the rule in src/frontpile/checks.py (default: the entry's name); `paper_from`
 # reuses another entry's value. Figures (config/sensitivity.yaml) and captions read them from here.

@@ -1,12 +1,12 @@
-# The F_S(L) slope against the modelling choices MODEL.md leaves open (an opt-in study, not part of
+# The F_S(L) slope against the modelling choices docs/model.md leaves open (an opt-in study, not part of
 # `make paper`). Overlaid on config/config.yaml, into the same results/ tree, after `make paper`:
 #   snakemake --profile profiles/default --configfile config/sensitivity.yaml     (make sensitivity)
 # It adds three scenes at the paper's k_on0 d/V = 0.6 and L = 150-1000 d, and the figure
 # results/figures/sensitivity.{png,pdf,csv} that sets their slopes beside the paper run's:
-#   - thin_L_dU, thick_L_dU: the two other attachment energies of MODEL.md (dU = relaxed: the energy
+#   - thin_L_dU, thick_L_dU: the two other attachment energies of docs/model.md (dU = relaxed: the energy
 #     left in the spring after the body relaxes; dU = total: the system's energy change);
 #   - thin_L_window: Phase-4 peaks up to u = 1.4 L instead of u = L (the paper's profiles are at 1.4 L).
-# Both statistics are fitted: F_S (the mean Phase-4 peak, MODEL.md's definition, the paper check's)
+# Both statistics are fitted: F_S (the mean Phase-4 peak, docs/model.md's definition, the paper check's)
 # and the mean largest Phase-4 peak F_s. 20 trajectories per point; see README for the measured time.
 scenes:
   thin_L_dU:

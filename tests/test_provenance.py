@@ -75,3 +75,13 @@ def test_this_checkout():
     assert p["commit"] == _git(ROOT, "rev-parse", "HEAD")
     lock = (ROOT / "requirements" / "lock.txt").read_bytes()
     assert p["lock_sha256"] == hashlib.sha256(lock).hexdigest()[:16]
+
+
+def test_table_metadata_carries_lock_and_commit():
+    """What every result table records: the tables' keys plus the lock hash, same as provenance()."""
+    from frontpile.provenance import table_metadata
+
+    md = table_metadata(scene="x")
+    p = provenance()
+    assert md["lock_sha256"] == p["lock_sha256"] and md["frontpile_version"] == p["frontpile"]
+    assert md["git_commit"].split("-dirty")[0] == p["commit"] and md["scene"] == "x"

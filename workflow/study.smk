@@ -18,6 +18,7 @@ from snakemake.exceptions import WorkflowError
 
 from frontpile.batch import TABLES
 from frontpile.plan import runtime_minutes
+from frontpile.provenance import provenance
 from frontpile.study import StudyError, load_study
 
 
@@ -38,6 +39,7 @@ except StudyError as e:  # one line, and no job starts
     sys.exit(1)
 
 R = str(config.get("outdir", "results")).rstrip("/")
+config["provenance"] = provenance()  # the report's front page; read by no rule's params
 S = f"{R}/studies/{STUDY.name}"
 SPEC = STUDY.spec
 PLAN = types.SimpleNamespace(geometries=STUDY.geometries)  # what rules/operators.smk reads

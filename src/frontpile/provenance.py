@@ -58,6 +58,30 @@ def git_commit(root: Path | None) -> str:
     return commit
 
 
+def is_dirty(root: Path | None) -> bool:
+    """Whether the work tree at ``root`` has uncommitted changes to tracked files (False if unknown)."""
+    if root is None:
+        return False
+    try:
+        out = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                             capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+    return out.returncode == 0 and bool(out.stdout.strip())
+
+
+def table_metadata(**extra) -> dict[str, str]:
+    """Metadata every result table carries: version, commit (``-dirty`` if the tree has changes), lock.
+
+    The keys are the ones the tables have always had (``frontpile_version``, ``git_commit``) plus
+    ``lock_sha256``; ``extra`` entries are added as they are.
+    """
+    root = source_root()
+    p = provenance(root)
+    commit = p["commit"] + ("-dirty" if is_dirty(root) else "")
+    return {"frontpile_version": p["frontpile"], "git_commit": commit, "lock_sha256": p["lock_sha256"], **extra}
+
+
 def lock_sha256(path: Path | None, chars: int = HASH_CHARS) -> str:
     """The first ``chars`` hex digits of the sha256 of the lock file, or ``"unknown"``.
 

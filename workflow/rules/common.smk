@@ -11,6 +11,7 @@ WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
 sys.path.insert(0, str(WORKFLOW_DIR / "scripts"))
 
 from plan import TABLES, ConfigError, make_plan, runtime_minutes  # noqa: E402  (workflow/scripts/plan.py)
+from frontpile.provenance import provenance  # noqa: E402
 
 
 # ------------------------------------------------------------------ config: schema, then meaning
@@ -19,6 +20,9 @@ from plan import TABLES, ConfigError, make_plan, runtime_minutes  # noqa: E402  
 # figure or a check names exists.  Both run while the workflow is parsed, before any job.
 validate(config, schema="../schemas/config.schema.yaml")
 PLAN = make_plan(config, WORKFLOW_DIR)
+# Where the run's code came from (commit, lock hash, version), for the report's front page. Set after
+# validation and read by no rule's params, so a new commit or lock reruns nothing.
+config["provenance"] = provenance()
 R = config["outdir"].rstrip("/")
 SCENES = config["scenes"]
 FIGURES = config["figures"]

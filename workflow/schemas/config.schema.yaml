@@ -332,7 +332,7 @@ properties:
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
     additionalProperties: {$ref: "#/$defs/check"}
     description: >-
-      MODEL.md's "Numbers the paper states": per check its rule (kind), the scenes it reads, the
+      docs/model.md's "Numbers the paper states": per check its rule (kind), the scenes it reads, the
       paper's value and the tolerance (the values live in config/config.yaml, nowhere else)
   debug:
     type: object

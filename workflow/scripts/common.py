@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import logging
-import subprocess
 import sys
 from pathlib import Path
 
@@ -12,8 +11,8 @@ import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
-from frontpile import __version__
 from frontpile.io import write_parquet_atomic, write_text_atomic
+from frontpile.provenance import table_metadata
 
 
 def setup_logging(snakemake) -> logging.Logger:
@@ -33,22 +32,9 @@ def setup_logging(snakemake) -> logging.Logger:
     return log
 
 
-def git_commit() -> str:
-    """HEAD of the repository holding this workflow (+ '-dirty' if the tree has changes)."""
-    here = Path(__file__).resolve().parent
-    try:
-        head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True,
-                              timeout=10).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, timeout=10).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return (head or "unknown") + ("-dirty" if dirty else "")
-
-
 def provenance(**extra) -> dict:
-    """Metadata every table carries: package version, git commit, plus the caller's entries."""
-    return {"frontpile_version": __version__, "git_commit": git_commit(), **extra}
+    """Metadata every table carries: version, git commit, lock hash (frontpile.provenance), plus ``extra``."""
+    return table_metadata(**extra)
 
 
 def write_parquet(df: pd.DataFrame, path, metadata: dict) -> None:

@@ -1,4 +1,4 @@
-"""Rule `paper_check`: MODEL.md's "Numbers the paper states" against ours -> CSV + Markdown.
+"""Rule `paper_check`: docs/model.md's "Numbers the paper states" against ours -> CSV + Markdown.
 
 One row per check (frontpile.checks): the paper's value and tolerance (config `paper_check`), ours
 with its interval at config analysis.confidence_level, the rule applied and whether it holds.

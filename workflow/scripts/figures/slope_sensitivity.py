@@ -1,7 +1,7 @@
-"""Slope sensitivity: F_S(L) and F_s(L) under the modelling choices MODEL.md leaves open.
+"""Slope sensitivity: F_S(L) and F_s(L) under the modelling choices docs/model.md leaves open.
 
 One row of panels per strip height H in the data, two columns: (left) F_S / F_0T, the pooled
-mean of the Phase-4 peaks (MODEL.md's shear-off force), (right) the mean over trajectories of the
+mean of the Phase-4 peaks (docs/model.md's shear-off force), (right) the mean over trajectories of the
 largest Phase-4 peak F_s / F_0T, both against L / d, with bootstrap CIs, one linear fit per series
 and the paper's slope drawn through the first series' smallest L.  The series and their fits are
 frontpile.analysis.size_effect (series_groups, slope_table); the fitted slopes go to <figure>.csv
