@@ -326,96 +326,48 @@ class Worker:
 
 
 # ----------------------------------------------------------------------------- a run from a given state
-def _size(prefix):
-    """Length of a kernel state array: 1 + the largest index constant ``kr.<prefix>*`` (C_, F_, S_, I_)."""
-    return 1 + max(v for n, v in vars(kr).items() if n.startswith(prefix) and n[len(prefix):].isupper()
-                   and isinstance(v, int) and not isinstance(v, bool))
-
 def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0, refactor_every=4000, stops=None,
                    P0=None):
     """Run the compiled loop of ``engine`` from an arbitrary attached set at grip displacement u0.
 
-    Mirrors the set-up of :func:`frontpile.simulate.simulate` (which always starts from every spring on
-    its own site at u = 0) so degenerate states can be built by hand.  Returns a namespace with the
-    event arrays and the final att / site.  Relies on the compiled loops' argument lists.  ``stops``:
-    pause points in (u0, u_max]; after each the running drift is recorded in ``trace`` as
-    (u, drift so far, events so far, refactorisations so far).  ``seed`` is the raw generator seed (simulate
-    uses ``trajectory_seed(p, i)``); ``P0`` the initial inverse (default: a fresh inv).
+    Uses the engines' own set-up (:func:`frontpile.engine.pack.pack`, which :func:`frontpile.simulate.simulate`
+    calls with every spring on its own site at u = 0) so degenerate states can be built by hand.  Returns
+    a namespace with the event arrays and the final att / site.  ``stops``: pause points in (u0, u_max];
+    after each the running drift is recorded in ``trace`` as (u, drift so far, events so far,
+    refactorisations so far).  ``seed`` is the raw generator seed (simulate uses ``trajectory_seed(p, i)``);
+    ``P0`` the initial inverse (default: a fresh inv).
     """
     from types import SimpleNamespace
 
     from frontpile import simulate as sim
+    from frontpile.engine.pack import pack, springs
 
-    att = np.asarray(att, bool).copy()
-    site = np.where(att, np.asarray(site, np.int64), -(1 << 40)).astype(np.int64)
-    N = p.n_springs
-    n = op.n_b
-    exists = np.ones(N, bool)
-    exists[p.missing_springs()] = False
+    spr = springs(p, u_max, att=att, site=site)
+    att, site = spr.att, spr.site
     if P0 is None:
         K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
         P0 = np.linalg.inv(K)
         P0 = 0.5 * (P0 + P0.T)
     P0 = np.ascontiguousarray(P0, dtype=float).copy()
-    R = math.sqrt(2 * sim._energy_cutoff(p) / p.k)
-    off = int(math.ceil(R / p.d)) + 16
-    n_sites = N + int(math.ceil(u_max / p.d)) + 2 * off + 16
-    occ = -np.ones(n_sites, np.int64)
-    occ[site[att] + off] = np.flatnonzero(att)
-    orig = exists.copy()
-    broken = exists & ~att
-    r = op.rhs(att, site, p.k, p.d)
-    z = np.ascontiguousarray(np.stack([P0 @ r[0], P0 @ r[1]]))
-    n_updates = 48
-    Xs, gam, xbuf = np.zeros((n_updates, n)), np.zeros(n_updates), np.zeros((2, n))
-    wa, wb = np.zeros((N, 2)), np.zeros((N, 2))
     if engine != "exact" and dt is None:
         dt = sim.default_dt(p)
-    cst = np.zeros(_size("C_"))
-    cst[kr.C_K], cst[kr.C_FB], cst[kr.C_KBT] = p.k, p.f_b, p.kBT
-    cst[kr.C_KON], cst[kr.C_KOFF], cst[kr.C_V], cst[kr.C_D] = p.k_on0, p.k_off0, p.V, p.d
-    cst[kr.C_ECUT], cst[kr.C_PROM], cst[kr.C_TOL] = sim._energy_cutoff(p), 0.1 * p.F0T, 1e-12
-    cst[kr.C_DT] = dt if dt is not None else 0.0
-    cst[kr.C_UMAX] = u_max
-    if hasattr(kr, "C_SCN"):
-        cst[kr.C_SCN] = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k
-    flg = np.zeros(_size("F_"), np.int64)
-    flg[kr.F_BELL] = 1 if p.breaking == "bell" else 0
-    flg[kr.F_DUMODE] = {"spring": 0, "relaxed": 1, "total": 2}[p.dU]
-    flg[kr.F_REFACT] = int(refactor_every)
-    flg[kr.F_OFF] = off
-    if hasattr(kr, "F_ROLLER"):
-        flg[kr.F_ROLLER] = 1 if p.grip == "roller" else 0
-    if hasattr(kr, "F_CHECK"):
-        flg[kr.F_CHECK] = sim.default_check_every(op.n_b)
-    stv = np.zeros(_size("S_"))
-    stv[kr.S_U], stv[kr.S_UP4], stv[kr.S_PK] = float(u0), np.nan, -np.inf
-    sti = np.zeros(_size("I_"), np.int64)
-    sti[kr.I_NORIG] = int(orig.sum())
-    sti[kr.I_NATT] = int(att.sum())
-    sti[kr.I_NBROKEN] = int(broken.sum())
-    snap_u, snap = np.zeros(0), np.zeros((0, N, 4))
+    st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=48,
+              check_every=sim.default_check_every(op.n_b), refactor_every=refactor_every, u0=float(u0))
+    z, wa, wb, stv, sti = st.z, st.wa, st.wb, st.stv, st.sti
     kr.affine(z, op.cidx, op.cval, op.cp, wa, wb)
     F0, slope0, n0 = kr.friction(att, site, op.X, wa, wb, p.d, p.k, float(u0))
     positions = op.X + wa[:, 0] + wb[:, 0] * u0
     kr.seed_rng(int(seed))
     loop = kr.run_exact if engine == "exact" else kr.run_stepped
     # own driver (simulate's pauses at fixed fractions of [0, u_max] assume a start at u = 0)
-    cap = max(1 << 15, 16 * N + 64)
-    evf, evi = np.zeros((cap, 6)), np.zeros((cap, 4), np.int64)
-    pool_n = N * (2 * off + 8) + N + 16
-    pool_f, pool_i = np.zeros((pool_n, 5)), np.zeros((pool_n, 3), np.int64)
     trace = []
     for u_stop in (list(stops) if stops is not None else []) + [float(u_max)]:
         while True:
-            status = loop(float(u_stop), op.Sc, op.rb, op.tu, op.cidx, op.cval, op.cp, op.X, exists, att, site, occ,
-                          orig, broken, P0, Xs, gam, z, r, xbuf, wa, wb, cst, flg, stv, sti, evf, evi, snap_u, snap,
-                          pool_f, pool_i)
+            status = loop(float(u_stop), *st.flat())
             if status == kr.ST_FULL:
-                evf, evi = np.concatenate([evf, np.zeros_like(evf)]), np.concatenate([evi, np.zeros_like(evi)])
+                st.grow_events()
             elif status == kr.ST_POOL:
-                pool_f = np.concatenate([pool_f, np.zeros_like(pool_f)])
-                pool_i = np.concatenate([pool_i, np.zeros_like(pool_i)])
+                st.grow_pool()
             elif status == kr.ST_SINGULAR:
                 from frontpile import ModelStateError
 
@@ -423,6 +375,7 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
             else:
                 break
         trace.append((float(u_stop), float(stv[kr.S_DRIFT]), int(sti[kr.I_NEV]), int(sti[kr.I_NREF])))
+    evf, evi = st.evf, st.evi
     ne = int(sti[kr.I_NEV])
     return SimpleNamespace(
         ev_u=evf[:ne, 0].copy(), ev_kind=evi[:ne, 0].astype(np.int8), ev_spring=evi[:ne, 1].copy(),

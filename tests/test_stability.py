@@ -433,11 +433,11 @@ ONE_SITE_SITE = np.array([1, -1, -1, 3, 4])
 
 @pytest.mark.parametrize("engine", ["exact", "stepped"])
 def test_detached_springs_competing_for_one_site(engine):
-    from frontpile.simulate import _energy_cutoff
+    from frontpile.trajectory import energy_cutoff
 
     p = make_params(ONE_SITE)
     op = build_operator(p)
-    R = math.sqrt(2 * _energy_cutoff(p) / p.k)
+    R = math.sqrt(2 * energy_cutoff(p) / p.k)
     winners = []
     for seed in range(30):
         res = sr.run_from_state(p, op, ONE_SITE_ATT, ONE_SITE_SITE, 5.0, 5.5, engine=engine, seed=seed,

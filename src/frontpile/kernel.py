@@ -41,38 +41,20 @@ _llvm.add_symbol("frontpile_dpotri", get_cython_function_address("scipy.linalg.c
 _dpotrf = types.ExternalFunction("frontpile_dpotrf", types.void(_vp, _vp, _vp, _vp, _vp))
 _dpotri = types.ExternalFunction("frontpile_dpotri", types.void(_vp, _vp, _vp, _vp, _vp))
 
-EV_BREAK = 1
-EV_ATTACH = 2
+from .engine.layout import (C_D, C_DT, C_ECUT, C_FB, C_K, C_KBT, C_KOFF, C_KON, C_PROM, C_SCN, C_TOL, C_V,  # noqa: F401
+                            DETACHED, EV_ATTACH, EV_BREAK, F_CHECK, F_DUMODE, F_LAW, F_MAXPEAKS, F_OFF, F_REFACT,
+                            F_ROLLER, I_M, I_NATT, I_NBROKEN, I_NCHK, I_NEV, I_NORIG, I_NREF, I_PEAKS, I_SINCE, I_SLIP,
+                            I_SNAP, I_WHY, S_DRIFT, S_ERR, S_PK, S_TR, S_U, S_UP4, S_UPK, ST_DONE, ST_FULL, ST_PEAKS,
+                            ST_POOL, ST_SINGULAR, WHY_ILLCOND, WHY_ROLLER)
 
-# why a loop returned ST_SINGULAR (sti[I_WHY])
-WHY_ROLLER = 1  # a roller grip and the last attached spring breaks: nothing holds the body vertically
-WHY_ILLCOND = 2  # a Sherman-Morrison denominator vanished: the interface system is numerically singular
 # an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
 ERR_REFACTOR = 1e-11
-# every flg[F_CHECK] events (frontpile.simulate.default_check_every: 64 below 1000 interface DOFs,
-# measured 14 % faster than 16 at the thin default; 256 from 1000 up, where the check's two passes
-# over the dense Sc weigh more, measured 5-6 % less per event at L = 1000 d on 2026-12-14, same
-# events) the relative backward error of the updated solution is measured; above RES_TOL the
-# solution gets up to REFINE_STEPS steps of iterative refinement, and if it is still above, the
-# inverse is rebuilt
+# every flg[F_CHECK] events (frontpile.simulate.default_check_every: fewer checks on large interfaces,
+# where each check's two passes over the dense Sc weigh more) the relative backward error of the
+# updated solution is measured; above RES_TOL the solution gets up to REFINE_STEPS steps of iterative
+# refinement, and if it is still above, the inverse is rebuilt
 RES_TOL = 1e-13
 REFINE_STEPS = 3
-
-# status codes returned by the loops
-ST_DONE = 0  # reached u_stop
-ST_FULL = 1  # event buffer full: grow and call again
-ST_SINGULAR = 2  # a roller grip with nothing holding the body vertically
-ST_PEAKS = 3  # the requested number of Phase-4 peaks was seen
-ST_POOL = 4  # candidate pool full: grow and call again
-
-# indices into the float constants array ``cst``
-C_K, C_FB, C_KBT, C_KON, C_KOFF, C_V, C_D, C_ECUT, C_PROM, C_TOL, C_DT, C_UMAX, C_SCN = range(13)
-# indices into the int flags array ``flg``
-F_BELL, F_DUMODE, F_MAXPEAKS, F_REFACT, F_OFF, F_ROLLER, F_CHECK = range(7)
-# float state ``stv``
-S_U, S_UP4, S_PK, S_DRIFT, S_UPK, S_ERR, S_TR = range(7)
-# int state ``sti``
-I_NEV, I_NBROKEN, I_PEAKS, I_SINCE, I_NREF, I_SNAP, I_NATT, I_M, I_NORIG, I_WHY, I_SLIP, I_NCHK = range(12)
 
 
 # ----------------------------------------------------------------------------- linear algebra
@@ -552,7 +534,7 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
             occ[site[i] + off] = -1
             j = site[i]
             att[i] = False
-            site[i] = -(1 << 40)
+            site[i] = DETACHED
             if orig[i] and not broken[i]:
                 broken[i] = True
                 sti[I_NBROKEN] += 1
@@ -592,7 +574,7 @@ def apply_event(kind, i, j, u, Sc, rb, tu, cidx, cval, cp, X, att, site, occ, or
         record(evf, evi, sti, u, kind, i, j, Fb, Fa, sa, FR, na)
         sti[I_NATT] = na
         peak_watch(stv, sti, cst, u, Fb, Fa)
-        if flg[F_BELL] == 1:
+        if flg[F_LAW] == 1:
             return True
         # avalanche: the most loaded spring at or above f_b breaks next, one at a time
         best, vmax = most_loaded(att, site, X, wa, wb, d, u)
@@ -624,7 +606,7 @@ def run_exact(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, ori
     kon = cst[C_KON]
     koff = cst[C_KOFF]
     Ecut = cst[C_ECUT]
-    bell = flg[F_BELL] == 1
+    bell = flg[F_LAW] == 1
     mode = flg[F_DUMODE]
     off = flg[F_OFF]
     nsites = occ.shape[0]
@@ -844,7 +826,7 @@ def run_stepped(u_stop, Sc, rb, tu, cidx, cval, cp, X, exists, att, site, occ, o
     Ecut = cst[C_ECUT]
     dt = cst[C_DT]
     du = cst[C_V] * dt
-    bell = flg[F_BELL] == 1
+    bell = flg[F_LAW] == 1
     mode = flg[F_DUMODE]
     off = flg[F_OFF]
     N = att.shape[0]

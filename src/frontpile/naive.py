@@ -20,7 +20,10 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from . import kernel as kr
+from .engine import layout as L
+from .engine.pack import constants, springs
 from .params import ModelStateError, Params
+from .trajectory import Trajectory, energy_cutoff, snapshot_grid, trajectory_seed
 
 
 # attach_rates reads coupling arrays only for dU != spring, which naive refuses
@@ -96,44 +99,31 @@ class FullSolver:
 
 
 def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, prominence):
-    from .simulate import Trajectory, _energy_cutoff, _snapshot_grid, trajectory_seed
-
     t0 = time.perf_counter()
     S = FullSolver(p)
     N = p.n_springs
-    exists = np.ones(N, bool)
-    exists[p.missing_springs()] = False
-    att = exists.copy()
-    site = np.where(exists, np.arange(N), -(1 << 40)).astype(np.int64)
-    R = math.sqrt(2 * _energy_cutoff(p) / p.k)
-    off = int(math.ceil(R / p.d)) + 16
-    occ = -np.ones(N + int(math.ceil(u_max / p.d)) + 2 * off + 16, np.int64)
-    occ[np.arange(N)[exists] + off] = np.arange(N)[exists]
-    orig = exists.copy()
-    broken = np.zeros(N, bool)
+    spr = springs(p, u_max)
+    exists, att, site, occ, orig, broken, off = spr.exists, spr.att, spr.site, spr.occ, spr.orig, spr.broken, spr.off
     setup_s = time.perf_counter() - t0
     t1 = time.perf_counter()
     rng = np.random.RandomState(trajectory_seed(p, seed))
     k, d, kBT, kon, koff = p.k, p.d, p.kBT, p.k_on0, p.k_off0
-    Ecut = _energy_cutoff(p)
+    Ecut = energy_cutoff(p)
     du = p.V * dt
-    rho2 = (p.f_b / k) ** 2 * (1.0 - 1e-12)
+    rho2 = (p.f_b / k) ** 2 * (1.0 - L.BREAK_TOL)
     bell = p.breaking == "bell"
-    snap_u, snap_label = _snapshot_grid(p, record, u_max)
-    snap = np.zeros((len(snap_u), N, 4))
-    sti = np.zeros(12, np.int64)
+    snap_u, snap_label = snapshot_grid(p, record, u_max)
+    snap = np.zeros((len(snap_u), N, L.N_SNAP))
+    # the online peak count and the snapshots share the compiled rules (peak_watch, snapshots) and
+    # their state slots
+    pcst, _, pstv, sti = constants(p, spr, u_max=u_max, dt=dt, prominence=prominence)
     dummyP = np.zeros((1, 1))
     dummyX = np.zeros((1, 1))
     dummyg = np.zeros(1)
-    js = np.empty(4096, np.int64)
-    rs = np.empty(4096)
+    js = np.empty(L.RATES_START, np.int64)
+    rs = np.empty(L.RATES_START)
     ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n, f_max)
     st = {"u_p4": math.nan, "nbroken": 0, "peaks": 0}
-    # the online peak count shares the compiled rule (kernel.peak_watch)
-    pstv = np.array([0.0, np.nan, -np.inf, 0.0, 0.0, 0.0, 0.0])
-    psti = np.zeros(12, np.int64)
-    pcst = np.zeros(13)
-    pcst[kr.C_PROM] = prominence
     n_orig = int(orig.sum())
 
     def state():
@@ -151,7 +141,7 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
                 j = int(site[i])
                 occ[j + off] = -1
                 att[i] = False
-                site[i] = -(1 << 40)
+                site[i] = L.DETACHED
                 if orig[i] and not broken[i]:
                     broken[i] = True
                     st["nbroken"] += 1
@@ -166,8 +156,8 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
             q, vmax = kr.most_loaded(att, site, S.X, wa, wb, d, u)
             ev.append((u, kind, i, j, Fb, Fa, sa, R0 + R1 * u, na, k * math.sqrt(vmax)))
             pstv[kr.S_UP4] = st["u_p4"]
-            kr.peak_watch(pstv, psti, pcst, u, Fb, Fa)
-            st["peaks"] = int(psti[kr.I_PEAKS])
+            kr.peak_watch(pstv, sti, pcst, u, Fb, Fa)
+            st["peaks"] = int(sti[L.I_PEAKS])
             if bell:
                 return
             if vmax < rho2:
@@ -239,13 +229,11 @@ def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, pr
     if progress is not None:
         progress(1.0)
     ev = np.array(ev, dtype=float).reshape(-1, 10)
-    ns = int(sti[kr.I_SNAP])
-    return Trajectory(
+    evf = np.column_stack([ev[:, 0], ev[:, 4], ev[:, 5], ev[:, 6], ev[:, 7], ev[:, 9]])  # EF_* columns
+    evi = ev[:, [1, 2, 3, 8]].astype(np.int64)  # EI_* columns
+    return Trajectory.from_record(
+        evf, evi, len(ev), snap_u, snap_label, snap, int(sti[L.I_SNAP]),
         params=p, engine="naive", seed=int(seed), dt=dt, u_max=u_max, u_end=float(u),
-        ev_u=ev[:, 0].copy(), ev_kind=ev[:, 1].astype(np.int8), ev_spring=ev[:, 2].astype(np.int64),
-        ev_site=ev[:, 3].astype(np.int64), ev_F_before=ev[:, 4].copy(), ev_F_after=ev[:, 5].copy(),
-        ev_slope=ev[:, 6].copy(), ev_F_reaction=ev[:, 7].copy(), ev_f_max=ev[:, 9].copy(), ev_n_attached=ev[:, 8].astype(np.int64),
-        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(st["u_p4"]),
-        snap_u=snap_u[:ns], snap_label=snap_label[:ns], snap=snap[:ns], n_original=n_orig, drift=0.0,
+        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(st["u_p4"]), n_original=n_orig, drift=0.0,
         n_refactor=0, setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
     )

@@ -1,0 +1,104 @@
+"""BLAS / LAPACK glue: dsyrk, dpotrf, dpotri from scipy's bundled libraries, callable from numba.
+
+numba exposes no syrk and no Cholesky inverse, so the symbols are registered with LLVM under fixed
+names and called as external functions; the compiled code refers to them by those names, so numba's
+on-disk cache stays valid across processes.
+
+* dsyrk (symmetric rank-k update) does half the flops of a general product and runs about 3x faster
+  than numba's np.dot for the folds of the inverse store.
+* dpotrf + dpotri (Cholesky factorisation and the inverse from it, n^3 flops in all, about 2.5x faster
+  than inv() at n = 2002) make the initial inverse.  The rebuilds keep LU-based inv(): on the stiffest
+  stress-grid case, k = 300 pN/nm, the Cholesky inverse left the force balance just outside its 1e-9
+  bound.
+
+With NUMBA_DISABLE_JIT=1 (the bench's compiled-against-interpreted comparison, debugging) the
+registered symbols cannot be called from Python; the same operations go through numpy / scipy
+instead (the stand-ins at the end of this module).
+"""
+
+from __future__ import annotations
+
+import llvmlite.binding as _llvm
+import numpy as np
+from numba import njit, types
+from numba.core import config as _nb_config
+from numba.extending import get_cython_function_address
+
+_llvm.add_symbol("frontpile_dsyrk", get_cython_function_address("scipy.linalg.cython_blas", "dsyrk"))
+_vp = types.voidptr
+_dsyrk = types.ExternalFunction("frontpile_dsyrk", types.void(_vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp))
+_llvm.add_symbol("frontpile_dpotrf", get_cython_function_address("scipy.linalg.cython_lapack", "dpotrf"))
+_llvm.add_symbol("frontpile_dpotri", get_cython_function_address("scipy.linalg.cython_lapack", "dpotri"))
+_dpotrf = types.ExternalFunction("frontpile_dpotrf", types.void(_vp, _vp, _vp, _vp, _vp))
+_dpotri = types.ExternalFunction("frontpile_dpotri", types.void(_vp, _vp, _vp, _vp, _vp))
+
+
+@njit(cache=True)
+def syrk_upper(P, W, m, alpha):
+    """P += alpha W[:m]^T W[:m] on the upper triangle of the C-ordered square P (BLAS dsyrk; the
+    strict lower triangle is left as it was)."""
+    ch = np.empty(2, np.uint8)
+    ch[0] = 76  # 'L': BLAS sees P^T (Fortran order), whose lower triangle is P's upper one
+    ch[1] = 78  # 'N': W^T as Fortran (n x m), lda = row length of W
+    iv = np.empty(4, np.int32)
+    iv[0] = P.shape[0]
+    iv[1] = m
+    iv[2] = W.shape[1]
+    iv[3] = P.shape[0]
+    dv = np.empty(2, np.float64)
+    dv[0] = alpha
+    dv[1] = 1.0
+    _dsyrk(ch[0:].ctypes, ch[1:].ctypes, iv[0:].ctypes, iv[1:].ctypes, dv[0:].ctypes, W.ctypes,
+           iv[2:].ctypes, dv[1:].ctypes, P.ctypes, iv[3:].ctypes)
+
+
+@njit(cache=True)
+def mirror_upper(P):
+    """Copy the upper triangle of P onto the lower one (blocked transpose)."""
+    n = P.shape[0]
+    B = 128  # block size: faster than 64 at n = 2002
+    for j0 in range(0, n, B):
+        for i0 in range(j0, n, B):
+            for j in range(j0, min(j0 + B, n)):
+                for i in range(max(i0, j + 1), min(i0 + B, n)):
+                    P[i, j] = P[j, i]
+
+
+@njit(cache=True)
+def spd_inverse(A):
+    """Overwrite the symmetric positive definite C-ordered A with its inverse (LAPACK Cholesky
+    dpotrf + dpotri on one triangle, then mirrored). Returns False, with A destroyed, if the
+    factorisation finds A not positive definite."""
+    ch = np.empty(1, np.uint8)
+    ch[0] = 76  # 'L' of the Fortran view (A^T = A), i.e. the upper triangle of the C array
+    iv = np.empty(3, np.int32)
+    iv[0] = A.shape[0]
+    iv[1] = A.shape[0]
+    iv[2] = 0
+    _dpotrf(ch.ctypes, iv[0:].ctypes, A.ctypes, iv[1:].ctypes, iv[2:].ctypes)
+    if iv[2] != 0:
+        return False
+    _dpotri(ch.ctypes, iv[0:].ctypes, A.ctypes, iv[1:].ctypes, iv[2:].ctypes)
+    if iv[2] != 0:
+        return False
+    mirror_upper(A)
+    return True
+
+
+# ----------------------------------------------------------------------------- interpreted mode
+if _nb_config.DISABLE_JIT:
+    import scipy.linalg.lapack as _lapack
+
+    def syrk_upper(P, W, m, alpha):  # noqa: F811
+        iu = np.triu_indices(P.shape[0])
+        P[iu] += alpha * (W[:m].T @ W[:m])[iu]
+
+    def spd_inverse(A):  # noqa: F811
+        c, info = _lapack.dpotrf(A, lower=False)
+        if info != 0:
+            return False
+        inv, info = _lapack.dpotri(c, lower=False)
+        if info != 0:
+            return False
+        A[:, :] = np.triu(inv) + np.triu(inv, 1).T
+        return True

@@ -1,0 +1,116 @@
+"""The state as a function of the grip displacement u, for a fixed attached set.
+
+Every spring point moves affinely, w_i(u) = wa_i + wb_i u (from u_b = z0 + z1 u); from that follow
+the spring extensions, the friction force (sum of the attached springs), the grip reaction (from the
+condensed operator, an independent check of the force balance), the most loaded spring, and the
+local compliance that sets the attachment energy dU of a detached spring.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .inverse import sparse_dot
+
+
+@njit(cache=True)
+def affine(z, cidx, cval, cp, wa, wb):
+    """Spring-point displacements w_i(u) = wa_i + wb_i u for every spring."""
+    N = cidx.shape[0]
+    for i in range(N):
+        for c in range(2):
+            wa[i, c] = sparse_dot(cidx[i, c], cval[i, c], z[0])
+            wb[i, c] = sparse_dot(cidx[i, c], cval[i, c], z[1]) + cp[i, c]
+
+
+@njit(cache=True)
+def friction(att, site, X, wa, wb, d, k, u):
+    """F(u) = k sum_A e_x (force balance), its slope dF/du and the number attached."""
+    F = 0.0
+    s = 0.0
+    n = 0
+    for i in range(att.shape[0]):
+        if att[i]:
+            F += X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u
+            s += wb[i, 0]
+            n += 1
+    return k * F, k * s, n
+
+
+@njit(cache=True)
+def reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u):
+    """Grip reaction from the condensed operator (independent of the spring sum)."""
+    F = tu * u
+    for t in range(rb.shape[0]):
+        F -= rb[t] * (z[0, t] + z[1, t] * u)
+    for i in range(att.shape[0]):
+        if att[i] and cp[i, 0] != 0.0:
+            F += k * cp[i, 0] * (X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u)
+    return F
+
+
+@njit(cache=True)
+def ext2(i, att, site, X, wa, wb, d, u):
+    """Squared extension of spring i at u (attached to site[i])."""
+    ex = X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u
+    ey = wa[i, 1] + wb[i, 1] * u
+    return ex * ex + ey * ey
+
+
+@njit(cache=True)
+def most_loaded(att, site, X, wa, wb, d, u):
+    """Index of the most loaded attached spring (-1 if none) and its squared extension."""
+    best = -1
+    vmax = 0.0
+    for q in range(att.shape[0]):
+        if att[q]:
+            v = ext2(q, att, site, X, wa, wb, d, u)
+            if v > vmax:
+                vmax = v
+                best = q
+    return best, vmax
+
+
+@njit(cache=True)
+def compliance_block(i, cidx, cval, P0, Xs, gam, m):
+    """2x2 block C_i P C_i^T of the current compliance at spring i, as (g00, g01, g10, g11)."""
+    g = np.zeros(4)
+    for c in range(2):
+        for e in range(2):
+            ci, cv = cidx[i, c], cval[i, c]
+            di, dv = cidx[i, e], cval[i, e]
+            s = 0.0
+            for a in range(ci.shape[0]):
+                if ci[a] < 0:
+                    continue
+                for b in range(di.shape[0]):
+                    if di[b] >= 0:
+                        s += cv[a] * dv[b] * P0[ci[a], di[b]]
+            for t in range(m):
+                s -= gam[t] * sparse_dot(ci, cv, Xs[t]) * sparse_dot(di, dv, Xs[t])
+            g[2 * c + e] = s
+    return g[0], g[1], g[2], g[3]
+
+
+@njit(cache=True)
+def energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m):
+    """Q with dU = 1/2 g^T Q g, as its entries (q00, q01, q11): spring (k I, the default: no work and
+    no allocation, it runs for every detached spring at every step), relaxed (energy left in the
+    spring), total."""
+    if mode == 0:
+        return k, 0.0, k
+    g00, g01, g10, g11 = compliance_block(i, cidx, cval, P0, Xs, gam, m)
+    m00 = 1.0 + k * g00  # M = I + k G, e' = M^-1 g
+    m01 = k * g01
+    m10 = k * g10
+    m11 = 1.0 + k * g11
+    det = m00 * m11 - m01 * m10
+    i00 = m11 / det
+    i01 = -m01 / det
+    i10 = -m10 / det
+    i11 = m00 / det
+    if mode == 2:  # total: k M^-1, symmetrised
+        return k * i00, 0.5 * k * (i01 + i10), k * i11
+    # relaxed: k M^-T M^-1
+    return k * (i00 * i00 + i10 * i10), k * (i00 * i01 + i10 * i11), k * (i01 * i01 + i11 * i11)

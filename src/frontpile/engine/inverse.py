@@ -1,0 +1,306 @@
+"""The inverse store: P = K_A^-1 kept as a dense base plus rank-1 Sherman-Morrison terms.
+
+With the attached set fixed, the free interface displacements solve ``K_A u_b = r0 + r1 u`` with
+``K_A = Sc + k sum_A C_i^T C_i``, so ``u_b(u) = z0 + z1 u`` is affine in the grip displacement ``u``.
+``P = K_A^-1`` is kept as a dense base ``P0`` plus a list of rank-1 terms (``P = P0 - sum_s gam_s x_s
+x_s^T``); a break (``sigma = -k``) or an attachment (``sigma = +k``) of spring ``i`` appends one term
+per displacement component (:func:`change_spring`), costing O(n m) for ``m`` stored terms.  When the
+list is full the terms are folded into ``P0`` by symmetric rank-k updates (:func:`fold`, BLAS dsyrk).
+:func:`keep_accurate` runs after every update: every ``flg[F_REFACT]`` events ``P0`` is rebuilt from
+scratch (:func:`refactor`, ``inv(K_A)``) and the updated solution compared with a fresh solve (the
+largest relative difference is the reported drift); every ``flg[F_CHECK]`` events, or when the
+accumulated error bound passes ``ERR_REFACTOR``, the backward error of the updated solution is
+measured and the solution refined (:func:`refine`) or, if that fails, the inverse rebuilt.
+
+The groups ``opr`` and ``inv`` are the tuples of :class:`frontpile.engine.pack.EngineState`:
+``opr = (Sc, rb, tu, cidx, cval, cp, X)``, ``inv = (P0, Xs, gam, z, r, xbuf)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .blas import mirror_upper, syrk_upper
+from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
+
+# an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
+ERR_REFACTOR = 1e-11
+# every flg[F_CHECK] events (frontpile.simulate.default_check_every: fewer checks on large interfaces,
+# where each check's two passes over the dense Sc weigh more) the relative backward error of the
+# updated solution is measured; above RES_TOL the solution gets up to REFINE_STEPS steps of iterative
+# refinement, and if it is still above, the inverse is rebuilt
+RES_TOL = 1e-13
+REFINE_STEPS = 3
+
+
+@njit(cache=True)
+def sparse_dot(ci, cv, v):
+    """c . v for a sparse c (indices ci, -1 for none; values cv)."""
+    s = 0.0
+    for a in range(ci.shape[0]):
+        j = ci[a]
+        if j >= 0:
+            s += cv[a] * v[j]
+    return s
+
+
+@njit(cache=True)
+def has_entries(ci):
+    """Whether the sparse row with indices ci has any entry."""
+    for a in range(ci.shape[0]):
+        if ci[a] >= 0:
+            return True
+    return False
+
+
+@njit(cache=True)
+def apply_P(P0, Xs, gam, m, ci, cv, out):
+    """out = P c for a sparse c (indices ci, values cv), P = P0 - sum_s gam_s x_s x_s^T."""
+    n = P0.shape[0]
+    for t in range(n):
+        out[t] = 0.0
+    for a in range(ci.shape[0]):
+        j = ci[a]
+        if j >= 0:
+            w = cv[a]
+            row = P0[j]
+            for t in range(n):
+                out[t] += w * row[t]
+    for s in range(m):
+        coef = gam[s] * sparse_dot(ci, cv, Xs[s])
+        if coef != 0.0:
+            xs = Xs[s]
+            for t in range(n):
+                out[t] -= coef * xs[t]
+
+
+@njit(cache=True)
+def fold(P0, Xs, gam, sti):
+    """Fold the stored rank-1 terms into P0: P0 -= sum_s gam_s x_s x_s^T, as two symmetric rank-k
+    updates (terms with gam > 0 and with gam < 0, each scaled by sqrt|gam|), then mirrored."""
+    m = sti[I_M]
+    if m == 0:
+        return
+    n = P0.shape[0]
+    W = np.empty((m, n))
+    for sign in (1.0, -1.0):
+        q = 0
+        for s in range(m):
+            g = gam[s] * sign
+            if g > 0.0:
+                c = math.sqrt(g)
+                xs = Xs[s]
+                w = W[q]
+                for t in range(n):
+                    w[t] = c * xs[t]
+                q += 1
+        if q > 0:
+            syrk_upper(P0, W, q, -sign)
+    mirror_upper(P0)
+    sti[I_M] = 0
+
+
+@njit(cache=True)
+def system_matrix(Sc, cidx, cval, att, k):
+    """K_A = Sc + k sum_A C_i^T C_i (dense)."""
+    K = Sc.copy()
+    for i in range(att.shape[0]):
+        if att[i]:
+            for c in range(2):
+                ci = cidx[i, c]
+                cv = cval[i, c]
+                for a in range(ci.shape[0]):
+                    if ci[a] < 0:
+                        continue
+                    for b in range(ci.shape[0]):
+                        if ci[b] >= 0:
+                            K[ci[a], ci[b]] += k * cv[a] * cv[b]
+    return K
+
+
+@njit(cache=True)
+def refactor(opr, att, k, inv, stv, sti, u, measure=True):
+    """Rebuild P0 = K_A^-1 from scratch; measure the drift of the updated solution (unless the
+    rebuild was asked for by the update-error bound, right after the update it distrusts)."""
+    Sc, rb, tu, cidx, cval, cp, X = opr
+    P0, Xs, gam, z, r, xbuf = inv
+    K = system_matrix(Sc, cidx, cval, att, k)
+    P = np.linalg.inv(K)
+    P0[:, :] = 0.5 * (P + P.T)
+    sti[I_M] = 0
+    # the fresh solution from the fresh inverse (no stored terms now), with two refinement steps
+    zn = np.empty_like(z)
+    for c in range(2):
+        zn[c] = np.dot(P0, r[c])
+    for _ in range(2):
+        refine(P0, Xs, gam, sti, zn, r - np.dot(zn, K))
+    zn0 = zn[0]
+    zn1 = zn[1]
+    # drift: error of the updated displacement field u_b(u) = z0 + z1 u at the current u, and of its
+    # slope z1, each relative to its own size
+    e0 = 0.0
+    s0 = 0.0
+    e1 = 0.0
+    s1 = 0.0
+    for t in range(zn0.shape[0]):
+        e0 = max(e0, abs(zn0[t] + zn1[t] * u - z[0, t] - z[1, t] * u))
+        s0 = max(s0, abs(zn0[t] + zn1[t] * u))
+        e1 = max(e1, abs(zn1[t] - z[1, t]))
+        s1 = max(s1, abs(zn1[t]))
+    dr = max(e0 / s0 if s0 > 0 else 0.0, e1 / s1 if s1 > 0 else 0.0)
+    if measure:
+        sti[I_NCHK] += 1
+        if dr > stv[S_DRIFT]:
+            stv[S_DRIFT] = dr
+    z[0, :] = zn0
+    z[1, :] = zn1
+    sti[I_NREF] += 1
+    sti[I_SINCE] = 0
+    stv[S_ERR] = 0.0
+
+
+@njit(cache=True)
+def apply_K(Sc, cidx, cval, att, k, Z):
+    """K_A z for each row z of Z, K_A = Sc + k sum_A C_i^T C_i (one BLAS dgemv per row: faster than a
+    two-row dgemm, which first copies Sc into its packed layout)."""
+    V = np.empty_like(Z)
+    for c in range(Z.shape[0]):
+        V[c] = np.dot(Sc, Z[c])
+    for i in range(att.shape[0]):
+        if att[i]:
+            for e in range(2):
+                ci = cidx[i, e]
+                cv = cval[i, e]
+                for c in range(Z.shape[0]):
+                    t = k * sparse_dot(ci, cv, Z[c])
+                    for a in range(ci.shape[0]):
+                        if ci[a] >= 0:
+                            V[c, ci[a]] += t * cv[a]
+    return V
+
+
+@njit(cache=True)
+def backward_error(res, z, r, scn):
+    """Relative backward error max|res| / (|K_A| |z| + |r|), the worst of the rows."""
+    worst = 0.0
+    for c in range(res.shape[0]):
+        num = 0.0
+        zn = 0.0
+        rn = 0.0
+        for t in range(res.shape[1]):
+            num = max(num, abs(res[c, t]))
+            zn = max(zn, abs(z[c, t]))
+            rn = max(rn, abs(r[c, t]))
+        den = scn * zn + rn
+        if den > 0 and num / den > worst:
+            worst = num / den
+    return worst
+
+
+@njit(cache=True)
+def refine(P0, Xs, gam, sti, z, res):
+    """One step of iterative refinement of z with the current (updated) inverse, given the residual
+    res = r - K_A z of both rows."""
+    m = sti[I_M]
+    for c in range(2):
+        dz = np.dot(P0, res[c])
+        for s in range(m):
+            coef = gam[s] * np.dot(Xs[s], res[c])
+            dz -= coef * Xs[s]
+        z[c] += dz
+
+
+@njit(cache=True)
+def change_spring(i, sigma, Dx, opr, inv, stv, sti):
+    """Attach (sigma = +k) or detach (sigma = -k) spring i with horizontal offset Dx = X_i - s_j.
+
+    Updates z (u_b = z0 + z1 u) and the right-hand side r exactly (Sherman-Morrison, one rank-1
+    term per component).  Returns False if the system would become singular.
+    """
+    Sc, rb, tu, cidx, cval, cp, X = opr
+    P0, Xs, gam, z, r, xbuf = inv
+    if sti[I_M] + 2 > Xs.shape[0]:
+        fold(P0, Xs, gam, sti)
+    den_x = 1.0
+    g_y = 0.0
+    done_x = False
+    done_y = False
+    for c in range(2):
+        ci = cidx[i, c]
+        cv = cval[i, c]
+        if not has_entries(ci):
+            continue
+        x = xbuf[c]
+        m = sti[I_M]
+        apply_P(P0, Xs, gam, m, ci, cv, x)
+        cx = sparse_dot(ci, cv, x)
+        den = 1.0 + sigma * cx
+        if not den > 1e-13:
+            sti[I_WHY] = WHY_ILLCOND
+            return False
+        stv[S_ERR] += 2.2e-16 / (den * den)
+        g = sigma / den
+        cz0 = sparse_dot(ci, cv, z[0])
+        cz1 = sparse_dot(ci, cv, z[1])
+        n = x.shape[0]
+        for t in range(n):
+            z[0, t] -= g * cz0 * x[t]
+            z[1, t] -= g * cz1 * x[t]
+        Xs[m, :] = x
+        gam[m] = g
+        sti[I_M] = m + 1
+        if c == 0:
+            den_x = den
+            done_x = True
+        else:
+            g_y = g
+            done_y = True
+    # right-hand side change (x only): dr = -sigma c_x (Dx + cp_x u)
+    if done_x:
+        cix = cidx[i, 0]
+        cvx = cval[i, 0]
+        px = xbuf[0] / den_x
+        if done_y:
+            px -= g_y * sparse_dot(cix, cvx, xbuf[1]) * xbuf[1]
+        a0 = -sigma * Dx
+        a1 = -sigma * cp[i, 0]
+        z[0] += a0 * px
+        z[1] += a1 * px
+        for a in range(cix.shape[0]):
+            j = cix[a]
+            if j >= 0:
+                r[0, j] += a0 * cvx[a]
+                r[1, j] += a1 * cvx[a]
+    sti[I_SINCE] += 1
+    return True
+
+
+@njit(cache=True)
+def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
+    """After an update: rebuild the inverse every flg[F_REFACT] events; else, every flg[F_CHECK]
+    events or when the error bound asks, measure the backward error and refine (or rebuild)."""
+    Sc, rb, tu, cidx, cval, cp, X = opr
+    P0, Xs, gam, z, r, xbuf = inv
+    if sti[I_SINCE] >= flg[F_REFACT]:
+        refactor(opr, att, k, inv, stv, sti, u)
+    elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
+        # iterative refinement keeps the updated solution at round-off (O(n^2)): the residual
+        # of both rows costs one pass over Sc; only if it is above RES_TOL is z refined, and
+        # only if REFINE_STEPS steps do not bring it under RES_TOL (the stored inverse itself
+        # went bad) is the inverse rebuilt (O(n^3))
+        res = r - apply_K(Sc, cidx, cval, att, k, z)
+        stv[S_ERR] = 0.0
+        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+            # up to REFINE_STEPS steps (two O(n^2) passes each) before the O(n^3) rebuild
+            ok = False
+            for _ in range(REFINE_STEPS):
+                refine(P0, Xs, gam, sti, z, res)
+                res = r - apply_K(Sc, cidx, cval, att, k, z)
+                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
+                    ok = True
+                    break
+            if not ok:
+                refactor(opr, att, k, inv, stv, sti, u, False)

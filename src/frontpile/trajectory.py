@@ -1,0 +1,215 @@
+"""What one trajectory is: its record of events and profiles, its seed, and what it records.
+
+:class:`Trajectory` is the result of every engine (``exact``, ``stepped``, ``naive``); it is built
+from the engines' event record (columns named in :mod:`frontpile.engine.layout`) by
+:meth:`Trajectory.from_record`.  :func:`trajectory_seed` is the random stream of trajectory i of a
+parameter point, :func:`snapshot_grid` the u values at which a :class:`Record` asks for profiles,
+:func:`energy_cutoff` the attachment energy beyond which candidates are dropped.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import math
+
+import numpy as np
+import pandas as pd
+
+from . import __version__
+from .engine.layout import (EF_FA, EF_FB, EF_FMAX, EF_FR, EF_SLOPE, EF_U, EI_KIND, EI_NATT, EI_SITE, EI_SPRING,
+                            EV_ATTACH, EV_BREAK)
+from .params import Params
+
+__all__ = ["Record", "Trajectory", "trajectory_seed", "snapshot_grid", "energy_cutoff"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Record:
+    """What a trajectory records (a scene that needs peak forces must not pay for profiles).
+
+    profiles_at : u/L values at which the interface force profile is stored
+    kymograph : number of profiles on a uniform u grid over [0, u_max] (0 = none)
+    """
+
+    profiles_at: tuple[float, ...] = ()
+    kymograph: int = 0
+
+
+def trajectory_seed(p: Params, i: int) -> int:
+    """32-bit seed of trajectory i of parameter point p: SeedSequence keyed on (p, i)."""
+    h = int.from_bytes(hashlib.sha256(p.canonical().encode()).digest()[:16], "little")
+    return int(np.random.SeedSequence(entropy=h, spawn_key=(int(i),)).generate_state(1, dtype=np.uint32)[0])
+
+
+@dataclasses.dataclass
+class Trajectory:
+    params: Params
+    engine: str
+    seed: int
+    dt: float | None
+    u_max: float
+    u_end: float
+    ev_u: np.ndarray
+    ev_kind: np.ndarray
+    ev_spring: np.ndarray
+    ev_site: np.ndarray
+    ev_F_before: np.ndarray
+    ev_F_after: np.ndarray
+    ev_slope: np.ndarray
+    ev_F_reaction: np.ndarray
+    ev_f_max: np.ndarray  # largest attached spring force after the event (threshold breaking)
+    ev_n_attached: np.ndarray
+    F0: float
+    slope0: float
+    n0: int
+    u_phase4: float
+    snap_u: np.ndarray
+    snap_label: np.ndarray
+    snap: np.ndarray  # (n_snap, N, 4): fx, fy (force on the body), attached, site
+    n_original: int
+    drift: float
+    n_refactor: int
+    setup_s: float
+    wall_s: float
+    stop_reason: str = "u_max"
+
+    # -------------------------------------------------------------- construction
+    @classmethod
+    def from_record(cls, evf, evi, ne, snap_u, snap_label, snap, ns, **fields) -> "Trajectory":
+        """The trajectory of the first ``ne`` rows of the event record (evf, evi) and the first ``ns``
+        snapshots; ``fields`` are the remaining attributes."""
+        return cls(
+            ev_u=evf[:ne, EF_U].copy(), ev_kind=evi[:ne, EI_KIND].astype(np.int8), ev_spring=evi[:ne, EI_SPRING].copy(),
+            ev_site=evi[:ne, EI_SITE].copy(), ev_F_before=evf[:ne, EF_FB].copy(), ev_F_after=evf[:ne, EF_FA].copy(),
+            ev_slope=evf[:ne, EF_SLOPE].copy(), ev_F_reaction=evf[:ne, EF_FR].copy(), ev_f_max=evf[:ne, EF_FMAX].copy(),
+            ev_n_attached=evi[:ne, EI_NATT].copy(), snap_u=snap_u[:ns], snap_label=snap_label[:ns], snap=snap[:ns],
+            **fields,
+        )
+
+
+    # -------------------------------------------------------------- curves
+    def polyline(self):
+        """The exact piecewise-linear F(u), n(u) as sample arrays (two samples per event)."""
+        m = len(self.ev_u)
+        u = np.empty(2 * m + 2)
+        F = np.empty(2 * m + 2)
+        n = np.empty(2 * m + 2, np.int64)
+        u[0], F[0], n[0] = 0.0, self.F0, self.n0
+        n_prev = np.concatenate([[self.n0], self.ev_n_attached[:-1]]) if m else np.array([], np.int64)
+        u[1:-1:2], F[1:-1:2], n[1:-1:2] = self.ev_u, self.ev_F_before, n_prev
+        u[2:-1:2], F[2:-1:2], n[2:-1:2] = self.ev_u, self.ev_F_after, self.ev_n_attached
+        last_u = self.ev_u[-1] if m else 0.0
+        last_F = self.ev_F_after[-1] if m else self.F0
+        last_s = self.ev_slope[-1] if m else self.slope0
+        u[-1] = self.u_end
+        F[-1] = last_F + last_s * (self.u_end - last_u)
+        n[-1] = self.ev_n_attached[-1] if m else self.n0
+        return u, F, n
+
+    def F_at(self, ug):
+        """F on arbitrary u values (right-continuous: the value just after an event)."""
+        ug = np.asarray(ug, float)
+        idx = np.searchsorted(self.ev_u, ug, side="right") - 1
+        Fa = np.concatenate([[self.F0], self.ev_F_after])
+        sl = np.concatenate([[self.slope0], self.ev_slope])
+        u0 = np.concatenate([[0.0], self.ev_u])
+        nn = np.concatenate([[self.n0], self.ev_n_attached])
+        return Fa[idx + 1] + sl[idx + 1] * (ug - u0[idx + 1]), nn[idx + 1]
+
+    def curve(self, du: float | None = None) -> pd.DataFrame:
+        """F(u), A(u): ``du=None`` gives the exact polyline (two rows per event); else a u grid."""
+        if du is None:
+            u, F, n = self.polyline()
+        else:
+            u = np.arange(0.0, self.u_end + 0.5 * du, du)
+            u = u[u <= self.u_end + 1e-9]
+            F, n = self.F_at(u)
+        return pd.DataFrame(
+            {"u_nm": u, "t_s": u / self.params.V, "F_pN": F, "A_nm": n * self.params.d, "n_attached": n}
+        )
+
+    def mean_over_u(self, values_u, values, lo, hi):
+        u, v = np.asarray(values_u, float), np.asarray(values, float)
+        if hi <= lo:
+            return float("nan")
+        grid = np.concatenate([[lo], u[(u > lo) & (u < hi)], [hi]])
+        # evaluate the polyline at lo/hi by interpolation (jumps: vertical, zero measure)
+        vl = np.interp(lo, u, v)
+        vh = np.interp(hi, u, v)
+        inner = (u > lo) & (u < hi)
+        vg = np.concatenate([[vl], v[inner], [vh]])
+        return float(np.trapezoid(vg, grid) / (hi - lo))
+
+    # -------------------------------------------------------------- tables
+    def events(self) -> pd.DataFrame:
+        kind = np.where(self.ev_kind == EV_BREAK, "break", "attach")
+        return pd.DataFrame(
+            {
+                "u_nm": self.ev_u, "kind": kind, "spring": self.ev_spring, "site": self.ev_site,
+                "F_before_pN": self.ev_F_before, "F_after_pN": self.ev_F_after,
+                "F_reaction_pN": self.ev_F_reaction, "f_max_pN": self.ev_f_max, "n_attached": self.ev_n_attached,
+            }
+        )
+
+    def profiles(self) -> pd.DataFrame:
+        """One row per spring per snapshot (force on the body from each spring)."""
+        ns, N = self.snap.shape[:2]
+        if ns == 0:
+            return pd.DataFrame(columns=["snapshot", "label", "u_nm", "u_over_L", "spring", "x_nm", "fx_pN",
+                                         "fy_pN", "f_pN", "attached", "site"])
+        s = np.repeat(np.arange(ns), N)
+        sp = np.tile(np.arange(N), ns)
+        fx = self.snap[:, :, 0].ravel()
+        fy = self.snap[:, :, 1].ravel()
+        return pd.DataFrame(
+            {
+                "snapshot": s, "label": np.repeat(self.snap_label, N), "u_nm": np.repeat(self.snap_u, N),
+                "u_over_L": np.repeat(self.snap_u / self.params.L, N), "spring": sp, "x_nm": sp * self.params.d,
+                "fx_pN": fx, "fy_pN": fy, "f_pN": np.hypot(fx, fy), "attached": self.snap[:, :, 2].ravel() > 0.5,
+                "site": self.snap[:, :, 3].ravel().astype(np.int64),
+            }
+        )
+
+    def summary(self) -> dict:
+        u, F, n = self.polyline()
+        lo = 0.5 * self.params.L
+        return {
+            "F_max_pN": float(F.max()),
+            "F_mean_pN": self.mean_over_u(u, F, lo, self.u_end),
+            "A_mean_nm": self.mean_over_u(u, n * self.params.d, lo, self.u_end),
+            "n_breaks": int(np.sum(self.ev_kind == EV_BREAK)),
+            "n_attachments": int(np.sum(self.ev_kind == EV_ATTACH)),
+            "n_events": int(len(self.ev_u)),
+            "u_phase4_nm": float(self.u_phase4),
+            "u_end_nm": float(self.u_end),
+            "F0T_pN": float(self.params.F0T),
+            "setup_s": float(self.setup_s),
+            "wall_s": float(self.wall_s),
+            "engine": self.engine,
+            "seed": int(self.seed),
+            "drift": float(self.drift),
+            "stop_reason": self.stop_reason,
+        }
+
+    def metadata(self) -> dict[str, str]:
+        md = {name: str(v) for name, v in self.params.as_dict().items()}
+        md.update(engine=self.engine, seed=str(self.seed), dt=str(self.dt), u_max=str(self.u_max),
+                  version=__version__, rng_seed=str(trajectory_seed(self.params, self.seed)))
+        return md
+
+
+def energy_cutoff(p: Params) -> float:
+    """Attachment energy beyond which a candidate's rate is below ``rate_cutoff`` k_on0: kBT ln(1/rate_cutoff)."""
+    return p.kBT * math.log(1.0 / p.rate_cutoff)
+
+
+def snapshot_grid(p: Params, record: Record, u_max: float):
+    """The u values (sorted, within [0, u_max]) and labels ("profile", "kymograph") of the snapshots
+    ``record`` asks for."""
+    us = [(float(f) * p.L, "profile") for f in record.profiles_at]
+    if record.kymograph:
+        us += [(float(x), "kymograph") for x in np.linspace(0.0, u_max, int(record.kymograph))]
+    us = [x for x in us if 0.0 <= x[0] <= u_max * (1 + 1e-12)]
+    us.sort(key=lambda x: x[0])
+    return np.array([x[0] for x in us], float), np.array([x[1] for x in us], dtype=object)
