@@ -104,7 +104,8 @@ def fold_cost(n: int, repeats: int = 3) -> float:
 
     from threadpoolctl import threadpool_limits
 
-    from frontpile import kernel as kr
+    from frontpile.engine.inverse import fold
+    from frontpile.engine.layout import I_M
     from frontpile.simulate import default_n_updates
 
     m = default_n_updates(n)
@@ -117,9 +118,9 @@ def fold_cost(n: int, repeats: int = 3) -> float:
     best = np.inf
     with threadpool_limits(1):  # as in simulate: one BLAS thread (idle BLAS threads would spin on the clock)
         for _ in range(repeats + 1):  # the first call loads the compiled code
-            sti[kr.I_M] = m
+            sti[I_M] = m
             c0 = time.process_time()
-            kr.fold(P0, Xs, gam, sti)
+            fold(P0, Xs, gam, sti)
             best = min(best, time.process_time() - c0) if _ else best
     return best / (m / 2) * 1e6
 

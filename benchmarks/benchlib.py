@@ -85,10 +85,16 @@ def machine() -> dict:
         commit = (head or "unknown") + ("-dirty" if dirty else "")
     except (OSError, subprocess.SubprocessError):
         commit = "unknown"
-    kernel = Path(frontpile.__file__).with_name("kernel.py")
+    # the compiled engine's source: the engine package (kernel.py before the package existed)
+    pkg = Path(frontpile.__file__).parent
+    engine = sorted((pkg / "engine").glob("*.py")) or [pkg / "kernel.py"]
+    h = hashlib.sha256()
+    for f in engine:
+        if f.exists():
+            h.update(f.read_bytes())
     return {
         "git_commit": commit,
-        "kernel_sha256": hashlib.sha256(kernel.read_bytes()).hexdigest()[:12] if kernel.exists() else "",
+        "kernel_sha256": h.hexdigest()[:12],
         "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "cpu": cpu, "cores": os.cpu_count(), "platform": platform.platform(),
         "python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,

@@ -9,7 +9,11 @@ import math
 
 import numpy as np
 
-from frontpile import kernel as kr
+from frontpile.engine import layout as L
+from frontpile.engine.exact import run_exact
+from frontpile.engine.geometry import affine, friction, most_loaded
+from frontpile.engine.inverse import system_matrix
+from frontpile.engine.stepped import run_stepped, seed_rng
 
 EPS = np.finfo(float).eps
 
@@ -32,7 +36,7 @@ def initial_sites(p):
     N = p.n_springs
     att = np.ones(N, bool)
     att[p.missing_springs()] = False
-    site = np.where(att, np.arange(N), -(1 << 40)).astype(np.int64)
+    site = np.where(att, np.arange(N), L.DETACHED).astype(np.int64)
     occupied = {int(site[i]): i for i in np.flatnonzero(att)}
     return att, site, occupied
 
@@ -41,12 +45,12 @@ def apply_logged_event(tr, e, att, site, occupied):
     """Apply logged event e to the replayed state, checking it against that state (a break must hit
     an attached spring on the logged site, an attachment a detached spring and a free site)."""
     i, j = int(tr.ev_spring[e]), int(tr.ev_site[e])
-    if tr.ev_kind[e] == kr.EV_BREAK:
+    if tr.ev_kind[e] == L.EV_BREAK:
         assert att[i], f"event {e}: break of detached spring {i}"
         assert site[i] == j, f"event {e}: spring {i} broke from site {j}, was on {site[i]}"
         att[i] = False
         del occupied[j]
-        site[i] = -(1 << 40)
+        site[i] = L.DETACHED
     else:
         assert not att[i], f"event {e}: attachment of attached spring {i}"
         assert j not in occupied, f"event {e}: spring {i} attached to site {j} held by {occupied.get(j)}"
@@ -57,20 +61,20 @@ def apply_logged_event(tr, e, att, site, occupied):
 
 def fresh_state(op, p, att, site):
     """Fresh dense solve of the condensed system for this attached set: (wa, wb, z) with w = wa + wb u."""
-    K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+    K = system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
     r = op.rhs(att, site, p.k, p.d)
     z = np.ascontiguousarray(np.linalg.solve(K, r.T).T)
     wa = np.zeros((len(att), 2))
     wb = np.zeros((len(att), 2))
-    kr.affine(z, op.cidx, op.cval, op.cp, wa, wb)
+    affine(z, op.cidx, op.cval, op.cp, wa, wb)
     return wa, wb, z
 
 
 def fresh_F(op, p, att, site, u):
     """F(u) = k sum_A e_x from a fresh solve, and the largest attached spring force."""
     wa, wb, _ = fresh_state(op, p, att, site)
-    F, _, _ = kr.friction(att, site, op.X, wa, wb, p.d, p.k, u)
-    _, v = kr.most_loaded(att, site, op.X, wa, wb, p.d, u)
+    F, _, _ = friction(att, site, op.X, wa, wb, p.d, p.k, u)
+    _, v = most_loaded(att, site, op.X, wa, wb, p.d, u)
     return F, p.k * math.sqrt(v)
 
 
@@ -149,7 +153,7 @@ def invariants(p, tr, op=None, fb_rel=1e-9, floor_factor=0.0):
         if n.min() < 0 or n.max() > p.n_springs:
             bad.append(f"attached count outside 0..{p.n_springs}: [{n.min()}, {n.max()}]")
         dn = np.diff(np.r_[tr.n0, n])
-        if not np.array_equal(dn, np.where(tr.ev_kind == kr.EV_BREAK, -1, 1)):
+        if not np.array_equal(dn, np.where(tr.ev_kind == L.EV_BREAK, -1, 1)):
             bad.append("attached count does not change by -1/+1 per break/attachment")
         if p.breaking == "threshold":
             last = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
@@ -345,7 +349,7 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     spr = springs(p, u_max, att=att, site=site)
     att, site = spr.att, spr.site
     if P0 is None:
-        K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+        K = system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
         P0 = np.linalg.inv(K)
         P0 = 0.5 * (P0 + P0.T)
     P0 = np.ascontiguousarray(P0, dtype=float).copy()
@@ -354,32 +358,32 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=48,
               check_every=sim.default_check_every(op.n_b), refactor_every=refactor_every, u0=float(u0))
     z, wa, wb, stv, sti = st.z, st.wa, st.wb, st.stv, st.sti
-    kr.affine(z, op.cidx, op.cval, op.cp, wa, wb)
-    F0, slope0, n0 = kr.friction(att, site, op.X, wa, wb, p.d, p.k, float(u0))
+    affine(z, op.cidx, op.cval, op.cp, wa, wb)
+    F0, slope0, n0 = friction(att, site, op.X, wa, wb, p.d, p.k, float(u0))
     positions = op.X + wa[:, 0] + wb[:, 0] * u0
-    kr.seed_rng(int(seed))
-    loop = kr.run_exact if engine == "exact" else kr.run_stepped
+    seed_rng(int(seed))
+    loop = run_exact if engine == "exact" else run_stepped
     # own driver (simulate's pauses at fixed fractions of [0, u_max] assume a start at u = 0)
     trace = []
     for u_stop in (list(stops) if stops is not None else []) + [float(u_max)]:
         while True:
-            status = loop(float(u_stop), *st.flat())
-            if status == kr.ST_FULL:
+            status = loop(float(u_stop), *st.args())
+            if status == L.ST_FULL:
                 st.grow_events()
-            elif status == kr.ST_POOL:
+            elif status == L.ST_POOL:
                 st.grow_pool()
-            elif status == kr.ST_SINGULAR:
+            elif status == L.ST_SINGULAR:
                 from frontpile import ModelStateError
 
-                raise ModelStateError(f"state not solvable at u = {stv[kr.S_U]:.6g}")
+                raise ModelStateError(f"state not solvable at u = {stv[L.S_U]:.6g}")
             else:
                 break
-        trace.append((float(u_stop), float(stv[kr.S_DRIFT]), int(sti[kr.I_NEV]), int(sti[kr.I_NREF])))
+        trace.append((float(u_stop), float(stv[L.S_DRIFT]), int(sti[L.I_NEV]), int(sti[L.I_NREF])))
     evf, evi = st.evf, st.evi
-    ne = int(sti[kr.I_NEV])
+    ne = int(sti[L.I_NEV])
     return SimpleNamespace(
         ev_u=evf[:ne, 0].copy(), ev_kind=evi[:ne, 0].astype(np.int8), ev_spring=evi[:ne, 1].copy(),
         ev_site=evi[:ne, 2].copy(), ev_F_after=evf[:ne, 2].copy(), ev_F_reaction=evf[:ne, 4].copy(),
         ev_f_max=evf[:ne, 5].copy(), ev_n_attached=evi[:ne, 3].copy(), F0=float(F0), n0=int(n0),
-        positions0=positions, trace=trace, z=z, att=att, site=site, u_end=float(stv[kr.S_U]),
+        positions0=positions, trace=trace, z=z, att=att, site=site, u_end=float(stv[L.S_U]),
     )

@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from frontpile import ModelStateError, ParameterError, make_params
-from frontpile import kernel as kr
+from frontpile.engine import layout as L
+from frontpile.engine.blas import spd_inverse
+from frontpile.engine.geometry import affine
+from frontpile.engine.inverse import fold, system_matrix
 from frontpile.naive import FullSolver
 from frontpile.operator import build_operator, load_operator
 from frontpile.simulate import LARGE_N, Record, default_check_every, simulate, simulate_batch, trajectory_seed
@@ -19,12 +22,12 @@ SMALL = {"L": 300, "H": 100, "k_on0": 0}  # 31 springs, thin
 
 def condensed_solution(op, p, att, site):
     """Fresh dense solve of the condensed system: spring-point displacements wa + wb u."""
-    K = kr.system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+    K = system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
     r = op.rhs(att, site, p.k, p.d)
     z = np.linalg.solve(K, r.T).T
     wa = np.zeros((len(att), 2))
     wb = np.zeros((len(att), 2))
-    kr.affine(np.ascontiguousarray(z), op.cidx, op.cval, op.cp, wa, wb)
+    affine(np.ascontiguousarray(z), op.cidx, op.cval, op.cp, wa, wb)
     return wa, wb
 
 
@@ -46,7 +49,7 @@ def test_condensed_equals_full_solve(over):
     for _ in range(3):
         att = rng.random(N) < 0.6
         att[0] = True
-        site = np.where(att, np.arange(N) + rng.integers(-2, 3, N), -(1 << 40)).astype(np.int64)
+        site = np.where(att, np.arange(N) + rng.integers(-2, 3, N), L.DETACHED).astype(np.int64)
         wa_c, wb_c = condensed_solution(op, p, att, site)
         wa_f, wb_f, _, _ = full.solve(att, site)
         scale = np.abs(wa_f).max() + np.abs(wb_f).max()
@@ -203,7 +206,7 @@ def test_attached_count_and_area_consistent(long_run):
     n = tr.ev_n_attached
     assert n.min() >= 0 and n.max() <= p.n_springs
     dn = np.diff(np.r_[tr.n0, n])
-    assert np.array_equal(dn, np.where(tr.ev_kind == kr.EV_BREAK, -1, 1))
+    assert np.array_equal(dn, np.where(tr.ev_kind == L.EV_BREAK, -1, 1))
 
 
 # ----------------------------------------------------------------------------- the paper's numbers
@@ -407,10 +410,10 @@ def test_fold_is_the_signed_rank_k_update(n, m):
     gam[0] = 0.0
     want = P0 - (Xs[:m].T * gam[:m]) @ Xs[:m]
     sti = np.zeros(16, np.int64)
-    sti[kr.I_M] = m
+    sti[L.I_M] = m
     got = P0.copy()
-    kr.fold(got, Xs, gam, sti)
-    assert sti[kr.I_M] == 0
+    fold(got, Xs, gam, sti)
+    assert sti[L.I_M] == 0
     assert np.array_equal(got, got.T)
     assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()
 
@@ -423,11 +426,11 @@ def test_spd_inverse_is_the_inverse_and_refuses_an_indefinite_matrix(n):
     A = rng.standard_normal((n, n))
     K = A @ A.T + n * np.eye(n)
     got = K.copy()
-    assert kr.spd_inverse(got)
+    assert spd_inverse(got)
     assert np.array_equal(got, got.T)
     assert np.abs(got @ K - np.eye(n)).max() <= 1e-13
     B = K - (np.linalg.eigvalsh(K).max() + 1.0) * np.outer(np.eye(n)[0], np.eye(n)[0])
-    assert not kr.spd_inverse(B.copy())
+    assert not spd_inverse(B.copy())
 
 
 def test_event_storm_refused_up_front():

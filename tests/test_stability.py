@@ -29,7 +29,9 @@ import pytest
 
 import stability_reference as sr
 from frontpile import ModelStateError, ParameterError, make_params
-from frontpile import kernel as kr
+from frontpile.engine import layout as L
+from frontpile.engine.geometry import ext2
+from frontpile.engine.kinetics import attach_rates
 from frontpile.operator import build_operator
 from frontpile.params import Params
 from frontpile.simulate import simulate
@@ -223,7 +225,7 @@ def _attach_rates_all(k, kBT, kon=3.0, d=10.0, N=21, i=10):
     js, rs = np.empty(4096, np.int64), np.empty(4096)
     args = (np.zeros((1, 1)), np.zeros((1, 1)), np.zeros(1), 0)
     while True:
-        n = kr.attach_rates(i, 0.0, 0, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, -np.ones((1, 2, 1), np.int64),
+        n = attach_rates(i, 0.0, 0, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, -np.ones((1, 2, 1), np.int64),
                             np.zeros((1, 2, 1)), *args, js, rs)
         if n >= 0:
             break
@@ -250,7 +252,7 @@ def test_naive_matches_stepped_with_more_than_4096_sites_in_reach():
     kw = {"dt": 0.5 * p.d / p.V, "seed": 4, "u_max": 600.0}
     a = simulate(p, engine="stepped", **kw)
     b = simulate(p, engine="naive", **kw)
-    assert np.sum(a.ev_kind == kr.EV_ATTACH) >= 5
+    assert np.sum(a.ev_kind == L.EV_ATTACH) >= 5
     assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_site, b.ev_site), (
         list(zip(a.ev_kind[:8], a.ev_spring[:8], a.ev_site[:8])), list(zip(b.ev_kind[:8], b.ev_spring[:8], b.ev_site[:8])))
 
@@ -383,7 +385,7 @@ def test_all_detached_then_reattach():
     tr = simulate(p, operator=op, seed=0, u_max=3000.0, refactor_every=20)
     n = tr.ev_n_attached
     empty = np.flatnonzero(n[:-1] == 0)
-    assert len(empty) >= 10 and np.all(tr.ev_kind[empty + 1] == kr.EV_ATTACH)
+    assert len(empty) >= 10 and np.all(tr.ev_kind[empty + 1] == L.EV_ATTACH)
     m, bad = sr.invariants(p, tr, op)
     assert not bad, bad
     err, over = sr.replay_check(p, tr, op, samples=40)
@@ -447,7 +449,7 @@ def test_detached_springs_competing_for_one_site(engine):
             for i in (1, 2):
                 near = [j for j in range(-5, 12) if abs(x[i] - j * p.d) <= R + 0.5 * p.d]
                 assert [j for j in near if j not in (1, 3, 4)] == [2], (i, x[i], near)
-        assert list(res.ev_kind) == [kr.EV_ATTACH] and list(res.ev_site) == [2], (seed, res.ev_spring, res.ev_site)
+        assert list(res.ev_kind) == [L.EV_ATTACH] and list(res.ev_site) == [2], (seed, res.ev_spring, res.ev_site)
         assert np.isfinite(res.ev_F_after).all()
         assert abs(res.ev_F_after[0] - res.ev_F_reaction[0]) <= 1e-9 * p.f_b
         assert res.ev_f_max[0] <= p.f_b
@@ -464,7 +466,7 @@ def test_same_step_conflicts_stress():
     p = make_params({**BASE, "k_on0": 1e4, "kBT": 41.4})
     op = build_operator(p)
     tr = simulate(p, engine="stepped", dt=0.02, operator=op, seed=3, u_max=300.0)
-    assert np.sum(tr.ev_kind == kr.EV_ATTACH) > 100
+    assert np.sum(tr.ev_kind == L.EV_ATTACH) > 100
     m, bad = sr.invariants(p, tr, op)
     assert not bad, bad
     sr.replay(p, tr, len(tr.ev_u) - 1)
@@ -503,7 +505,7 @@ def test_every_break_happens_at_exactly_fb():
         att, site = sr.replay(p, tr, e - 1) if e else (np.ones(p.n_springs, bool), np.arange(p.n_springs))
         wa, wb, _ = sr.fresh_state(op, p, att, site)
         i = int(tr.ev_spring[e])
-        f = p.k * math.sqrt(kr.ext2(i, att, site, op.X, wa, wb, p.d, tr.ev_u[e]))
+        f = p.k * math.sqrt(ext2(i, att, site, op.X, wa, wb, p.d, tr.ev_u[e]))
         if first[e]:
             assert f == pytest.approx(p.f_b, rel=1e-9), (e, f)
         else:
@@ -548,6 +550,6 @@ def test_two_springs_L_equals_d(H):
     assert np.allclose(runs["stepped"].ev_u, runs["naive"].ev_u, rtol=0, atol=1e-9)
     kon = simulate(make_params({"L": 10.0, "H": H, "k_on0": 1e4}), seed=0, u_max=300.0)
     m, bad = sr.invariants(kon.params, kon, op)
-    assert not bad and np.sum(kon.ev_kind == kr.EV_ATTACH) > 5, bad
+    assert not bad and np.sum(kon.ev_kind == L.EV_ATTACH) > 5, bad
     with pytest.raises(ModelStateError, match="roller"):
         simulate(make_params({"L": 10.0, "H": H, "k_on0": 0.0, "grip": "roller"}), u_max=300.0)

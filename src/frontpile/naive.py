@@ -19,9 +19,13 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from . import kernel as kr
 from .engine import layout as L
+from .engine.events import detach
+from .engine.geometry import ext2, friction, most_loaded
+from .engine.kinetics import (at_threshold, attach_gate2, attach_rates, break_rate, has_break_rate, law_code,
+                              pending_avalanche, step_probability)
 from .engine.pack import constants, springs
+from .engine.records import peak_watch, snapshots
 from .params import ModelStateError, Params
 from .trajectory import Trajectory, energy_cutoff, snapshot_grid, trajectory_seed
 
@@ -29,6 +33,8 @@ from .trajectory import Trajectory, energy_cutoff, snapshot_grid, trajectory_see
 # attach_rates reads coupling arrays only for dU != spring, which naive refuses
 _NO_CIDX = -np.ones((1, 2, 1), np.int64)
 _NO_CVAL = np.zeros((1, 2, 1))
+_NO_P = np.zeros((1, 1))
+_NO_G = np.zeros(1)
 
 
 class FullSolver:
@@ -98,142 +104,151 @@ class FullSolver:
         return wa, wb, R0, R1
 
 
+class NaiveRun:
+    """One naive trajectory: the stepped scheme's decisions on :class:`FullSolver`'s displacements."""
+
+    def __init__(self, p: Params, dt, seed, u_max, record, prominence):
+        self.p, self.dt, self.u_max = p, dt, u_max
+        self.S = FullSolver(p)
+        self.spr = springs(p, u_max)
+        self.rng = np.random.RandomState(trajectory_seed(p, seed))
+        self.law = law_code(p.breaking)
+        self.rho2 = (p.f_b / p.k) ** 2 * (1.0 - L.BREAK_TOL)
+        self.snap_u, self.snap_label = snapshot_grid(p, record, u_max)
+        self.snap = np.zeros((len(self.snap_u), p.n_springs, L.N_SNAP))
+        # the online peak count, the snapshots and the break bookkeeping share the compiled rules
+        # (peak_watch, snapshots, detach) and their state slots
+        self.cst, _, self.stv, self.sti = constants(p, self.spr, u_max=u_max, dt=dt, prominence=prominence)
+        self.js = np.empty(L.RATES_START, np.int64)
+        self.rs = np.empty(L.RATES_START)
+        self.ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n, f_max)
+        self.wa, self.wb, self.R0, self.R1 = self.S.solve(self.spr.att, self.spr.site)
+
+    def friction(self, u):
+        p, spr = self.p, self.spr
+        return friction(spr.att, spr.site, self.S.X, self.wa, self.wb, p.d, p.k, u)
+
+    def apply_event(self, kind, i, j, u):
+        """One event, then (threshold laws) the avalanche, as :func:`frontpile.engine.events.apply_event`."""
+        p, spr, X = self.p, self.spr, self.S.X
+        k, d = p.k, p.d
+        sprt = (spr.exists, spr.att, spr.site, spr.occ, spr.orig, spr.broken)
+        while True:
+            Fb = self.friction(u)[0]
+            if kind == L.EV_BREAK:
+                j = int(detach(i, u, sprt, d, spr.off, self.stv, self.sti))
+            else:
+                spr.att[i] = True
+                spr.site[i] = j
+                spr.occ[j + spr.off] = i
+            self.wa, self.wb, self.R0, self.R1 = self.S.solve(spr.att, spr.site)
+            Fa, sa, na = self.friction(u)
+            q, vmax = most_loaded(spr.att, spr.site, X, self.wa, self.wb, d, u)
+            self.ev.append((u, kind, i, j, Fb, Fa, sa, self.R0 + self.R1 * u, na, k * math.sqrt(vmax)))
+            peak_watch(self.stv, self.sti, self.cst, u, Fb, Fa)
+            if not at_threshold(self.law):
+                return
+            if vmax < self.rho2:
+                return
+            kind, i = L.EV_BREAK, q
+
+    def break_step(self, u):
+        """Breaking at the new u: the law's rate (all draws first), or the threshold's avalanche."""
+        p, spr, rng = self.p, self.spr, self.rng
+        if has_break_rate(self.law, p.k_off0):
+            plan = []
+            for i in range(p.n_springs):
+                if spr.att[i]:
+                    f = p.k * math.sqrt(ext2(i, spr.att, spr.site, self.S.X, self.wa, self.wb, p.d, u))
+                    if rng.random_sample() < step_probability(break_rate(self.law, p.k_off0, f, p.f_b), self.dt):
+                        plan.append(i)
+            for i in plan:
+                self.apply_event(L.EV_BREAK, i, 0, u)
+        if at_threshold(self.law):
+            q = pending_avalanche(spr.att, spr.site, self.S.X, self.wa, self.wb, p.d, u, self.rho2)
+            if q >= 0:
+                self.apply_event(L.EV_BREAK, q, 0, u)
+
+    def attach_step(self, u):
+        """Re-attachment: every detached spring, in random order, at the rates of this state."""
+        p, spr, rng, dt = self.p, self.spr, self.rng, self.dt
+        perm = [i for i in range(p.n_springs) if spr.exists[i] and not spr.att[i]]
+        for a in range(len(perm) - 1, 0, -1):
+            b = int(rng.random_sample() * (a + 1))
+            perm[a], perm[b] = perm[b], perm[a]
+        gmax2 = attach_gate2(self.law, self.rho2)
+        Ecut = energy_cutoff(p)
+        plan = []
+        for i in perm:
+            n = -1
+            while n < 0:  # more open sites within the cut-off than the buffers hold: grow
+                n = attach_rates(i, u, 0, p.k, p.kBT, p.k_on0, Ecut, p.d, spr.off, self.S.X, self.wa, self.wb, spr.occ,
+                                 _NO_CIDX, _NO_CVAL, _NO_P, _NO_P, _NO_G, 0, self.js, self.rs, gmax2)
+                if n < 0:
+                    self.js, self.rs = np.empty(2 * len(self.js), np.int64), np.empty(2 * len(self.rs))
+            js, rs = self.js, self.rs
+            tot = float(rs[:n].sum()) if n else 0.0
+            x1 = rng.random_sample()
+            if n == 0 or x1 >= step_probability(tot, dt):
+                continue
+            x2 = rng.random_sample() * tot
+            acc = 0.0
+            jj = int(js[n - 1])
+            for t in range(n):
+                acc += rs[t]
+                if x2 < acc:
+                    jj = int(js[t])
+                    break
+            plan.append((i, jj))
+        for i, jj in plan:
+            if spr.occ[jj + spr.off] >= 0:
+                continue
+            self.apply_event(L.EV_ATTACH, i, jj, u)
+
+    def run(self, stop_after_peaks, progress) -> str:
+        """Step to u_max (or the requested number of peaks); returns the stop reason."""
+        p, spr, u_max = self.p, self.spr, self.u_max
+        du = p.V * self.dt
+        u = 0.0
+        last_report = time.perf_counter()
+        while True:
+            if stop_after_peaks and int(self.sti[L.I_PEAKS]) >= stop_after_peaks:
+                self.u = u
+                return "peaks"
+            if u >= u_max * (1 - 1e-15):
+                snapshots(u_max, self.snap_u, self.snap, self.sti, spr.att, spr.site, self.S.X, self.wa, self.wb, p.d,
+                          p.k, True)
+                self.u = u_max
+                return "u_max"
+            nstep = int(round(u / du)) + 1
+            u = min(nstep * du, u_max)
+            snapshots(u, self.snap_u, self.snap, self.sti, spr.att, spr.site, self.S.X, self.wa, self.wb, p.d, p.k,
+                      False)
+            self.break_step(u)
+            if p.k_on0 > 0:
+                self.attach_step(u)
+            if progress is not None and time.perf_counter() - last_report > 0.5:
+                progress(u / u_max)
+                last_report = time.perf_counter()
+
+
 def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, prominence):
+    """A naive trajectory (see the module docstring)."""
     t0 = time.perf_counter()
-    S = FullSolver(p)
-    N = p.n_springs
-    spr = springs(p, u_max)
-    exists, att, site, occ, orig, broken, off = spr.exists, spr.att, spr.site, spr.occ, spr.orig, spr.broken, spr.off
+    run = NaiveRun(p, dt, seed, u_max, record, prominence)
     setup_s = time.perf_counter() - t0
     t1 = time.perf_counter()
-    rng = np.random.RandomState(trajectory_seed(p, seed))
-    k, d, kBT, kon, koff = p.k, p.d, p.kBT, p.k_on0, p.k_off0
-    Ecut = energy_cutoff(p)
-    du = p.V * dt
-    rho2 = (p.f_b / k) ** 2 * (1.0 - L.BREAK_TOL)
-    bell = p.breaking == "bell"
-    snap_u, snap_label = snapshot_grid(p, record, u_max)
-    snap = np.zeros((len(snap_u), N, L.N_SNAP))
-    # the online peak count and the snapshots share the compiled rules (peak_watch, snapshots) and
-    # their state slots
-    pcst, _, pstv, sti = constants(p, spr, u_max=u_max, dt=dt, prominence=prominence)
-    dummyP = np.zeros((1, 1))
-    dummyX = np.zeros((1, 1))
-    dummyg = np.zeros(1)
-    js = np.empty(L.RATES_START, np.int64)
-    rs = np.empty(L.RATES_START)
-    ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n, f_max)
-    st = {"u_p4": math.nan, "nbroken": 0, "peaks": 0}
-    n_orig = int(orig.sum())
-
-    def state():
-        wa, wb, R0, R1 = S.solve(att, site)
-        return wa, wb, R0, R1
-
-    wa, wb, R0, R1 = state()
-    F0, slope0, n0 = kr.friction(att, site, S.X, wa, wb, d, k, 0.0)
-
-    def apply_event(kind, i, j, u):
-        nonlocal wa, wb, R0, R1
-        while True:
-            Fb = kr.friction(att, site, S.X, wa, wb, d, k, u)[0]
-            if kind == kr.EV_BREAK:
-                j = int(site[i])
-                occ[j + off] = -1
-                att[i] = False
-                site[i] = L.DETACHED
-                if orig[i] and not broken[i]:
-                    broken[i] = True
-                    st["nbroken"] += 1
-                    if st["nbroken"] == n_orig:
-                        st["u_p4"] = u
-            else:
-                att[i] = True
-                site[i] = j
-                occ[j + off] = i
-            wa, wb, R0, R1 = state()
-            Fa, sa, na = kr.friction(att, site, S.X, wa, wb, d, k, u)
-            q, vmax = kr.most_loaded(att, site, S.X, wa, wb, d, u)
-            ev.append((u, kind, i, j, Fb, Fa, sa, R0 + R1 * u, na, k * math.sqrt(vmax)))
-            pstv[kr.S_UP4] = st["u_p4"]
-            kr.peak_watch(pstv, sti, pcst, u, Fb, Fa)
-            st["peaks"] = int(sti[L.I_PEAKS])
-            if bell:
-                return
-            if vmax < rho2:
-                return
-            kind, i = kr.EV_BREAK, q
-
-    u = 0.0
-    stop_reason = "u_max"
-    last_report = time.perf_counter()
-    while True:
-        if stop_after_peaks and st["peaks"] >= stop_after_peaks:
-            stop_reason = "peaks"
-            break
-        if u >= u_max * (1 - 1e-15):
-            kr.snapshots(u_max, snap_u, snap, sti, att, site, S.X, wa, wb, d, k, True)
-            u = u_max
-            break
-        nstep = int(round(u / du)) + 1
-        u = min(nstep * du, u_max)
-        kr.snapshots(u, snap_u, snap, sti, att, site, S.X, wa, wb, d, k, False)
-        if bell:
-            if koff > 0:
-                plan = []
-                for i in range(N):
-                    if att[i]:
-                        f = k * math.sqrt(kr.ext2(i, att, site, S.X, wa, wb, d, u))
-                        if rng.random_sample() < 1.0 - math.exp(-koff * math.exp(f / p.f_b) * dt):
-                            plan.append(i)
-                for i in plan:
-                    apply_event(kr.EV_BREAK, i, 0, u)
-        else:
-            q = kr.pending_avalanche(att, site, S.X, wa, wb, d, u, rho2)
-            if q >= 0:
-                apply_event(kr.EV_BREAK, q, 0, u)
-        if kon > 0:
-            perm = [i for i in range(N) if exists[i] and not att[i]]
-            for a in range(len(perm) - 1, 0, -1):
-                b = int(rng.random_sample() * (a + 1))
-                perm[a], perm[b] = perm[b], perm[a]
-            plan = []
-            for i in perm:
-                gmax2 = math.inf if bell else rho2
-                n = kr.attach_rates(i, u, 0, k, kBT, kon, Ecut, d, off, S.X, wa, wb, occ, _NO_CIDX, _NO_CVAL,
-                                    dummyP, dummyX, dummyg, 0, js, rs, gmax2)
-                while n < 0:  # more open sites within the cut-off than the buffers hold
-                    js, rs = np.empty(2 * len(js), np.int64), np.empty(2 * len(rs))
-                    n = kr.attach_rates(i, u, 0, k, kBT, kon, Ecut, d, off, S.X, wa, wb, occ, _NO_CIDX, _NO_CVAL,
-                                        dummyP, dummyX, dummyg, 0, js, rs, gmax2)
-                tot = float(rs[:n].sum()) if n else 0.0
-                x1 = rng.random_sample()
-                if n == 0 or x1 >= 1.0 - math.exp(-tot * dt):
-                    continue
-                x2 = rng.random_sample() * tot
-                acc = 0.0
-                jj = int(js[n - 1])
-                for t in range(n):
-                    acc += rs[t]
-                    if x2 < acc:
-                        jj = int(js[t])
-                        break
-                plan.append((i, jj))
-            for i, jj in plan:
-                if occ[jj + off] >= 0:
-                    continue
-                apply_event(kr.EV_ATTACH, i, jj, u)
-        if progress is not None and time.perf_counter() - last_report > 0.5:
-            progress(u / u_max)
-            last_report = time.perf_counter()
+    F0, slope0, n0 = run.friction(0.0)
+    stop_reason = run.run(stop_after_peaks, progress)
     if progress is not None:
         progress(1.0)
-    ev = np.array(ev, dtype=float).reshape(-1, 10)
+    ev = np.array(run.ev, dtype=float).reshape(-1, 10)
     evf = np.column_stack([ev[:, 0], ev[:, 4], ev[:, 5], ev[:, 6], ev[:, 7], ev[:, 9]])  # EF_* columns
     evi = ev[:, [1, 2, 3, 8]].astype(np.int64)  # EI_* columns
     return Trajectory.from_record(
-        evf, evi, len(ev), snap_u, snap_label, snap, int(sti[L.I_SNAP]),
-        params=p, engine="naive", seed=int(seed), dt=dt, u_max=u_max, u_end=float(u),
-        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(st["u_p4"]), n_original=n_orig, drift=0.0,
-        n_refactor=0, setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
+        evf, evi, len(ev), run.snap_u, run.snap_label, run.snap, int(run.sti[L.I_SNAP]),
+        params=p, engine="naive", seed=int(seed), dt=dt, u_max=u_max, u_end=float(run.u),
+        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(run.stv[L.S_UP4]),
+        n_original=int(run.spr.orig.sum()), drift=0.0, n_refactor=0, setup_s=setup_s,
+        wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
     )

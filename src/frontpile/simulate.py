@@ -15,9 +15,13 @@ import time
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from . import kernel as kr
 from .engine import layout as L
+from .engine.blas import spd_inverse
+from .engine.exact import run_exact
+from .engine.geometry import affine, friction
+from .engine.inverse import system_matrix
 from .engine.pack import EngineState, pack, springs
+from .engine.stepped import run_stepped, seed_rng
 from .operator import Operator, get_operator
 from .params import ModelStateError, ParameterError, Params
 from .trajectory import Record, Trajectory, snapshot_grid, trajectory_seed
@@ -49,8 +53,8 @@ def initial_inverse(op: Operator, p: Params, exists: np.ndarray) -> np.ndarray:
     key = (op.key, p.k, tuple(np.flatnonzero(~exists).tolist()))
     P = _P_CACHE.get(key)
     if P is None:
-        P = kr.system_matrix(op.Sc, op.cidx, op.cval, exists, p.k)
-        ok = kr.spd_inverse(P)  # Cholesky inverse in place (LAPACK dpotrf + dpotri)
+        P = system_matrix(op.Sc, op.cidx, op.cval, exists, p.k)
+        ok = spd_inverse(P)  # Cholesky inverse in place (LAPACK dpotrf + dpotri)
         if not ok:
             raise ModelStateError(
                 "state not solvable: the interface system is singular at u = 0 "
@@ -102,7 +106,7 @@ def default_n_updates(n: int) -> int:
 
 
 def default_check_every(n: int) -> int:
-    """Events between the periodic residual checks, for n interface DOFs (see frontpile.kernel):
+    """Events between the periodic residual checks, for n interface DOFs (see frontpile.engine.inverse):
     each check is two O(n^2) passes over the dense Sc, so large interfaces check less often."""
     return 64 if n < LARGE_N else 256
 
@@ -173,10 +177,10 @@ def simulate(
               n_updates=default_n_updates(op.n_b) if n_updates is None else n_updates,
               check_every=default_check_every(op.n_b), refactor_every=refactor_every,
               stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u)
-    kr.affine(st.z, op.cidx, op.cval, op.cp, st.wa, st.wb)
-    F0, slope0, n0 = kr.friction(spr.att, spr.site, op.X, st.wa, st.wb, p.d, p.k, 0.0)
-    kr.seed_rng(trajectory_seed(p, seed))
-    loop = kr.run_exact if engine == "exact" else kr.run_stepped
+    affine(st.z, op.cidx, op.cval, op.cp, st.wa, st.wb)
+    F0, slope0, n0 = friction(spr.att, spr.site, op.X, st.wa, st.wb, p.d, p.k, 0.0)
+    seed_rng(trajectory_seed(p, seed))
+    loop = run_exact if engine == "exact" else run_stepped
     with threadpool_limits(1):  # one trajectory, one core: BLAS threads only fight over tiny products
         stop_reason = _drive(loop, p, u_max, progress, st)
     sti, stv = st.sti, st.stv
@@ -206,11 +210,11 @@ def _pause_points(stepped: bool, u_max: float, du: float) -> list[float]:
 def _drive(loop, p: Params, u_max: float, progress, st: EngineState) -> str:
     """Call the compiled loop in chunks of u (progress) and grow the buffers of ``st`` when they fill.
     Returns the stop reason; ``st`` holds the (possibly regrown) record."""
-    stops = _pause_points(loop is kr.run_stepped, u_max, st.cst[L.C_V] * st.cst[L.C_DT])
+    stops = _pause_points(loop is run_stepped, u_max, st.cst[L.C_V] * st.cst[L.C_DT])
     sti, stv = st.sti, st.stv
     for u_stop in stops:
         while True:
-            status = loop(u_stop, *st.flat())
+            status = loop(u_stop, *st.args())
             if status == L.ST_FULL:
                 if sti[L.I_NEV] >= MAX_EVENTS:
                     raise ModelStateError(

@@ -1,0 +1,20 @@
+"""The compiled engines (numba): ``exact`` (event-driven, continuous u) and ``stepped`` (fixed dt).
+
+Module map (each module one idea; nothing here is imported by this ``__init__``, so
+``frontpile.engine.layout`` can be read without compiling anything):
+
+``layout``    names of every slot, record / pool / snapshot column, marker and size (pure Python)
+``pack``      the one set-up of the state arrays, shared by exact, stepped and naive
+``blas``      BLAS / LAPACK symbols callable from numba (dsyrk, Cholesky inverse), interpreted stand-ins
+``inverse``   the inverse store: Sherman-Morrison terms, fold, rebuild, refinement, residual check
+``geometry``  the state as a function of u: spring displacements, friction, reaction, dU matrix
+``kinetics``  the attachment law and the breaking laws (the only place they are written)
+``records``   event rows, force profiles, the online Phase-4 peak count
+``events``    one break or attachment applied to the state (then the threshold avalanche)
+``exact``     the event-driven loop as named steps (next break, horizon, pools, thinning)
+``stepped``   the fixed-step loop
+
+Units: nm, pN, s.  Rates are per second; hazards in u are rates / V.  Only ``np.random.random()`` is
+drawn (numba's generator is numpy's legacy MT19937, so the pure-Python ``naive`` engine with
+``RandomState(seed)`` sees the same stream as ``stepped``).
+"""

@@ -143,13 +143,6 @@ class EngineState:
                 self.cst, self.flg, self.stv, self.sti, (self.evf, self.evi, self.snap_u, self.snap),
                 (self.pool_f, self.pool_i))
 
-    def flat(self) -> tuple:
-        """The arrays in the order of the compiled loops' flat argument list."""
-        s = self.spr
-        return (*self.opr, s.exists, s.att, s.site, s.occ, s.orig, s.broken, self.P0, self.Xs, self.gam, self.z,
-                self.r, self.xbuf, self.wa, self.wb, self.cst, self.flg, self.stv, self.sti, self.evf, self.evi,
-                self.snap_u, self.snap, self.pool_f, self.pool_i)
-
     def grow_events(self) -> None:
         self.evf = np.concatenate([self.evf, np.zeros_like(self.evf)])
         self.evi = np.concatenate([self.evi, np.zeros_like(self.evi)])

@@ -1,0 +1,143 @@
+"""The house rules on the code's shape: small modules, short functions, thin scripts, no import circle.
+
+Symptoms, not the goal (the goal is that a newcomer finds the room for a change in minutes), but each
+is cheap to check: a module of src/frontpile over 500 lines, a function over 120 lines, a workflow
+script over 120 lines, a README over 16,000 characters, or two frontpile modules importing each other
+(directly or through others, at the top or inside a function) fails here.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PKG = ROOT / "src" / "frontpile"
+MAX_MODULE_LINES = 500
+MAX_FUNCTION_LINES = 120
+MAX_SCRIPT_LINES = 120
+MAX_README_CHARS = 16000
+
+# modules being reshaped on other branches of the house issue (#12); the lead makes these strict
+# after merging
+IN_PROGRESS = {"analysis.py", "io.py", "operator.py", "params.py", "progress.py"}
+_PENDING = pytest.mark.xfail(strict=False, reason="house issue in progress, other branches")
+
+
+def _modules():
+    return sorted(PKG.rglob("*.py"))
+
+
+def _param(path: Path, in_progress: bool):
+    rel = path.relative_to(ROOT).as_posix()
+    return pytest.param(path, id=rel, marks=[_PENDING] if in_progress else [])
+
+
+MODULES = [_param(f, f.relative_to(PKG).as_posix() in IN_PROGRESS) for f in _modules()]
+SCRIPTS = [_param(f, True) for f in sorted((ROOT / "workflow" / "scripts").rglob("*.py"))]
+
+
+def _functions(tree):
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            yield node
+
+
+@pytest.mark.parametrize("path", MODULES)
+def test_module_is_short(path):
+    n = len(path.read_text().splitlines())
+    assert n <= MAX_MODULE_LINES, f"{path.relative_to(ROOT)}: {n} lines (limit {MAX_MODULE_LINES})"
+
+
+@pytest.mark.parametrize("path", MODULES)
+def test_functions_are_short(path):
+    long = [(f.name, f.end_lineno - f.lineno + 1) for f in _functions(ast.parse(path.read_text()))
+            if f.end_lineno - f.lineno + 1 > MAX_FUNCTION_LINES]
+    assert not long, f"{path.relative_to(ROOT)}: functions over {MAX_FUNCTION_LINES} lines: {long}"
+
+
+@pytest.mark.parametrize("path", SCRIPTS)
+def test_workflow_script_is_thin(path):
+    n = len(path.read_text().splitlines())
+    assert n <= MAX_SCRIPT_LINES, f"{path.relative_to(ROOT)}: {n} lines (limit {MAX_SCRIPT_LINES})"
+
+
+@_PENDING
+def test_readme_is_a_front_door():
+    n = len((ROOT / "README.md").read_text())
+    assert n <= MAX_README_CHARS, f"README.md: {n} characters (limit {MAX_README_CHARS})"
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(PKG.parent).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def import_graph() -> dict[str, set[str]]:
+    """frontpile module -> the frontpile modules it imports (anywhere in its body)."""
+    names = {_module_name(f): f for f in _modules()}
+    graph: dict[str, set[str]] = {}
+    for name, path in names.items():
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        deps = set()
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                if node.level:
+                    base = package.split(".")
+                    base = base[: len(base) - node.level + 1]
+                    mod = ".".join(base + ([node.module] if node.module else []))
+                else:
+                    mod = node.module or ""
+                # "from . import x" / "from .pkg import mod" may name modules
+                targets = [mod] + [f"{mod}.{a.name}" for a in node.names]
+            else:
+                continue
+            deps |= {t for t in targets if t in names and t != name}
+        graph[name] = deps
+    return graph
+
+
+def find_cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    """One import circle of the graph as a list of modules (first == last), or None."""
+    state: dict[str, int] = {}  # 1: on the stack, 2: done
+    stack: list[str] = []
+
+    def visit(v):
+        state[v] = 1
+        stack.append(v)
+        for w in sorted(graph[v]):
+            if state.get(w) == 1:
+                return stack[stack.index(w):] + [w]
+            if w not in state:
+                c = visit(w)
+                if c:
+                    return c
+        stack.pop()
+        state[v] = 2
+        return None
+
+    for v in sorted(graph):
+        if v not in state:
+            c = visit(v)
+            if c:
+                return c
+    return None
+
+
+def test_no_import_circle():
+    cycle = find_cycle(import_graph())
+    assert cycle is None, "import circle: " + " -> ".join(cycle)
+
+
+def test_the_cycle_finder_sees_a_circle():
+    """The checker is not blind: a -> b -> c -> a is found, a tree is not."""
+    assert find_cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
+    g = import_graph()
+    assert "frontpile.engine.layout" in g["frontpile.trajectory"]  # relative imports are resolved
