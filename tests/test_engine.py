@@ -320,11 +320,29 @@ def test_variants_run_with_invariants(over):
 
 
 def test_dU_choices_order_rates():
-    # relaxed and total energies are below the bare spring energy: more attachments
+    """relaxed < total < spring energy for every pair (strictly, as quadratic forms on a real state), so
+    more attachments: the mean count over 8 seeds is ordered by more than two standard errors of the
+    paired differences.  Fails if dU were ignored (equal forms, equal counts: same stream)."""
+    from frontpile.engine.geometry import energy_matrix
+
     base = {"L": 400, "H": 100}
-    n = {m: simulate(make_params({**base, "dU": m}), seed=2, u_max=400).summary()["n_attachments"] for m in
-         ("spring", "total", "relaxed")}
-    assert n["relaxed"] >= n["total"] >= n["spring"]
+    p = make_params(base)
+    op = build_operator(p)
+    att = np.ones(p.n_springs, bool)
+    i = p.n_springs // 2
+    att[i] = False
+    P0 = np.linalg.inv(system_matrix(op.Sc, op.cidx, op.cval, att, p.k))
+    Q = {}
+    for m, code in L.DU_MODES.items():
+        q00, q01, q11 = energy_matrix(i, code, p.k, op.cidx, op.cval, P0, np.zeros((1, op.n_b)), np.zeros(1), 0)
+        Q[m] = np.array([[q00, q01], [q01, q11]])
+    assert np.linalg.eigvalsh(Q["spring"] - Q["total"]).min() > 1e-6 * p.k
+    assert np.linalg.eigvalsh(Q["total"] - Q["relaxed"]).min() > 1e-6 * p.k
+    n = {m: np.array([simulate(make_params({**base, "dU": m}), seed=s, u_max=400).summary()["n_attachments"]
+                      for s in range(8)]) for m in ("spring", "total", "relaxed")}
+    for lo, hi in (("spring", "total"), ("total", "relaxed")):
+        diff = n[hi] - n[lo]
+        assert diff.mean() > 2 * diff.std(ddof=1) / np.sqrt(len(diff)), (lo, hi, n[lo], n[hi])
 
 
 def test_profiles_recorded_only_when_asked():

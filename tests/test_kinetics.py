@@ -22,6 +22,7 @@ from scipy import stats
 
 import kinetics_reference as kref
 from frontpile import make_params
+from frontpile.params import PARAMETERS
 from frontpile.simulate import Record, simulate
 
 P_OK = 0.01  # a correct model must not be rejected at this level
@@ -337,3 +338,26 @@ def test_bell_rupture_forces_stepped_engine():
     z = (f.mean() - m) / math.sqrt(var / len(f))
     print(f"Bell stepped engine: n = {len(f)}, KS p = {pks:.3f}, mean {f.mean():.3f} pN vs exact {m:.3f} pN (z = {z:+.2f})")
     assert pks > P_OK and abs(z) < 3
+
+
+def test_each_breaking_choice_is_one_law_with_its_contract():
+    """Every ``breaking`` choice of the parameters has a law code, an unknown name is refused, and each
+    law supplies what the loops ask of it (kinetics module docstring): threshold has a root, an
+    attachment gate and no rate; Bell has its rate k_off0 exp(f / f_b), a finite horizon, no root."""
+    from frontpile.engine import kinetics as kn
+
+    spec = PARAMETERS["breaking"]
+    assert set(spec.choices) == set(kn.LAWS)
+    with pytest.raises(ValueError, match="^breaking: "):
+        kn.law_code("plastic")
+    thr, bell = kn.LAWS["threshold"], kn.LAWS["bell"]
+    assert kn.at_threshold(thr) and not kn.at_threshold(bell)
+    # root: extension 3 growing at 1 per nm reaches rho = 5 after 2 nm
+    assert kn.break_root(thr, 3.0, 0.0, 1.0, 0.0, 1.0, 5.0) == pytest.approx(2.0, rel=1e-15)
+    assert kn.break_root(bell, 3.0, 0.0, 1.0, 0.0, 1.0, 5.0) == math.inf
+    assert kn.attach_gate2(thr, 25.0) == 25.0 and kn.attach_gate2(bell, 25.0) == math.inf
+    assert not kn.has_break_rate(thr, 1.0) and kn.has_break_rate(bell, 1.0) and not kn.has_break_rate(bell, 0.0)
+    assert kn.break_rate(thr, 2.0, 7.0, 10.0) == 0.0
+    assert kn.break_rate(bell, 2.0, 7.0, 10.0) == pytest.approx(2.0 * math.exp(0.7), rel=1e-15)
+    assert kn.rate_horizon(thr, 5.0, 4.0) == math.inf and kn.rate_horizon(bell, 5.0, 4.0) == pytest.approx(1.25)
+    assert kn.attach_rate(3.0, 4.14, 4.14) == pytest.approx(3.0 / math.e, rel=1e-15)

@@ -165,12 +165,18 @@ def test_rejects_unknown_grip():
         layered_condensation(5 * D, D, D, 1, "Q4", 1.0, E, NU, "stress", "glued")
 
 
-def test_timing_print_thick_strip():
-    """Not an assertion on time: prints the layered time for L = 300 d, H = 100 d (Q4)."""
-    t = time.perf_counter()
-    dofs, S, _, _ = layered_condensation(300 * D, 100 * D, D, 1, "Q4", 1.0, E, NU, "stress", "clamped")
-    print(f"\nlayered L=300d H=100d Q4: n_b = {len(dofs)}, {time.perf_counter() - t:.2f} s")
-    assert np.isfinite(S).all()
+def test_thick_strip_is_translation_consistent_and_definite():
+    """L = 300 d, H = 100 d (Q4, clamped; too large for the full-Schur reference): the condensed system
+    is exactly symmetric, positive definite, and a rigid translation of the interface with the grip
+    (u_x = 1 everywhere) costs no force: S t_x = rb and rb . t_x = tu (to 1e-11 of their size, after
+    100 rows of layered elimination). Timings of the condensation belong to the benchmarks
+    (``python tests/test_layers.py`` prints them)."""
+    dofs, S, rb, tu = layered_condensation(300 * D, 100 * D, D, 1, "Q4", 1.0, E, NU, "stress", "clamped")
+    assert np.array_equal(S, S.T)
+    assert np.linalg.eigvalsh(S)[0] > 1e-6 * np.abs(S).max()
+    tx = (dofs % 2 == 0).astype(float)
+    assert np.abs(S @ tx - rb).max() <= 1e-11 * np.abs(rb).max()
+    assert abs(rb @ tx - tu) <= 1e-11 * abs(tu)
 
 
 def _timing_main():  # pragma: no cover

@@ -4,7 +4,12 @@
   same order, and each break of ``naive`` (the paper's stepped scheme, full FE solve per state) comes
   within one grip step after the exact one: u_exact <= u_naive <= u_exact + V dt.
 * ``stepped`` against ``naive`` with k_on0 > 0 and the same seed: they share the random stream, so
-  the event sequences (kind, spring, site) are identical and u, F agree to round-off.
+  the event sequences (kind, spring, site) are identical and u, F agree to round-off.  Naive shares
+  the kinetics too (attach_rates, pending_avalanche, the breaking law), so this is an oracle for the
+  linear algebra (condensation, low-rank updates) only; the kinetics are checked against
+  tests/kinetics_reference.py.
+
+Draws are derandomized (the same examples on every run, so a CI failure can be reproduced).
 """
 
 from __future__ import annotations
@@ -17,7 +22,7 @@ from frontpile import make_params
 from frontpile.simulate import default_dt, simulate
 
 PROPS = settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow],
-                 derandomize=False, print_blob=True)
+                 derandomize=True, print_blob=True)
 
 
 def log_uniform(lo, hi):

@@ -22,6 +22,7 @@ fresh dense solve of the replayed attached set; Sc symmetric positive definite (
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -247,7 +248,14 @@ NAIVE_MANY_SITES = {"L": 40.0, "H": 10.0, "k": 3e-4, "kBT": 41400.0, "k_on0": 3.
 
 
 def test_naive_matches_stepped_with_more_than_4096_sites_in_reach():
-    """kBT / k = 1.4e8 nm^2: ~15000 open sites within the cut-off of every detached spring."""
+    """kBT / k = 1.4e8 nm^2: ~15000 open sites within the cut-off of every detached spring.
+
+    What the stepped/naive comparison checks: both callers grow their candidate buffers alike when
+    attach_rates returns -1, and the linear algebra agrees.  It cannot see a wrong rate (naive calls
+    the same attach_rates); the rates themselves are checked against a direct sum by
+    test_stepped_attach_rates_cover_every_site_within_cutoff.  Independently of attach_rates, every
+    attachment is checked here against the attachment gate of threshold breaking (extension to the
+    site below f_b / k) on a fresh solve of the replayed state."""
     p = make_params(NAIVE_MANY_SITES)
     kw = {"dt": 0.5 * p.d / p.V, "seed": 4, "u_max": 600.0}
     a = simulate(p, engine="stepped", **kw)
@@ -255,6 +263,16 @@ def test_naive_matches_stepped_with_more_than_4096_sites_in_reach():
     assert np.sum(a.ev_kind == L.EV_ATTACH) >= 5
     assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_site, b.ev_site), (
         list(zip(a.ev_kind[:8], a.ev_spring[:8], a.ev_site[:8])), list(zip(b.ev_kind[:8], b.ev_spring[:8], b.ev_site[:8])))
+    op = build_operator(p)
+    att, site, occupied = sr.initial_sites(p)
+    for e in range(len(a.ev_u)):
+        if a.ev_kind[e] == L.EV_ATTACH:
+            wa, wb, _ = sr.fresh_state(op, p, att, site)
+            i, j, u = int(a.ev_spring[e]), int(a.ev_site[e]), a.ev_u[e]
+            gx = op.X[i] + wa[i, 0] + wb[i, 0] * u - j * p.d
+            gy = wa[i, 1] + wb[i, 1] * u
+            assert math.hypot(gx, gy) < p.f_b / p.k, (e, i, j, math.hypot(gx, gy))
+        sr.apply_logged_event(a, e, att, site, occupied)
 
 
 @pytest.mark.parametrize("k", [3e7, 3e9])
@@ -265,7 +283,9 @@ def test_stiff_spring_refusal_names_the_culprit(k):
         p = make_params({**BASE, "k": k, "k_on0": 0.0})
         tr = simulate(p, u_max=200.0)
     except (ParameterError, ModelStateError) as exc:
-        assert "no spring attached" not in str(exc) and "k = " in str(exc) or "parameter k" in str(exc), str(exc)
+        msg = str(exc)
+        assert "no spring attached" not in msg, msg
+        assert re.search(r"\bk = |\bparameter k\b(?!_)", msg), msg
     else:
         m, bad = sr.invariants(p, tr, build_operator(p), floor_factor=sr.FB_FLOOR)
         assert not bad, bad
@@ -485,7 +505,13 @@ def test_spring_exactly_at_fb_breaks(engine):
     tr = simulate(p, engine=engine, u_max=u_star, **kw)
     assert len(tr.ev_u) >= 1 and tr.ev_spring[0] == p.n_springs - 1
     assert tr.ev_u[0] == pytest.approx(u_star, rel=1e-14, abs=0)
-    assert tr.ev_F_before[0] == pytest.approx(p.k * u_star + (tr.ev_F_before[0] - p.k * u_star), rel=0)
+    # the force just before the break is the initial line F0 + slope0 u continued to u_star, and the
+    # breaking spring (the most loaded one, on a fresh solve of the initial state) carries f_b there
+    assert tr.ev_F_before[0] == pytest.approx(tr.F0 + tr.slope0 * u_star, rel=1e-12)
+    att, site, _ = sr.initial_sites(p)
+    F_fresh, f_top = sr.fresh_F(build_operator(p), p, att, site, u_star)
+    assert tr.ev_F_before[0] == pytest.approx(F_fresh, rel=1e-9)
+    assert f_top == pytest.approx(p.f_b, rel=1e-9)
     below = simulate(p, engine=engine, u_max=u_star * (1 - 1e-9), **kw)
     assert len(below.ev_u) == 0
     F, _ = below.F_at([below.u_end])

@@ -1,13 +1,16 @@
 """The ``naive`` engine: the paper's fixed-step scheme with a full sparse FE solve at every solve.
 
-This is the program a user would write first and the oracle of the tests: no condensation, no
-low-rank updates.  The bulk stiffness is assembled once; at every solve the spring stiffnesses are
-added to it, the grip is imposed, and the free DOFs are solved with ``scipy.sparse.linalg.spsolve``
-(two right-hand sides: the offsets and the unit grip displacement, so F(u) between solves is known
-exactly).  The decisions (avalanche order, attachment rates and draws) are the compiled ``stepped``
-engine's own functions fed with this solver's spring displacements, and random numbers are drawn
-from ``RandomState(seed)`` in the same order, so ``naive`` and ``stepped`` give the same trajectory
-up to round-off.
+This is the program a user would write first, and the tests' oracle for the linear algebra only
+(condensation, Sherman-Morrison updates, folds, refinement): no condensation, no low-rank updates.
+The bulk stiffness is assembled once; at every solve the spring stiffnesses are added to it, the grip
+is imposed, and the free DOFs are solved with ``scipy.sparse.linalg.spsolve`` (two right-hand sides:
+the offsets and the unit grip displacement, so F(u) between solves is known exactly).  The kinetics
+are NOT independent: the decisions (the breaking law, the avalanche order, the attachment rates and
+draws: ``frontpile.engine.kinetics``) and the event bookkeeping are the compiled ``stepped`` engine's
+own functions fed with this solver's spring displacements, and random numbers are drawn from
+``RandomState(seed)`` in the same order, so ``naive`` and ``stepped`` give the same trajectory up to
+round-off, and agreeing with naive says nothing about the kinetics (tests/kinetics_reference.py
+checks those against closed forms).
 """
 
 from __future__ import annotations
