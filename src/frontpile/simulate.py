@@ -32,7 +32,7 @@ ENGINES = ("exact", "stepped", "naive")
 MAX_STEPS = 5e7  # stepped/naive: refuse a dt that could not finish
 # Event budget. Up front, runs whose estimated event count (estimated_events) exceeds it are refused;
 # while running, a trajectory stops with ModelStateError once it has recorded this many events
-# (the event log alone would need ~8 GB). At ~50 us per event this is hours of one core.
+# (the event log alone would need ~8 GB): hours of one core at the engine's cost per event.
 MAX_EVENTS = 1e8
 N_CHUNKS = 50  # the compiled loop returns to Python (progress, buffers) at 50 fixed points of u
 
@@ -100,7 +100,7 @@ LARGE_N = 1000
 
 def default_n_updates(n: int) -> int:
     """Stored update terms before a fold, for n interface DOFs. A fold costs ~n^2 per term whatever
-    the batch; bigger batches run BLAS faster (measured: ~1.4x from 48 to 128 terms at n >= 1000),
+    the batch; bigger batches run BLAS faster (markedly so from 48 to 128 terms at n >= 1000),
     while each new term costs O(n m) to form, which only matters for small n."""
     return 48 if n < LARGE_N else 128
 

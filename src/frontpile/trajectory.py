@@ -44,6 +44,10 @@ def trajectory_seed(p: Params, i: int) -> int:
 
 @dataclasses.dataclass
 class Trajectory:
+    """One trajectory: the event log (``ev_*``, one entry per break or attachment), the initial state
+    (``F0``, ``slope0``, ``n0``), the snapshots and the run's bookkeeping.  F(u) is piecewise linear
+    between events (:meth:`polyline`, :meth:`F_at`, :meth:`curve`)."""
+
     params: Params
     engine: str
     seed: int

@@ -52,20 +52,20 @@ def law_code(name: str) -> int:
 
 
 # ----------------------------------------------------------------------------- attachment law
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def attach_rate(kon, dU, kBT):
     """Attachment rate of a pair storing energy dU: k_on0 exp(-dU / kBT)."""
     return kon * math.exp(-dU / kBT)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def step_probability(rate, dt):
     """Probability that an event of the given rate happens within one step dt."""
     return 1.0 - math.exp(-rate * dt)
 
 
 # ----------------------------------------------------------------------------- threshold law
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def threshold_root(ecx, ecy, ebx, eby, a, rho):
     """Distance in u until the extension e(u) = ec + eb (u' - u) reaches rho (0 if it is there)."""
     bp = ecx * ebx + ecy * eby
@@ -74,26 +74,26 @@ def threshold_root(ecx, ecy, ebx, eby, a, rho):
 
 
 # ----------------------------------------------------------------------------- Bell law
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def bell_rate(koff, f, fb):
     """Bell's breaking rate at spring force f: k_off0 exp(f / f_b)."""
     return koff * math.exp(f / fb)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def bell_horizon(rho, emax):
     """Window over which no extension changes by more than rho / 2 (the force by more than f_b / 2)."""
     return 0.5 * rho / math.sqrt(emax)
 
 
 # ----------------------------------------------------------------------------- dispatchers
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def at_threshold(law):
     """Whether the law breaks at extension f_b / k (root, avalanche, attachment gate)."""
     return law == LAW_THRESHOLD
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def break_root(law, ecx, ecy, ebx, eby, a, rho):
     """Distance in u to the law's deterministic break of a spring (inf if none); a = |eb|^2."""
     if law == LAW_THRESHOLD and a > 0.0:
@@ -101,7 +101,7 @@ def break_root(law, ecx, ecy, ebx, eby, a, rho):
     return np.inf
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def attach_gate2(law, rho2):
     """Squared extension at and beyond which no spring attaches (inf: no gate)."""
     if law == LAW_THRESHOLD:
@@ -109,13 +109,13 @@ def attach_gate2(law, rho2):
     return np.inf
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def has_break_rate(law, koff):
     """Whether the law has a (non-zero) stochastic breaking rate."""
     return law == LAW_BELL and koff > 0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def break_rate(law, koff, f, fb):
     """The law's breaking rate at spring force f (0 if it has none)."""
     if law == LAW_BELL:
@@ -123,7 +123,7 @@ def break_rate(law, koff, f, fb):
     return 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def rate_horizon(law, rho, emax):
     """Longest window of u over which the law's rate bound stays tight (inf: no rate)."""
     if law == LAW_BELL:

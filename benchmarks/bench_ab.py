@@ -1,0 +1,126 @@
+"""A/B cost per event of two source trees of frontpile, interleaved in one run.
+
+Each tree runs in its own worker process (``PYTHONPATH=<src>``), started once, compiled and with its
+operator loaded before any timing; then the same trajectories (same parameters, same seeds) alternate
+A, B, A, B, ... so that whatever else loads the machine loads both alike.  The measure is the CPU time
+of the worker (``time.process_time``, one core: BLAS pinned to one thread by ``simulate``) per event,
+set-up excluded; the trajectories of both trees must have the same event count (the digest test
+proves them bit-identical, this is a cheap cross-check).  Reported per case: the ratio B / A of the
+summed cost, the median of the per-pair ratios and its spread.
+
+    python benchmarks/bench_ab.py --a /work/base/src --b src --repeats 8 [--case thin ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+#: name -> (parameter overrides, simulate keyword arguments)
+CASES = {
+    "thin": ({"L": 1500.0, "H": 100.0}, {}),
+    "N501_thin": ({"L": 5000.0, "H": 100.0}, {"u_max": 600.0}),
+    "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 300.0}),
+}
+
+WORKER = r"""
+import json, sys, time
+from frontpile import make_params
+from frontpile.operator import get_operator
+from frontpile.simulate import simulate
+over, kw = json.loads(sys.argv[1])
+p = make_params(over)
+op = get_operator(p)
+simulate(p, seed=0, operator=op, u_max=5 * p.d)  # compile, factorise
+print(json.dumps({"ready": True}), flush=True)
+for line in sys.stdin:
+    seed = int(line)
+    c0 = time.process_time()
+    t = simulate(p, seed=seed, operator=op, **kw)
+    cpu = time.process_time() - c0
+    print(json.dumps({"seed": seed, "cpu_s": cpu - t.setup_s, "wall_s": t.wall_s, "events": len(t.ev_u),
+                      "F_end": float(t.ev_F_after[-1]) if len(t.ev_u) else 0.0}), flush=True)
+"""
+
+
+class Worker:
+    """A frontpile process on one source tree, answering one trajectory per seed sent."""
+
+    def __init__(self, src: str, case: str, u_max: float | None = None):
+        env = {**os.environ, "PYTHONPATH": str(Path(src).resolve())}
+        over, kw = CASES[case]
+        kw = {**kw, "u_max": u_max} if u_max else kw
+        self.proc = subprocess.Popen([sys.executable, "-c", WORKER, json.dumps([over, kw])], env=env,
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+        assert json.loads(self.proc.stdout.readline())["ready"], f"worker on {src} did not start"
+
+    def run(self, seed: int) -> dict:
+        self.proc.stdin.write(f"{seed}\n")
+        self.proc.stdin.flush()
+        line = self.proc.stdout.readline()
+        if not line:
+            raise RuntimeError("worker died")
+        return json.loads(line)
+
+    def close(self):
+        self.proc.stdin.close()
+        self.proc.wait(60)
+
+
+def measure(a: str, b: str, case: str, repeats: int, seeds: int, u_max: float | None = None) -> dict:
+    """Interleaved A/B runs of ``case``: ``repeats`` rounds over ``seeds`` seeds, order A B then B A
+    in alternate rounds (no systematic first-mover effect)."""
+    wa, wb = Worker(a, case, u_max), Worker(b, case, u_max)
+    rows = []
+    try:
+        for rep in range(repeats):
+            for seed in range(seeds):
+                order = (("A", wa), ("B", wb)) if (rep + seed) % 2 == 0 else (("B", wb), ("A", wa))
+                res = {name: w.run(seed) for name, w in order}
+                if res["A"]["events"] != res["B"]["events"] or res["A"]["F_end"] != res["B"]["F_end"]:
+                    raise RuntimeError(f"{case} seed {seed}: A and B took different trajectories")
+                rows.append((res["A"]["cpu_s"], res["B"]["cpu_s"], res["A"]["events"]))
+                print(f"  {case} rep {rep} seed {seed}: A {res['A']['cpu_s']:.3f} s, B {res['B']['cpu_s']:.3f} s, "
+                      f"{res['A']['events']} events", file=sys.stderr, flush=True)
+    finally:
+        wa.close()
+        wb.close()
+    A, B, ev = (np.array(x, float) for x in zip(*rows))
+    r = B / A
+    return {"case": case, "u_max": u_max or CASES[case][1].get("u_max", "1.4 L"), "pairs": len(rows), "events_per_traj": float(ev.mean()),
+            "us_per_event_A": float(A.sum() / ev.sum() * 1e6), "us_per_event_B": float(B.sum() / ev.sum() * 1e6),
+            "ratio_B_over_A": float(B.sum() / A.sum()), "median_pair_ratio": float(np.median(r)),
+            "pair_ratio_q25": float(np.quantile(r, 0.25)), "pair_ratio_q75": float(np.quantile(r, 0.75))}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--a", required=True, help="source dir of A (the reference), e.g. /work/base/src")
+    ap.add_argument("--b", required=True, help="source dir of B (the candidate)")
+    ap.add_argument("--case", action="append", choices=sorted(CASES), help="default: all")
+    ap.add_argument("--repeats", type=int, default=6)
+    ap.add_argument("--seeds", type=int, default=2)
+    ap.add_argument("--u-max", type=float, help="grip displacement of every trajectory, nm (default: the case's)")
+    ap.add_argument("--out", help="write the results as JSON here")
+    args = ap.parse_args(argv)
+    out = [measure(args.a, args.b, c, args.repeats, args.seeds, args.u_max) for c in (args.case or list(CASES))]
+    for r in out:
+        print(f"{r['case']:12s} {r['pairs']:3d} pairs, {r['events_per_traj']:.0f} events/trajectory: "
+              f"A {r['us_per_event_A']:.1f} us/event, B {r['us_per_event_B']:.1f} us/event, "
+              f"B/A = {r['ratio_B_over_A']:.3f} (median pair {r['median_pair_ratio']:.3f}, "
+              f"IQR {r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f})")
+    if args.out:
+        tmp = Path(args.out).with_suffix(".tmp")
+        tmp.write_text(json.dumps(out, indent=1) + "\n")
+        tmp.replace(args.out)
+    return out
+
+
+if __name__ == "__main__":
+    main()
