@@ -17,6 +17,7 @@ import numpy as np
 from ..params import Params
 from ..trajectory import energy_cutoff
 from . import layout as L
+from .kinetics import law_code
 
 
 @dataclasses.dataclass
@@ -65,8 +66,6 @@ def springs(p: Params, u_max: float, att=None, site=None) -> Springs:
 def constants(p: Params, spr: Springs, *, u_max: float, dt, prominence: float, stop_after_peaks: int = 0,
               refactor_every: int = 0, check_every: int = 1, scn: float = 0.0, u0: float = 0.0):
     """The constant arrays ``cst``, ``flg`` and the running state ``stv``, ``sti`` of a run."""
-    from .kinetics import law_code
-
     cst = np.zeros(L.N_CST)
     cst[L.C_K], cst[L.C_FB], cst[L.C_KBT] = p.k, p.f_b, p.kBT
     cst[L.C_KON], cst[L.C_KOFF], cst[L.C_V], cst[L.C_D] = p.k_on0, p.k_off0, p.V, p.d
