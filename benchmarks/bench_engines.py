@@ -11,7 +11,9 @@ factorisation, and exact trajectories stopped early (after the first Phase-4 pea
 ``u_max_d`` spring spacings of sliding, whichever comes first), giving the cost per event;
 :func:`fit_scaling` fits power laws in the number of springs N (= L/d + 1) per H.
 
-Used by the Snakemake ``bench`` target (workflow/rules/bench.smk).
+Used by the Snakemake ``bench`` target (workflow/rules/bench.smk).  The cost of one source tree
+against another (a refactor against the commit before it) is ``benchmarks/bench_ab.py``: both trees
+interleaved in one run, same seeds.
 """
 
 from __future__ import annotations

@@ -146,6 +146,10 @@ EV_CAP_EXTRA = 64
 #: room the loops keep free in the event buffer before starting a step (one avalanche: <= 4 N + 8)
 EV_ROOM_PER_SPRING = 4
 EV_ROOM_EXTRA = 8
+#: first size of the candidate pool: per spring its cut-off window (2 off sites) plus POOL_PER_SPRING
+#: sites, one break per spring, plus POOL_EXTRA
+POOL_PER_SPRING = 8
+POOL_EXTRA = 16
 #: first size of the stepped engine's per-spring candidate buffers (grown when full)
 RATES_START = 4096
 #: relative tolerance on the squared breaking extension (cst[C_TOL])

@@ -97,7 +97,7 @@ def event_capacity(N: int) -> int:
 
 def pool_capacity(N: int, off: int) -> int:
     """First size of the candidate pool: every detached spring over its cut-off window, every break."""
-    return N * (2 * off + 8) + N + 16
+    return N * (2 * off + L.POOL_PER_SPRING) + N + L.POOL_EXTRA
 
 
 @dataclasses.dataclass
