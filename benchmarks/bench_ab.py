@@ -25,8 +25,8 @@ import numpy as np
 #: name -> (parameter overrides, simulate keyword arguments)
 CASES = {
     "thin": ({"L": 1500.0, "H": 100.0}, {}),
-    "N501_thin": ({"L": 5000.0, "H": 100.0}, {"u_max": 600.0}),
-    "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 300.0}),
+    "N501_thin": ({"L": 5000.0, "H": 100.0}, {"u_max": 2500.0}),  # N = 501, past the first breaks
+    "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 2500.0}),
 }
 
 WORKER = r"""
