@@ -11,7 +11,9 @@ factorisation, and exact trajectories stopped early (after the first Phase-4 pea
 ``u_max_d`` spring spacings of sliding, whichever comes first), giving the cost per event;
 :func:`fit_scaling` fits power laws in the number of springs N (= L/d + 1) per H.
 
-Used by the Snakemake ``bench`` target (workflow/rules/bench.smk).
+Used by the Snakemake ``bench`` target (workflow/rules/bench.smk).  The cost of one source tree
+against another (a refactor against the commit before it) is ``benchmarks/bench_ab.py``: both trees
+interleaved in one run, same seeds.
 """
 
 from __future__ import annotations
@@ -104,7 +106,8 @@ def fold_cost(n: int, repeats: int = 3) -> float:
 
     from threadpoolctl import threadpool_limits
 
-    from frontpile import kernel as kr
+    from frontpile.engine.inverse import fold
+    from frontpile.engine.layout import I_M
     from frontpile.simulate import default_n_updates
 
     m = default_n_updates(n)
@@ -117,9 +120,9 @@ def fold_cost(n: int, repeats: int = 3) -> float:
     best = np.inf
     with threadpool_limits(1):  # as in simulate: one BLAS thread (idle BLAS threads would spin on the clock)
         for _ in range(repeats + 1):  # the first call loads the compiled code
-            sti[kr.I_M] = m
+            sti[I_M] = m
             c0 = time.process_time()
-            kr.fold(P0, Xs, gam, sti)
+            fold(P0, Xs, gam, sti)
             best = min(best, time.process_time() - c0) if _ else best
     return best / (m / 2) * 1e6
 

@@ -22,6 +22,7 @@ fresh dense solve of the replayed attached set; Sc symmetric positive definite (
 from __future__ import annotations
 
 import math
+import re
 import time
 
 import numpy as np
@@ -29,7 +30,9 @@ import pytest
 
 import stability_reference as sr
 from frontpile import ModelStateError, ParameterError, make_params
-from frontpile import kernel as kr
+from frontpile.engine import layout as L
+from frontpile.engine.geometry import ext2
+from frontpile.engine.kinetics import attach_rates
 from frontpile.operator import build_operator
 from frontpile.params import Params
 from frontpile.simulate import simulate
@@ -223,7 +226,7 @@ def _attach_rates_all(k, kBT, kon=3.0, d=10.0, N=21, i=10):
     js, rs = np.empty(4096, np.int64), np.empty(4096)
     args = (np.zeros((1, 1)), np.zeros((1, 1)), np.zeros(1), 0)
     while True:
-        n = kr.attach_rates(i, 0.0, 0, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, -np.ones((1, 2, 1), np.int64),
+        n = attach_rates(i, 0.0, 0, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, -np.ones((1, 2, 1), np.int64),
                             np.zeros((1, 2, 1)), *args, js, rs)
         if n >= 0:
             break
@@ -245,14 +248,31 @@ NAIVE_MANY_SITES = {"L": 40.0, "H": 10.0, "k": 3e-4, "kBT": 41400.0, "k_on0": 3.
 
 
 def test_naive_matches_stepped_with_more_than_4096_sites_in_reach():
-    """kBT / k = 1.4e8 nm^2: ~15000 open sites within the cut-off of every detached spring."""
+    """kBT / k = 1.4e8 nm^2: ~15000 open sites within the cut-off of every detached spring.
+
+    What the stepped/naive comparison checks: both callers grow their candidate buffers alike when
+    attach_rates returns -1, and the linear algebra agrees.  It cannot see a wrong rate (naive calls
+    the same attach_rates); the rates themselves are checked against a direct sum by
+    test_stepped_attach_rates_cover_every_site_within_cutoff.  Independently of attach_rates, every
+    attachment is checked here against the attachment gate of threshold breaking (extension to the
+    site below f_b / k) on a fresh solve of the replayed state."""
     p = make_params(NAIVE_MANY_SITES)
     kw = {"dt": 0.5 * p.d / p.V, "seed": 4, "u_max": 600.0}
     a = simulate(p, engine="stepped", **kw)
     b = simulate(p, engine="naive", **kw)
-    assert np.sum(a.ev_kind == kr.EV_ATTACH) >= 5
+    assert np.sum(a.ev_kind == L.EV_ATTACH) >= 5
     assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_site, b.ev_site), (
         list(zip(a.ev_kind[:8], a.ev_spring[:8], a.ev_site[:8])), list(zip(b.ev_kind[:8], b.ev_spring[:8], b.ev_site[:8])))
+    op = build_operator(p)
+    att, site, occupied = sr.initial_sites(p)
+    for e in range(len(a.ev_u)):
+        if a.ev_kind[e] == L.EV_ATTACH:
+            wa, wb, _ = sr.fresh_state(op, p, att, site)
+            i, j, u = int(a.ev_spring[e]), int(a.ev_site[e]), a.ev_u[e]
+            gx = op.X[i] + wa[i, 0] + wb[i, 0] * u - j * p.d
+            gy = wa[i, 1] + wb[i, 1] * u
+            assert math.hypot(gx, gy) < p.f_b / p.k, (e, i, j, math.hypot(gx, gy))
+        sr.apply_logged_event(a, e, att, site, occupied)
 
 
 @pytest.mark.parametrize("k", [3e7, 3e9])
@@ -263,7 +283,9 @@ def test_stiff_spring_refusal_names_the_culprit(k):
         p = make_params({**BASE, "k": k, "k_on0": 0.0})
         tr = simulate(p, u_max=200.0)
     except (ParameterError, ModelStateError) as exc:
-        assert "no spring attached" not in str(exc) and "k = " in str(exc) or "parameter k" in str(exc), str(exc)
+        msg = str(exc)
+        assert "no spring attached" not in msg, msg
+        assert re.search(r"\bk = |\bparameter k\b(?!_)", msg), msg
     else:
         m, bad = sr.invariants(p, tr, build_operator(p), floor_factor=sr.FB_FLOOR)
         assert not bad, bad
@@ -383,7 +405,7 @@ def test_all_detached_then_reattach():
     tr = simulate(p, operator=op, seed=0, u_max=3000.0, refactor_every=20)
     n = tr.ev_n_attached
     empty = np.flatnonzero(n[:-1] == 0)
-    assert len(empty) >= 10 and np.all(tr.ev_kind[empty + 1] == kr.EV_ATTACH)
+    assert len(empty) >= 10 and np.all(tr.ev_kind[empty + 1] == L.EV_ATTACH)
     m, bad = sr.invariants(p, tr, op)
     assert not bad, bad
     err, over = sr.replay_check(p, tr, op, samples=40)
@@ -433,11 +455,11 @@ ONE_SITE_SITE = np.array([1, -1, -1, 3, 4])
 
 @pytest.mark.parametrize("engine", ["exact", "stepped"])
 def test_detached_springs_competing_for_one_site(engine):
-    from frontpile.simulate import _energy_cutoff
+    from frontpile.trajectory import energy_cutoff
 
     p = make_params(ONE_SITE)
     op = build_operator(p)
-    R = math.sqrt(2 * _energy_cutoff(p) / p.k)
+    R = math.sqrt(2 * energy_cutoff(p) / p.k)
     winners = []
     for seed in range(30):
         res = sr.run_from_state(p, op, ONE_SITE_ATT, ONE_SITE_SITE, 5.0, 5.5, engine=engine, seed=seed,
@@ -447,7 +469,7 @@ def test_detached_springs_competing_for_one_site(engine):
             for i in (1, 2):
                 near = [j for j in range(-5, 12) if abs(x[i] - j * p.d) <= R + 0.5 * p.d]
                 assert [j for j in near if j not in (1, 3, 4)] == [2], (i, x[i], near)
-        assert list(res.ev_kind) == [kr.EV_ATTACH] and list(res.ev_site) == [2], (seed, res.ev_spring, res.ev_site)
+        assert list(res.ev_kind) == [L.EV_ATTACH] and list(res.ev_site) == [2], (seed, res.ev_spring, res.ev_site)
         assert np.isfinite(res.ev_F_after).all()
         assert abs(res.ev_F_after[0] - res.ev_F_reaction[0]) <= 1e-9 * p.f_b
         assert res.ev_f_max[0] <= p.f_b
@@ -464,7 +486,7 @@ def test_same_step_conflicts_stress():
     p = make_params({**BASE, "k_on0": 1e4, "kBT": 41.4})
     op = build_operator(p)
     tr = simulate(p, engine="stepped", dt=0.02, operator=op, seed=3, u_max=300.0)
-    assert np.sum(tr.ev_kind == kr.EV_ATTACH) > 100
+    assert np.sum(tr.ev_kind == L.EV_ATTACH) > 100
     m, bad = sr.invariants(p, tr, op)
     assert not bad, bad
     sr.replay(p, tr, len(tr.ev_u) - 1)
@@ -483,7 +505,13 @@ def test_spring_exactly_at_fb_breaks(engine):
     tr = simulate(p, engine=engine, u_max=u_star, **kw)
     assert len(tr.ev_u) >= 1 and tr.ev_spring[0] == p.n_springs - 1
     assert tr.ev_u[0] == pytest.approx(u_star, rel=1e-14, abs=0)
-    assert tr.ev_F_before[0] == pytest.approx(p.k * u_star + (tr.ev_F_before[0] - p.k * u_star), rel=0)
+    # the force just before the break is the initial line F0 + slope0 u continued to u_star, and the
+    # breaking spring (the most loaded one, on a fresh solve of the initial state) carries f_b there
+    assert tr.ev_F_before[0] == pytest.approx(tr.F0 + tr.slope0 * u_star, rel=1e-12)
+    att, site, _ = sr.initial_sites(p)
+    F_fresh, f_top = sr.fresh_F(build_operator(p), p, att, site, u_star)
+    assert tr.ev_F_before[0] == pytest.approx(F_fresh, rel=1e-9)
+    assert f_top == pytest.approx(p.f_b, rel=1e-9)
     below = simulate(p, engine=engine, u_max=u_star * (1 - 1e-9), **kw)
     assert len(below.ev_u) == 0
     F, _ = below.F_at([below.u_end])
@@ -503,7 +531,7 @@ def test_every_break_happens_at_exactly_fb():
         att, site = sr.replay(p, tr, e - 1) if e else (np.ones(p.n_springs, bool), np.arange(p.n_springs))
         wa, wb, _ = sr.fresh_state(op, p, att, site)
         i = int(tr.ev_spring[e])
-        f = p.k * math.sqrt(kr.ext2(i, att, site, op.X, wa, wb, p.d, tr.ev_u[e]))
+        f = p.k * math.sqrt(ext2(i, att, site, op.X, wa, wb, p.d, tr.ev_u[e]))
         if first[e]:
             assert f == pytest.approx(p.f_b, rel=1e-9), (e, f)
         else:
@@ -548,6 +576,6 @@ def test_two_springs_L_equals_d(H):
     assert np.allclose(runs["stepped"].ev_u, runs["naive"].ev_u, rtol=0, atol=1e-9)
     kon = simulate(make_params({"L": 10.0, "H": H, "k_on0": 1e4}), seed=0, u_max=300.0)
     m, bad = sr.invariants(kon.params, kon, op)
-    assert not bad and np.sum(kon.ev_kind == kr.EV_ATTACH) > 5, bad
+    assert not bad and np.sum(kon.ev_kind == L.EV_ATTACH) > 5, bad
     with pytest.raises(ModelStateError, match="roller"):
         simulate(make_params({"L": 10.0, "H": H, "k_on0": 0.0, "grip": "roller"}), u_max=300.0)
