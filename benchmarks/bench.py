@@ -21,8 +21,9 @@ scaling     scaling.parquet, scaling_fits.parquet         :mod:`bench_engines`
 
 then ``figures/{accuracy,dt_study,scaling}.{png,pdf}`` (:mod:`bench_plots`) and ``bench.md``.
 
-``python benchmarks/bench.py readme [results/bench]`` copies the measured tables of ``bench.md``
-into README.md's ``<!-- bench:... -->`` blocks and into benchmarks/bench_results.md (committed).
+``python benchmarks/bench.py readme [results/bench]`` writes the measured tables of ``bench.md`` to
+benchmarks/bench_results.md (committed), then ``make docs`` copies them into docs/benchmarks.md's
+``<!-- bench:... -->`` blocks (the one copy readers see).
 """
 
 from __future__ import annotations
@@ -41,7 +42,8 @@ import bench_accuracy  # noqa: E402
 import bench_dt  # noqa: E402
 import bench_engines  # noqa: E402
 import bench_plots  # noqa: E402
-from benchlib import ROOT, log, machine, update_readme, write_table  # noqa: E402
+from benchlib import ROOT, log, machine, write_table  # noqa: E402
+from frontpile.io import write_text_atomic  # noqa: E402
 
 __all__ = ["PARTS", "run_part", "make_figures", "report", "main"]
 
@@ -157,20 +159,17 @@ def report(files: dict) -> dict:
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="copy the bench report into README.md and benchmarks/bench_results.md")
+    ap = argparse.ArgumentParser(description="write the bench report to benchmarks/bench_results.md (then: make docs)")
     ap.add_argument("command", choices=["readme"])
     ap.add_argument("dir", nargs="?", default=str(ROOT / "results" / "bench"))
     a = ap.parse_args(argv)
     d = Path(a.dir)
     files = {stem: d / f"{stem}.parquet" for stems in PARTS.values() for stem in stems}
     blocks = report(files)
-    for tag, md in blocks.items():
-        if tag != "all":
-            update_readme(md, tag)
     out = ROOT / "benchmarks" / "bench_results.md"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(blocks["all"])
+    write_text_atomic(blocks["all"], out)
     print(blocks["all"])
+    log(f"wrote {out.relative_to(ROOT)}; `make docs` copies its tables into docs/benchmarks.md")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 """What the benchmarks share: machine record, two-sample statistics, power-law fits, Richardson
-extrapolation, tidy Parquet output and README blocks.
+extrapolation, tidy Parquet output.
 
 The statistics are plain numpy (and tested in ``tests/test_bench.py`` on known cases):
 
@@ -20,7 +20,6 @@ import logging
 import math
 import os
 import platform
-import re
 import sys
 from pathlib import Path
 
@@ -30,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 __all__ = [
     "ROOT", "machine", "mean_se", "ks_distance", "ks_null_mean", "ks_critical", "bias_se", "noise",
-    "fit_power_law", "richardson", "update_readme", "write_table", "log", "timed",
+    "fit_power_law", "richardson", "write_table", "log", "timed",
 ]
 
 
@@ -197,18 +196,6 @@ def richardson(F, ratio: float = 2.0) -> tuple[float, float]:
     if q < 0.25:
         return q, float("nan")
     return q, float(F[2] + d2 / (ratio**q - 1))
-
-
-def update_readme(md: str, tag: str, path: Path | None = None) -> bool:
-    """Replace the block between ``<!-- tag -->`` and ``<!-- /tag -->`` in README.md."""
-    f = Path(path) if path is not None else ROOT / "README.md"
-    text = f.read_text()
-    pat = re.compile(rf"(<!-- {re.escape(tag)} -->\n).*?(<!-- /{re.escape(tag)} -->)", re.S)
-    if not pat.search(text):
-        log(f"{f.name} has no <!-- {tag} --> block; not updated")
-        return False
-    f.write_text(pat.sub(lambda mm: mm.group(1) + md.rstrip("\n") + "\n" + mm.group(2), text))
-    return True
 
 
 def write_table(df, path, **meta) -> Path:

@@ -633,3 +633,17 @@ def test_slope_table_fits_each_series():
     assert list(t["statistic"]) == ["F_S", "F_s"] and list(t["series"]) == ["run", "run"]
     assert t["slope"].to_numpy() == pytest.approx([0.007, 0.01])
     assert t["ours_over_paper"].iloc[0] == pytest.approx(0.007 / 0.0073)
+
+
+def test_trajectory_summary_means_use_the_one_rule():
+    """Trajectory.summary's F_mean / A_mean are analysis.mean_over_u over [L/2, u_end]; NaN if empty."""
+    from frontpile import make_params
+    from frontpile.simulate import simulate
+
+    t = simulate(make_params({"L": 300, "H": 100}), seed=1)
+    u, F, n = t.polyline()
+    s = t.summary()
+    assert s["F_mean_pN"] == mean_over_u(u, F, 0.5 * t.params.L, t.u_end)
+    assert s["A_mean_nm"] == mean_over_u(u, n * t.params.d, 0.5 * t.params.L, t.u_end)
+    short = simulate(make_params({"L": 300, "H": 100}), seed=1, u_max=100.0)  # u_end < L / 2
+    assert np.isnan(short.summary()["F_mean_pN"]) and np.isnan(short.summary()["A_mean_nm"])

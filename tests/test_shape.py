@@ -20,23 +20,18 @@ MAX_FUNCTION_LINES = 120
 MAX_SCRIPT_LINES = 120
 MAX_README_CHARS = 16000
 
-# modules being reshaped on other branches of the house issue (#12); the lead makes these strict
-# after merging
-IN_PROGRESS = {"analysis.py", "io.py", "operator.py", "params.py", "progress.py"}
-_PENDING = pytest.mark.xfail(strict=False, reason="house issue in progress, other branches")
 
 
 def _modules():
     return sorted(PKG.rglob("*.py"))
 
 
-def _param(path: Path, in_progress: bool):
-    rel = path.relative_to(ROOT).as_posix()
-    return pytest.param(path, id=rel, marks=[_PENDING] if in_progress else [])
+def _param(path: Path):
+    return pytest.param(path, id=path.relative_to(ROOT).as_posix())
 
 
-MODULES = [_param(f, f.relative_to(PKG).as_posix() in IN_PROGRESS) for f in _modules()]
-SCRIPTS = [_param(f, True) for f in sorted((ROOT / "workflow" / "scripts").rglob("*.py"))]
+MODULES = [_param(f) for f in _modules()]
+SCRIPTS = [_param(f) for f in sorted((ROOT / "workflow" / "scripts").rglob("*.py"))]
 
 
 def _functions(tree):
@@ -64,7 +59,6 @@ def test_workflow_script_is_thin(path):
     assert n <= MAX_SCRIPT_LINES, f"{path.relative_to(ROOT)}: {n} lines (limit {MAX_SCRIPT_LINES})"
 
 
-@_PENDING
 def test_readme_is_a_front_door():
     n = len((ROOT / "README.md").read_text())
     assert n <= MAX_README_CHARS, f"README.md: {n} characters (limit {MAX_README_CHARS})"

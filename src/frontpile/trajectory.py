@@ -133,18 +133,6 @@ class Trajectory:
             {"u_nm": u, "t_s": u / self.params.V, "F_pN": F, "A_nm": n * self.params.d, "n_attached": n}
         )
 
-    def mean_over_u(self, values_u, values, lo, hi):
-        u, v = np.asarray(values_u, float), np.asarray(values, float)
-        if hi <= lo:
-            return float("nan")
-        grid = np.concatenate([[lo], u[(u > lo) & (u < hi)], [hi]])
-        # evaluate the polyline at lo/hi by interpolation (jumps: vertical, zero measure)
-        vl = np.interp(lo, u, v)
-        vh = np.interp(hi, u, v)
-        inner = (u > lo) & (u < hi)
-        vg = np.concatenate([[vl], v[inner], [vh]])
-        return float(np.trapezoid(vg, grid) / (hi - lo))
-
     # -------------------------------------------------------------- tables
     def events(self) -> pd.DataFrame:
         kind = np.where(self.ev_kind == EV_BREAK, "break", "attach")
@@ -175,13 +163,20 @@ class Trajectory:
             }
         )
 
+    def window_mean(self, u, values, lo: float) -> float:
+        """Mean of a polyline of this trajectory over [lo, u_end] by frontpile.analysis.mean_over_u
+        (the one rule for a curve's average); NaN when the window is empty (u_end <= lo)."""
+        from .analysis.phase4 import mean_over_u  # lazy: the engine's import does not pull in scipy.stats
+
+        return mean_over_u(u, values, lo, self.u_end) if self.u_end > lo else float("nan")
+
     def summary(self) -> dict:
         u, F, n = self.polyline()
         lo = 0.5 * self.params.L
         return {
             "F_max_pN": float(F.max()),
-            "F_mean_pN": self.mean_over_u(u, F, lo, self.u_end),
-            "A_mean_nm": self.mean_over_u(u, n * self.params.d, lo, self.u_end),
+            "F_mean_pN": self.window_mean(u, F, lo),
+            "A_mean_nm": self.window_mean(u, n * self.params.d, lo),
             "n_breaks": int(np.sum(self.ev_kind == EV_BREAK)),
             "n_attachments": int(np.sum(self.ev_kind == EV_ATTACH)),
             "n_events": int(len(self.ev_u)),
