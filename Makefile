@@ -72,14 +72,14 @@ paper: $(STAMP)  ## full reproduction: every figure and the paper check -> resul
 	$(SNAKEMAKE) --profile profiles/default
 	$(SNAKEMAKE) --profile profiles/default --report results/report.html
 
-quick: $(STAMP)  ## quick scene set (a few minutes on 2 cores) -> results/quick/, report -> results/quick/report.html
+quick: $(STAMP)  ## quick scene set (minutes on 2 cores) -> results/quick/, report -> results/quick/report.html
 	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml --report results/quick/report.html
 
-bench: $(STAMP)  ## speed against error (~20-25 min on 2 cores) -> results/bench/ (tables, figures, bench.md)
+bench: $(STAMP)  ## speed against error (tens of minutes on 2 cores) -> results/bench/ (tables, figures, bench.md)
 	$(SNAKEMAKE) --profile profiles/default bench
 
-faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (42 min more)
+faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (the paper's counts at L = 1000 d and in the Bell scenes)
 	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml --report results/report.html
 

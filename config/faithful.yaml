@@ -4,11 +4,8 @@
 # Overlaid on config/config.yaml, into the same results/ tree:
 #   snakemake --profile profiles/default --configfile config/faithful.yaml
 # After `make paper` this runs only the extra batches (batch sizes are unchanged) and then redraws
-# the figures and the paper check. Per-trajectory costs (2026-12-14, 2 jobs at a time on the
-# 2-core machine; `wall_s` of results/data/stats averaged per scene): L = 1000 d thin 15.2 s, thick 15.2 s; Bell L = 150-500 d 7.7 s on average, Bell
-# L = 150 d (bell_E) 0.16 s. The extra 70 + 70 + 270 + 1080 trajectories are about 4400 core
-# seconds. Measured right after `make paper` on the idle 2-core machine (2026-12-14, a clean
-# clone): 199 jobs in 42:22.
+# the figures and the paper check. What it costs: the `wall_s` column of results/data/stats gives
+# each trajectory's core-seconds per scene (docs/findings.md's run block sums them for a run).
 scenes:
   thin_L_long:
     trajectories: 100

@@ -1,7 +1,7 @@
 # Snakemake 9 profile for running frontpile's workflow on a SLURM cluster.
 #
 #   snakemake --profile profiles/slurm --workflow-profile none ...
-#                                (needs: pip install snakemake-executor-plugin-slurm)
+#                                (the plugin is in requirements/lock.txt: `make venv` installs it)
 #
 # `--workflow-profile none` matters: snakemake otherwise also applies profiles/default (the local
 # profile: a workflow's profiles/default is used implicitly and wins over --profile key by key),
