@@ -28,3 +28,4 @@ tables, meta = run_batch(spec, operator=op, log=log)
 meta = provenance(**meta)
 for name in TABLES:
     write_parquet(tables[name], getattr(snakemake.output, name), meta)  # noqa: F821
+log.info("wrote " + ", ".join(f"{name}: {len(tables[name])} rows" for name in TABLES))
