@@ -31,7 +31,7 @@ from .geometry import affine, energy_matrix, ext2
 from .kinetics import (at_threshold, attach_gate2, attach_rate, break_rate, break_root, has_break_rate,
                        pending_avalanche, rate_horizon)
 from .layout import (C_D, C_ECUT, C_FB, C_K, C_KBT, C_KOFF, C_KON, C_TOL, C_V, EV_ATTACH, EV_BREAK,
-                     EV_ROOM_EXTRA, EV_ROOM_PER_SPRING, F_DUMODE, F_LAW, F_MAXPEAKS, F_OFF, I_M, I_NEV, I_PEAKS,
+                     EV_ROOM_EXTRA, EV_ROOM_PER_SPRING, F_DUMODE, F_LAW, F_MAXPEAKS, F_OFF, I_M, I_NEV, I_NWIN, I_PEAKS,
                      PF_BOUND, PF_CUM, PF_QA, PF_QB, PF_QC, PI_KIND, PI_SITE, PI_SPRING, S_U, ST_DONE, ST_FULL,
                      ST_PEAKS, ST_POOL, ST_SINGULAR)
 from .records import snapshots
@@ -261,6 +261,7 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
             return ST_DONE
         u_brk, i_brk, vmax, emax = next_break(law, u, rho, att, exists, site, X, wa, wb, d)
         u_h = horizon(law, u, u_brk, u_stop, d, kon, sig0, vmax, rho, emax)
+        sti[I_NWIN] += 1
         np_ = 0
         tot = 0.0
         if kon > 0:

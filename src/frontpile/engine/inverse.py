@@ -24,7 +24,8 @@ import numpy as np
 from numba import njit
 
 from .blas import mirror_upper, syrk_upper
-from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
+from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
+                     WHY_ILLCOND)
 
 # an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
 ERR_REFACTOR = 1e-11
@@ -101,6 +102,7 @@ def fold(P0, Xs, gam, sti):
             syrk_upper(P0, W, q, -sign)
     mirror_upper(P0)
     sti[I_M] = 0
+    sti[I_NFOLD] += 1
 
 
 @njit(cache=True)
@@ -293,6 +295,7 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
         # went bad) is the inverse rebuilt (O(n^3))
         res = r - apply_K(Sc, cidx, cval, att, k, z)
         stv[S_ERR] = 0.0
+        sti[I_NRES] += 1
         if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
             # up to REFINE_STEPS steps (two O(n^2) passes each) before the O(n^3) rebuild
             ok = False

@@ -98,7 +98,10 @@ I_NORIG = 8  # original springs
 I_WHY = 9  # why ST_SINGULAR (WHY_*)
 I_SLIP = 10  # 1 while slipping (peak count)
 I_NCHK = 11  # drift measurements
-N_STI = 12
+I_NWIN = 12  # windows of the exact loop (passes that pooled candidates; the cost breakdown's counts)
+I_NFOLD = 13  # folds of the stored update terms into P0
+I_NRES = 14  # residual checks (keep_accurate's O(n^2) passes)
+N_STI = 15
 
 # ----------------------------------------------------------------------------- event record evf / evi
 EF_U = 0  # u of the event, nm
