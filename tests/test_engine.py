@@ -12,7 +12,7 @@ from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
 from frontpile.engine.blas import spd_inverse
 from frontpile.engine.geometry import affine
-from frontpile.engine.inverse import fold, system_matrix
+from frontpile.engine.inverse import apply_P, apply_P2, fold, system_matrix
 from frontpile.naive import FullSolver
 from frontpile.operator import build_operator, load_operator
 from frontpile.simulate import LARGE_N, Record, default_check_every, simulate, simulate_batch, trajectory_seed
@@ -400,8 +400,9 @@ def test_online_peak_count_matches_find_peaks():
 
 @pytest.mark.parametrize("n, m", [(7, 1), (64, 48), (130, 17)])
 def test_fold_is_the_signed_rank_k_update(n, m):
-    """fold() (two BLAS dsyrk calls on the upper triangle, then a mirror) equals
-    P0 - sum_s gam_s x_s x_s^T for mixed-sign gam, and leaves P0 exactly symmetric."""
+    """fold() (two BLAS dsyrk calls on the upper triangle) leaves in P0's upper triangle
+    P0 - sum_s gam_s x_s x_s^T for mixed-sign gam; apply_P and apply_P2 (reading that triangle)
+    give the columns of the updated P, apply_P2 bit-identical to two apply_P calls."""
     rng = np.random.default_rng(n + m)
     A = rng.standard_normal((n, n))
     P0 = A @ A.T + n * np.eye(n)
@@ -414,8 +415,28 @@ def test_fold_is_the_signed_rank_k_update(n, m):
     got = P0.copy()
     fold(got, Xs, gam, sti)
     assert sti[L.I_M] == 0
-    assert np.array_equal(got, got.T)
-    assert np.abs(got - want).max() <= 1e-13 * np.abs(want).max()
+    iu = np.triu_indices(n)
+    assert np.abs(got[iu] - want[iu]).max() <= 1e-13 * np.abs(want).max()
+    # columns from the upper triangle only (the lower one is stale: poison it)
+    got[np.tril_indices(n, -1)] = np.nan
+    ci = np.array([n // 2, -1, 0], np.int64)
+    cv = np.array([0.5, 9.0, -1.5])
+    di = np.array([n - 1], np.int64)
+    dv = np.array([2.0])
+    c = np.zeros(n)
+    c[0] += -1.5
+    c[n // 2] += 0.5
+    d = np.zeros(n)
+    d[n - 1] = 2.0
+    k = 3  # the extra rows as fresh terms on the folded P0
+    Pk = want - (Xs[m:m + k].T * gam[m:m + k]) @ Xs[m:m + k]
+    x1, x2, y1, y2 = (np.zeros(n) for _ in range(4))
+    apply_P(got, Xs[m:], gam[m:], k, ci, cv, x1)
+    apply_P(got, Xs[m:], gam[m:], k, di, dv, x2)
+    apply_P2(got, Xs[m:], gam[m:], k, ci, cv, di, dv, y1, y2)
+    assert np.abs(x1 - Pk @ c).max() <= 1e-12 * np.abs(Pk).max()
+    assert np.abs(x2 - Pk @ d).max() <= 1e-12 * np.abs(Pk).max()
+    assert np.array_equal(x1, y1) and np.array_equal(x2, y2)
 
 
 @pytest.mark.parametrize("n", [1, 7, 300])

@@ -86,7 +86,7 @@ def compliance_block(i, cidx, cval, P0, Xs, gam, m):
                     continue
                 for b in range(di.shape[0]):
                     if di[b] >= 0:
-                        s += cv[a] * dv[b] * P0[ci[a], di[b]]
+                        s += cv[a] * dv[b] * P0[min(ci[a], di[b]), max(ci[a], di[b])]  # upper triangle
             for t in range(m):
                 s -= gam[t] * sparse_dot(ci, cv, Xs[t]) * sparse_dot(di, dv, Xs[t])
             g[2 * c + e] = s

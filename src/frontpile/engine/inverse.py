@@ -58,18 +58,28 @@ def has_entries(ci):
 
 
 @njit(cache=True)
+def add_P0_row(P0, j, w, out):
+    """out += w P0[j, :] from the upper triangle of P0 (row j from column j left of the diagonal,
+    row j itself from the diagonal on): the same values as the full row of the symmetric P0."""
+    n = P0.shape[0]
+    for t in range(j):
+        out[t] += w * P0[t, j]
+    row = P0[j]
+    for t in range(j, n):
+        out[t] += w * row[t]
+
+
+@njit(cache=True)
 def apply_P(P0, Xs, gam, m, ci, cv, out):
-    """out = P c for a sparse c (indices ci, values cv), P = P0 - sum_s gam_s x_s x_s^T."""
+    """out = P c for a sparse c (indices ci, values cv), P = P0 - sum_s gam_s x_s x_s^T (P0 read
+    from its upper triangle)."""
     n = P0.shape[0]
     for t in range(n):
         out[t] = 0.0
     for a in range(ci.shape[0]):
         j = ci[a]
         if j >= 0:
-            w = cv[a]
-            row = P0[j]
-            for t in range(n):
-                out[t] += w * row[t]
+            add_P0_row(P0, j, cv[a], out)
     for s in range(m):
         coef = gam[s] * sparse_dot(ci, cv, Xs[s])
         if coef != 0.0:
@@ -79,9 +89,45 @@ def apply_P(P0, Xs, gam, m, ci, cv, out):
 
 
 @njit(cache=True)
+def apply_P2(P0, Xs, gam, m, ci, cv, di, dv, out, out2):
+    """out = P c and out2 = P d in one pass over the stored terms (each term read once): every
+    entry is summed in the same order as by two calls of :func:`apply_P`."""
+    n = P0.shape[0]
+    for t in range(n):
+        out[t] = 0.0
+        out2[t] = 0.0
+    for a in range(ci.shape[0]):
+        j = ci[a]
+        if j >= 0:
+            add_P0_row(P0, j, cv[a], out)
+    for a in range(di.shape[0]):
+        j = di[a]
+        if j >= 0:
+            add_P0_row(P0, j, dv[a], out2)
+    for s in range(m):
+        xs = Xs[s]
+        coef = gam[s] * sparse_dot(ci, cv, xs)
+        coef2 = gam[s] * sparse_dot(di, dv, xs)
+        if coef != 0.0 and coef2 != 0.0:
+            for t in range(n):
+                out[t] -= coef * xs[t]
+                out2[t] -= coef2 * xs[t]
+        elif coef != 0.0:
+            for t in range(n):
+                out[t] -= coef * xs[t]
+        elif coef2 != 0.0:
+            for t in range(n):
+                out2[t] -= coef2 * xs[t]
+
+
+@njit(cache=True)
 def fold(P0, Xs, gam, sti):
     """Fold the stored rank-1 terms into P0: P0 -= sum_s gam_s x_s x_s^T, as two symmetric rank-k
-    updates (terms with gam > 0 and with gam < 0, each scaled by sqrt|gam|), then mirrored."""
+    updates (terms with gam > 0 and with gam < 0, each scaled by sqrt|gam|) of P0's upper triangle.
+
+    The strict lower triangle is not mirrored (that copy cost as much as the two updates at n = 2000):
+    after a fold only the upper triangle of P0 is current, and every reader takes P0 from it
+    (:func:`add_P0_row`; :func:`keep_accurate` mirrors before a refinement, which needs the full P0)."""
     m = sti[I_M]
     if m == 0:
         return
@@ -100,7 +146,6 @@ def fold(P0, Xs, gam, sti):
                 q += 1
         if q > 0:
             syrk_upper(P0, W, q, -sign)
-    mirror_upper(P0)
     sti[I_M] = 0
     sti[I_NFOLD] += 1
 
@@ -230,6 +275,9 @@ def change_spring(i, sigma, Dx, opr, inv, stv, sti):
     g_y = 0.0
     done_x = False
     done_y = False
+    both = has_entries(cidx[i, 0]) and has_entries(cidx[i, 1])
+    if both:  # both columns in one pass over the stored terms; the y column gets the x term below
+        apply_P2(P0, Xs, gam, sti[I_M], cidx[i, 0], cval[i, 0], cidx[i, 1], cval[i, 1], xbuf[0], xbuf[1])
     for c in range(2):
         ci = cidx[i, c]
         cv = cval[i, c]
@@ -237,7 +285,14 @@ def change_spring(i, sigma, Dx, opr, inv, stv, sti):
             continue
         x = xbuf[c]
         m = sti[I_M]
-        apply_P(P0, Xs, gam, m, ci, cv, x)
+        if not both:
+            apply_P(P0, Xs, gam, m, ci, cv, x)
+        elif c == 1:  # the term the x column just added, last, as apply_P would subtract it
+            coef = gam[m - 1] * sparse_dot(ci, cv, Xs[m - 1])
+            if coef != 0.0:
+                xs = Xs[m - 1]
+                for t in range(x.shape[0]):
+                    x[t] -= coef * xs[t]
         cx = sparse_dot(ci, cv, x)
         den = 1.0 + sigma * cx
         if not den > 1e-13:
@@ -299,6 +354,7 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
         if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
             # up to REFINE_STEPS steps (two O(n^2) passes each) before the O(n^3) rebuild
             ok = False
+            mirror_upper(P0)  # refine takes the full P0 (BLAS dgemv)
             for _ in range(REFINE_STEPS):
                 refine(P0, Xs, gam, sti, z, res)
                 res = r - apply_K(Sc, cidx, cval, att, k, z)
