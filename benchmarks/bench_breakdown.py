@@ -238,7 +238,7 @@ def measure(N: int, H_d: float, law: str, engine: str, span_d: float | None) -> 
     rho = cst[L.C_FB] / k
     rng = np.random.default_rng(0)
     out = {"N": N, "n": n, "H_d": H_d, "law": law, "engine": engine, "u_max_d": u_max / d, "events": nev,
-           "windows": nwin, "folds": nfold, "checks": nres, "cpu_s": cpu, "chunks": chunks, "m_store": mu,
+           "windows": nwin, "folds": nfold, "checks": nres, "rebuilds": int(sti[L.I_NREF]), "cpu_s": cpu, "chunks": chunks, "m_store": mu,
            "us_event": cpu / nev * 1e6}
     with threadpool_limits(1):
         Pc = P0.copy()
@@ -315,15 +315,17 @@ def markdown(rows, rates, m, elapsed, label) -> str:
              f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}, numba {m['numba']}; CPU time of "
              f"one core; this run took {elapsed:.0f} s. Trajectory: seed 0, k_on0 = 3 /s, from u = 0 to the "
              "span given (1.4 L for N = 151). Parts: us per event (step timed alone on the trajectory's "
-             "final state x how often the trajectory ran it per event); rest = total - the parts.", "",
-             "| N | n | H/d | law | engine | span (d) | events | windows / event | total us / event | "
+             "final state x how often the trajectory ran it per event); rest = total - the parts (it holds the "
+             "rebuilds of the inverse, O(n^3), that the error bound asked for, and the cache misses of the "
+             "running loop).  N = 2001 has no stepped rows (a minute a point on a shared core).", "",
+             "| N | n | H/d | law | engine | span (d) | events | windows / event | rebuilds (in rest) | total us / event | "
              + " | ".join(PARTS) + " | fold GFlop/s (dsyrk rate) |",
-             "|---" * (11 + len(PARTS)) + "|"]
+             "|---" * (12 + len(PARTS)) + "|"]
     rate = {rr["n"]: rr["dsyrk"] for rr in rates}
     for r in rows:
         ref = rate.get(r["n"])
         lines.append(f"| {r['N']} | {r['n']} | {r['H_d']:g} | {r['law']} | {r['engine']} | {r['u_max_d']:.0f} | "
-                     f"{r['events']} | {r['windows'] / r['events']:.2f} | {r['us_event']:.1f} | "
+                     f"{r['events']} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "
                      + " | ".join(f(r[p]) for p in PARTS)
                      + f" | {r['fold_gflops']:.1f}" + (f" ({ref:.1f})" if ref else "") + " |")
     lines += ["", "This core's BLAS-3 rate (scipy.linalg.blas, Fortran order, one thread; GFlop/s, dsyrk "

@@ -319,13 +319,18 @@ def change_spring(i, sigma, Dx, opr, inv, stv, sti):
     if done_x:
         cix = cidx[i, 0]
         cvx = cval[i, 0]
-        px = xbuf[0] / den_x
-        if done_y:
-            px -= g_y * sparse_dot(cix, cvx, xbuf[1]) * xbuf[1]
+        # px = P' c_x after both terms, in place of the x column (already stored in Xs): no temporaries
+        px = xbuf[0]
+        x1 = xbuf[1]
+        cy = g_y * sparse_dot(cix, cvx, x1) if done_y else 0.0
         a0 = -sigma * Dx
         a1 = -sigma * cp[i, 0]
-        z[0] += a0 * px
-        z[1] += a1 * px
+        for t in range(px.shape[0]):
+            v = px[t] / den_x
+            if done_y:
+                v -= cy * x1[t]
+            z[0, t] += a0 * v
+            z[1, t] += a1 * v
         for a in range(cix.shape[0]):
             j = cix[a]
             if j >= 0:
