@@ -12,9 +12,12 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 from . import __version__
 from .engine.layout import (EF_FA, EF_FB, EF_FMAX, EF_FR, EF_SLOPE, EF_U, EI_KIND, EI_NATT, EI_SITE, EI_SPRING,
@@ -129,6 +132,7 @@ class Trajectory:
             u = np.arange(0.0, self.u_end + 0.5 * du, du)
             u = u[u <= self.u_end + 1e-9]
             F, n = self.F_at(u)
+        import pandas as pd  # lazily: a run that writes no table starts ~1 s sooner without it
         return pd.DataFrame(
             {"u_nm": u, "t_s": u / self.params.V, "F_pN": F, "A_nm": n * self.params.d, "n_attached": n}
         )
@@ -147,6 +151,7 @@ class Trajectory:
 
     # -------------------------------------------------------------- tables
     def events(self) -> pd.DataFrame:
+        import pandas as pd  # lazily: a run that writes no table starts ~1 s sooner without it
         kind = np.where(self.ev_kind == EV_BREAK, "break", "attach")
         return pd.DataFrame(
             {
@@ -158,6 +163,7 @@ class Trajectory:
 
     def profiles(self) -> pd.DataFrame:
         """One row per spring per snapshot (force on the body from each spring)."""
+        import pandas as pd  # lazily: a run that writes no table starts ~1 s sooner without it
         ns, N = self.snap.shape[:2]
         if ns == 0:
             return pd.DataFrame(columns=["snapshot", "label", "u_nm", "u_over_L", "spring", "x_nm", "fx_pN",
