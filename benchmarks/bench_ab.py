@@ -101,6 +101,23 @@ def measure(a: str, b: str, case: str, repeats: int, seeds: int, u_max: float | 
             "pair_ratio_q25": float(np.quantile(r, 0.25)), "pair_ratio_q75": float(np.quantile(r, 0.75))}
 
 
+def write_markdown(out: list, a: str, b: str, m: dict) -> None:
+    """The A/B table as block ``bench:ab`` of benchmarks/bench_results.md (appended if missing)."""
+    from bench_breakdown import write_block
+
+    lines = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores, shared: load average "
+             f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = `{a}`, B = `{b}`; CPU time "
+             "of each worker per event, set-up excluded; A and B run the same seeds alternately (A B, then B A) "
+             "and every pair took the same trajectory (event count and last force equal).", "",
+             "| case | u_max | pairs | events / trajectory | A us / event | B us / event | B / A | median pair B / A "
+             "(IQR) |", "|---|---|---|---|---|---|---|---|"]
+    for r in out:
+        lines.append(f"| {r['case']} | {r['u_max']} | {r['pairs']} | {r['events_per_traj']:.0f} | "
+                     f"{r['us_per_event_A']:.1f} | {r['us_per_event_B']:.1f} | {r['ratio_B_over_A']:.3f} | "
+                     f"{r['median_pair_ratio']:.3f} ({r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f}) |")
+    write_block("\n".join(lines) + "\n", "bench:ab", "Engine A/B, interleaved (bench_ab.py)")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--a", required=True, help="source dir of A (the reference), e.g. /work/base/src")
@@ -110,13 +127,20 @@ def main(argv=None):
     ap.add_argument("--seeds", type=int, default=2)
     ap.add_argument("--u-max", type=float, help="grip displacement of every trajectory, nm (default: the case's)")
     ap.add_argument("--out", help="write the results as JSON here")
+    ap.add_argument("--md", action="store_true", help="write the table into benchmarks/bench_results.md (block bench:ab)")
     args = ap.parse_args(argv)
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from benchlib import machine
+
+    m0 = machine()
     out = [measure(args.a, args.b, c, args.repeats, args.seeds, args.u_max) for c in (args.case or list(CASES))]
     for r in out:
         print(f"{r['case']:12s} {r['pairs']:3d} pairs, {r['events_per_traj']:.0f} events/trajectory: "
               f"A {r['us_per_event_A']:.1f} us/event, B {r['us_per_event_B']:.1f} us/event, "
               f"B/A = {r['ratio_B_over_A']:.3f} (median pair {r['median_pair_ratio']:.3f}, "
               f"IQR {r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f})")
+    if args.md:
+        write_markdown(out, args.a, args.b, m0)
     if args.out:
         tmp = Path(args.out).with_suffix(".tmp")
         tmp.write_text(json.dumps(out, indent=1) + "\n")

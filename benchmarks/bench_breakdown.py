@@ -334,12 +334,12 @@ def markdown(rows, rates, m, elapsed, label) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_block(md: str, tag: str) -> None:
+def write_block(md: str, tag: str, title: str = "Cost per event, step by step (bench_breakdown.py)") -> None:
     """Put md in the ``tag`` block of benchmarks/bench_results.md (appended with its heading if missing)."""
     path = ROOT / "benchmarks" / "bench_results.md"
     text = path.read_text()
     if f"<!-- {tag} -->" not in text:
-        text = text.rstrip("\n") + f"\n\n## Cost per event, step by step (bench_breakdown.py)\n\n<!-- {tag} -->\n<!-- /{tag} -->\n"
+        text = text.rstrip("\n") + f"\n\n## {title}\n\n<!-- {tag} -->\n<!-- /{tag} -->\n"
         tmp = path.with_suffix(".md.tmp")
         tmp.write_text(text)
         os.replace(tmp, path)
