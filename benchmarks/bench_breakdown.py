@@ -238,7 +238,8 @@ def measure(N: int, H_d: float, law: str, engine: str, span_d: float | None) -> 
     rho = cst[L.C_FB] / k
     rng = np.random.default_rng(0)
     out = {"N": N, "n": n, "H_d": H_d, "law": law, "engine": engine, "u_max_d": u_max / d, "events": nev,
-           "windows": nwin, "folds": nfold, "checks": nres, "rebuilds": int(sti[L.I_NREF]), "cpu_s": cpu, "chunks": chunks, "m_store": mu,
+           "windows": nwin, "folds": nfold, "checks": nres, "rebuilds": int(sti[L.I_NREF]),
+           "cpu_s": cpu, "chunks": chunks, "m_store": mu,
            "us_event": cpu / nev * 1e6}
     with threadpool_limits(1):
         Pc = P0.copy()
@@ -318,7 +319,8 @@ def markdown(rows, rates, m, elapsed, label) -> str:
              "final state x how often the trajectory ran it per event); rest = total - the parts (it holds the "
              "rebuilds of the inverse, O(n^3), that the error bound asked for, and the cache misses of the "
              "running loop).  N = 2001 has no stepped rows (a minute a point on a shared core).", "",
-             "| N | n | H/d | law | engine | span (d) | events | windows / event | rebuilds (in rest) | total us / event | "
+             "| N | n | H/d | law | engine | span (d) | events | windows / event | rebuilds (in rest) | "
+             "total us / event | "
              + " | ".join(PARTS) + " | fold GFlop/s (dsyrk rate) |",
              "|---" * (12 + len(PARTS)) + "|"]
     rate = {rr["n"]: rr["dsyrk"] for rr in rates}
