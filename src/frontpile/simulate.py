@@ -1,5 +1,10 @@
 """One trajectory of the model: engines ``exact`` (default), ``stepped`` and ``naive``.
 
+The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.solver`): ``dense`` (the
+condensed interface inverse, :mod:`frontpile.engine.inverse`) or ``banded`` (a band Cholesky factor
+of the full strip, :mod:`frontpile.engine.banded`); ``solver="auto"`` picks by a cost model.  The
+store changes no random draw and no recorded column.
+
 >>> from frontpile import make_params
 >>> from frontpile.simulate import simulate
 >>> traj = simulate(make_params({"L": 100, "H": 50, "k_on0": 0}))
@@ -24,6 +29,7 @@ from .engine.pack import EngineState, pack, springs
 from .engine.stepped import run_stepped, seed_rng
 from .operator import Operator, get_operator
 from .params import ModelStateError, ParameterError, Params
+from .solver import choose_solver
 from .trajectory import Record, Trajectory, snapshot_grid, trajectory_seed
 
 __all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_seed", "default_dt", "ENGINES"]
@@ -66,6 +72,53 @@ def initial_inverse(op: Operator, p: Params, exists: np.ndarray) -> np.ndarray:
     return P.copy()
 
 
+_BAND_CACHE: dict = {}
+
+
+def band_operator(p: Params):
+    """The banded operator of p's geometry (built in O(N); the last few kept in memory)."""
+    from .band_operator import build_band_operator
+    from .params import geometry_key
+
+    key = geometry_key(p)
+    op = _BAND_CACHE.get(key)
+    if op is None:
+        op = build_band_operator(p)
+        if len(_BAND_CACHE) > 2:
+            _BAND_CACHE.clear()
+        _BAND_CACHE[key] = op
+    return op
+
+
+def initial_factor(op, p: Params, exists: np.ndarray) -> np.ndarray:
+    """The band Cholesky factor of K_A with every existing spring on its own site (banded store)."""
+    from .engine.banded import band_cholesky, band_system
+
+    if p.grip == "roller" and not exists.any():
+        raise ModelStateError("state not solvable: grip=roller with no spring at all (every spring is a defect)")
+    A = band_system(op.Sc, op.cidx, op.cval, exists, p.k)
+    if not band_cholesky(A):
+        raise ModelStateError(
+            "state not solvable: the strip system is singular at u = 0 "
+            f"(grip={p.grip}, {int(exists.sum())} springs attached)"
+        )
+    return A
+
+
+def _store(p: Params, engine: str, solver: str, operator):
+    """(operator, 'dense' | 'banded') for the run: a given operator decides under solver='auto'."""
+    if operator is not None:
+        kind = "banded" if getattr(operator, "banded", False) else "dense"
+        if solver == "auto":
+            choose_solver(p, engine, kind)  # refuses a banded operator where banded cannot run
+            return operator, kind
+        if choose_solver(p, engine, solver) != kind:
+            raise ParameterError(f"solver={solver}: the operator given is a {kind} one")
+        return operator, kind
+    kind = choose_solver(p, engine, solver)
+    return (band_operator(p) if kind == "banded" else get_operator(p)), kind
+
+
 def _validate_run(p: Params, engine: str, dt, u_max, seed):
     if engine not in ENGINES:
         raise ParameterError(f"engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
@@ -105,6 +158,12 @@ def default_n_updates(n: int) -> int:
     return 48 if n < LARGE_N else 128
 
 
+def default_band_updates(n: int, w: int) -> int:
+    """Stored terms before the band factor is rebuilt (banded store): a rebuild costs ~n w^2 / 2,
+    each stored term ~n per later event, so the cheapest batch grows like w (measured best near 2 w)."""
+    return max(8, 2 * w)
+
+
 def default_check_every(n: int) -> int:
     """Events between the periodic residual checks, for n interface DOFs (see frontpile.engine.inverse):
     each check is two O(n^2) passes over the dense Sc, so large interfaces check less often."""
@@ -124,6 +183,7 @@ def simulate(
     prominence: float | None = None,
     refactor_every: int = 20000,
     n_updates: int | None = None,
+    solver: str = "auto",
 ) -> Trajectory:
     """Simulate one trajectory.
 
@@ -142,7 +202,10 @@ def simulate(
     operator : a condensed operator for p's geometry (default: built or loaded from the cache)
     refactor_every : events between drift checkpoints (a fresh inverse compared with the updated one)
     n_updates : Sherman-Morrison terms stored before they are folded into the inverse (default
-        :func:`default_n_updates`, larger for large interfaces where BLAS runs faster on more terms)
+        :func:`default_n_updates`, larger for large interfaces where BLAS runs faster on more terms;
+        banded store: before the factor is rebuilt, default :func:`default_band_updates`)
+    solver : "auto" (cost model, :func:`frontpile.solver.choose_solver`), "dense" or "banded": the
+        exact engine's store of K_A^-1; it changes no draw and no recorded column
     """
     _validate_run(p, engine, dt, u_max, seed)
     u_max = 1.4 * p.L if u_max is None else float(u_max)
@@ -167,15 +230,21 @@ def simulate(
         from .naive import run_naive
 
         return run_naive(p, dt, seed, u_max, record, stop_after_peaks, progress, prominence)
-    op = operator if operator is not None else get_operator(p)
+    op, kind = _store(p, engine, solver, operator)
     spr = springs(p, u_max)
-    P0 = initial_inverse(op, p, spr.exists)
+    if kind == "banded":
+        P0 = initial_factor(op, p, spr.exists)
+        n_up = default_band_updates(op.n_b, op.w) if n_updates is None else n_updates
+        check = default_check_every(LARGE_N)
+    else:
+        P0 = initial_inverse(op, p, spr.exists)
+        n_up = default_n_updates(op.n_b) if n_updates is None else n_updates
+        check = default_check_every(op.n_b)
     setup_s = time.perf_counter() - t0  # mesh + condensation (or loading them) + initial factorisation
     t1 = time.perf_counter()
     snap_u, snap_label = snapshot_grid(p, record, u_max)
     st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=prominence,
-              n_updates=default_n_updates(op.n_b) if n_updates is None else n_updates,
-              check_every=default_check_every(op.n_b), refactor_every=refactor_every,
+              n_updates=n_up, check_every=check, refactor_every=refactor_every,
               stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u)
     affine(st.z, op.cidx, op.cval, op.cp, st.wa, st.wb)
     F0, slope0, n0 = friction(spr.att, spr.site, op.X, st.wa, st.wb, p.d, p.k, 0.0)
@@ -252,5 +321,7 @@ def _raise_singular(p: Params, st: EngineState):
 
 def simulate_batch(p: Params, seeds, operator: Operator | None = None, **kw) -> list[Trajectory]:
     """Trajectories ``seeds`` of point p, sharing one operator; trajectory i is the same in any batch."""
-    op = operator if operator is not None else get_operator(p)
+    if operator is None:
+        operator = _store(p, kw.get("engine", "exact"), kw.get("solver", "auto"), None)[0]
+    op = operator
     return [simulate(p, seed=int(i), operator=op, **kw) for i in seeds]

@@ -14,10 +14,11 @@ import math
 from numba import njit
 
 from .geometry import affine, friction, most_loaded, reaction
+from .banded import change_spring_band, keep_accurate_band
 from .inverse import change_spring, keep_accurate
 from .kinetics import at_threshold
-from .layout import (C_D, C_FB, C_K, C_TOL, DETACHED, EF_FMAX, EV_BREAK, F_LAW, F_OFF, F_ROLLER, FREE, I_NATT,
-                     I_NBROKEN, I_NEV, I_NORIG, I_WHY, S_UP4, WHY_ROLLER)
+from .layout import (C_D, C_FB, C_K, C_TOL, DETACHED, EF_FMAX, EV_BREAK, F_LAW, F_OFF, F_ROLLER, F_SOLVER, FREE, I_NATT,
+                     I_NBROKEN, I_NEV, I_NORIG, I_WHY, S_UP4, SOLVER_BANDED, WHY_ROLLER)
 from .records import peak_watch, record
 
 
@@ -55,19 +56,28 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
                 sti[I_WHY] = WHY_ROLLER
                 return False
             Dx = X[i] - site[i] * d
-            ok = change_spring(i, -k, Dx, opr, inv, stv, sti)
+            if flg[F_SOLVER] == SOLVER_BANDED:
+                ok = change_spring_band(i, -k, Dx, att, opr, inv, stv, sti)
+            else:
+                ok = change_spring(i, -k, Dx, opr, inv, stv, sti)
             if not ok:
                 return False
             j = detach(i, u, spr, d, off, stv, sti)
         else:
             Dx = X[i] - j * d
-            ok = change_spring(i, k, Dx, opr, inv, stv, sti)
+            if flg[F_SOLVER] == SOLVER_BANDED:
+                ok = change_spring_band(i, k, Dx, att, opr, inv, stv, sti)
+            else:
+                ok = change_spring(i, k, Dx, opr, inv, stv, sti)
             if not ok:
                 return False
             att[i] = True
             site[i] = j
             occ[j + off] = i
-        keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u)
+        if flg[F_SOLVER] == SOLVER_BANDED:
+            keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u)
+        else:
+            keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u)
         affine(z, cidx, cval, cp, wa, wb)
         Fa, sa, na = friction(att, site, X, wa, wb, d, k, u)
         FR = reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u)

@@ -157,21 +157,36 @@ def pack(p: Params, op, P0: np.ndarray, spr: Springs, *, u_max: float, dt, promi
          ) -> EngineState:
     """The state of a compiled run of p on operator op from the attached set ``spr`` at u0, inverse P0.
 
-    ``P0`` (the inverse of K_A for ``spr.att``) is used in place; ``snap_u`` the snapshot grid.
+    ``P0`` (the inverse of K_A for ``spr.att``; for a banded operator, see
+    :mod:`frontpile.band_operator`, the band Cholesky factor of K_A) is used in place; ``snap_u`` the
+    snapshot grid.
     """
     N = p.n_springs
     n = op.n_b
     Xs = np.zeros((n_updates, n))
     gam = np.zeros(n_updates)
     r = op.rhs(spr.att, spr.site, p.k, p.d)
-    z = np.stack([P0 @ r[0], P0 @ r[1]])
+    banded = getattr(op, "banded", False)  # P0 is then the band Cholesky factor (engine.banded)
+    if banded:
+        from .banded import band_solve
+
+        z = r.copy()
+        band_solve(P0, z, 0)
+        absb = np.abs(op.Sc)
+        rows = absb.sum(axis=1)
+        for t in range(1, absb.shape[1]):
+            rows[t:] += absb[:-t, t]
+        scn = float(rows.max()) + 2 * p.k  # |K_A|_inf bound (both triangles of the band)
+    else:
+        z = np.stack([P0 @ r[0], P0 @ r[1]])
+        scn = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k  # |K_A|_inf bound
     xbuf = np.zeros((2, n))
     wa = np.zeros((N, 2))
     wb = np.zeros((N, 2))
-    scn = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k  # |K_A|_inf bound
     cst, flg, stv, sti = constants(p, spr, u_max=u_max, dt=dt, prominence=prominence,
                                    stop_after_peaks=stop_after_peaks, refactor_every=refactor_every,
                                    check_every=check_every, scn=scn, u0=u0)
+    flg[L.F_SOLVER] = L.SOLVER_BANDED if banded else L.SOLVER_DENSE
     snap_u = np.zeros(0) if snap_u is None else snap_u
     snap = np.zeros((len(snap_u), N, L.N_SNAP))
     cap = event_capacity(N)

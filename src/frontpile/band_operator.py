@@ -1,0 +1,150 @@
+"""The banded operator: the strip's full stiffness on its free DOFs, in band storage, built in O(N).
+
+The dense path (:mod:`frontpile.operator`) condenses the bulk onto the interface once per geometry;
+the condensed ``Sc`` is dense, so memory grows as n_b^2 and the build as n_b^2.4.  The banded path
+keeps every free DOF instead: the structured mesh numbers its nodes column by column along x
+(:func:`frontpile.fe.structured_mesh`), so ``K_ff`` (the stiffness with the grip DOFs removed) is a
+band matrix of half-bandwidth ``w`` about 2 (H / h + 1) DOFs, and so is
+``K_A = K_ff + k sum_A C_i^T C_i`` (``w`` is widened to every spring's coupling span).  Its Cholesky
+factor takes n w memory and n w^2 / 2 flops (:mod:`frontpile.engine.banded`).
+
+Band storage, lower: ``band[j, t] = K[j + t, j]`` for t = 0..w (row j of the array is column j of the
+lower triangle; entries past the end are zero), C order, so a column of the factor is contiguous.
+
+The fields mirror :class:`frontpile.operator.Operator` with ``b`` = every free DOF, so the engine's
+spring bookkeeping (``cidx``, ``cval``, ``cp``, ``rhs``) and the grip reaction
+``F = tu u - rb . u_f + ...`` are the same code: ``rb = -K_fp g`` is replaced by the exactly equal
+``K_ff t`` (``t`` = 1 on the free x DOFs; a rigid x-translation loads nothing) and ``tu = rb . t``,
+each a correctly rounded sum (``math.fsum``), as the dense path does with ``Sc``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+
+import numpy as np
+import scipy.sparse as sp
+
+from .operator import Operator, build_mesh, coupling_rows, prescribed_dofs
+from .params import Params, geometry_key
+
+__all__ = ["BandOperator", "build_band_operator", "band_width", "band_from_sparse", "band_dense"]
+
+
+@dataclasses.dataclass
+class BandOperator:
+    """The free-DOF stiffness in lower band storage and the spring coupling (see the module doc)."""
+
+    key: str
+    Sc: np.ndarray  # (n_f, w + 1) lower band of K_ff (named Sc: the engine's operator slot)
+    rb: np.ndarray  # (n_f,) load per unit grip displacement, K_ff t
+    tu: float  # grip self-stiffness t . K_ff t
+    cidx: np.ndarray  # (N, 2, nc) int64 index into the free DOFs, -1 = unused
+    cval: np.ndarray  # (N, 2, nc)
+    cp: np.ndarray  # (N, 2) prescribed part of the spring displacement per unit u
+    X: np.ndarray  # (N,) spring positions
+    b_dofs: np.ndarray  # global DOF of each free DOF
+    n_dof: int
+    setup_s: float = 0.0
+    banded: bool = True
+
+    @property
+    def n_b(self) -> int:
+        """Unknowns of the system (every free DOF)."""
+        return self.Sc.shape[0]
+
+    @property
+    def w(self) -> int:
+        """Half-bandwidth of the stored band."""
+        return self.Sc.shape[1] - 1
+
+    rhs = Operator.rhs  # the same right-hand side with b = the free DOFs
+
+
+def band_width(K: sp.spmatrix, cidx: np.ndarray) -> int:
+    """Half-bandwidth of K plus every spring's coupling C_i^T C_i (indices cidx, -1 unused)."""
+    C = K.tocoo()
+    w = int(np.abs(C.row - C.col).max()) if C.nnz else 0
+    for c in range(cidx.shape[1]):
+        ci = cidx[:, c, :]
+        used = ci >= 0
+        hi = np.where(used, ci, -1).max(axis=1)
+        lo = np.where(used, ci, np.iinfo(np.int64).max).min(axis=1)
+        span = (hi - lo)[used.any(axis=1)]
+        if span.size:
+            w = max(w, int(span.max()))
+    return w
+
+
+def band_from_sparse(K: sp.spmatrix, w: int) -> np.ndarray:
+    """Lower band storage (n, w + 1) of the symmetric K (its lower triangle is read)."""
+    C = sp.tril(K).tocoo()
+    band = np.zeros((K.shape[0], w + 1))
+    off = C.row - C.col
+    if off.size and off.max() > w:
+        raise ValueError(f"band_from_sparse: an entry lies {off.max()} off the diagonal, beyond w = {w}")
+    np.add.at(band, (C.col, off), C.data)
+    return band
+
+
+def band_dense(band: np.ndarray) -> np.ndarray:
+    """The dense symmetric matrix of a lower band (tests and small checks only)."""
+    n, w1 = band.shape
+    A = np.zeros((n, n))
+    for t in range(w1):
+        j = np.arange(n - t)
+        A[j + t, j] = band[j, t]
+        A[j, j + t] = band[j, t]
+    return A
+
+
+def _translation_load(K_ff: sp.csr_matrix, xfree: np.ndarray):
+    """(rb, tu) = (K_ff t, t . K_ff t), t = 1 on the free x DOFs, each entry a correctly rounded sum."""
+    S = K_ff[:, xfree].tocsr()
+    rb = np.array([math.fsum(S.data[S.indptr[a]: S.indptr[a + 1]]) for a in range(S.shape[0])])
+    return rb, float(math.fsum(rb[xfree]))
+
+
+def _coupling(rows, pos_f, gval, N):
+    """cidx, cval, cp of the springs' rows (node lists and weights) on the free DOFs."""
+    nc = max(len(n) for n, _ in rows)
+    cidx = -np.ones((N, 2, nc), np.int64)
+    cval = np.zeros((N, 2, nc))
+    cp = np.zeros((N, 2))
+    for s, (nodes, wts) in enumerate(rows):
+        for c in (0, 1):
+            a = 0
+            for dof, wt in zip(2 * nodes + c, wts):
+                if pos_f[dof] >= 0:
+                    cidx[s, c, a], cval[s, c, a] = pos_f[dof], wt
+                    a += 1
+                else:  # prescribed: contributes wt * g * u
+                    cp[s, c] += wt * gval[dof]
+    return cidx, cval, cp
+
+
+def build_band_operator(p: Params) -> BandOperator:
+    """Mesh and assemble the strip of ``p`` on its free DOFs in band storage (O(N) time and memory)."""
+    from .fe import assemble_stiffness
+
+    t0 = time.perf_counter()
+    mesh = build_mesh(p)
+    pres, g = prescribed_dofs(mesh, p.grip)
+    X, rows = coupling_rows(mesh, p)
+    K = assemble_stiffness(mesh, p.E, p.nu, plane=p.plane).tocsr()
+    is_p = np.zeros(mesh.n_dof, bool)
+    is_p[pres] = True
+    free = np.flatnonzero(~is_p)
+    pos_f = -np.ones(mesh.n_dof, np.int64)
+    pos_f[free] = np.arange(len(free))
+    gval = np.zeros(mesh.n_dof)
+    gval[pres] = g
+    cidx, cval, cp = _coupling(rows, pos_f, gval, len(rows))
+    K_ff = K[free][:, free].tocsr()
+    w = band_width(K_ff, cidx)
+    band = band_from_sparse(K_ff, w)
+    rb, tu = _translation_load(K_ff, np.flatnonzero(free % 2 == 0))
+    return BandOperator(key=geometry_key(p), Sc=band, rb=rb, tu=tu, cidx=cidx, cval=cval, cp=cp, X=X,
+                        b_dofs=free, n_dof=mesh.n_dof, setup_s=time.perf_counter() - t0)

@@ -1,0 +1,102 @@
+"""Which store of K_A^-1 the exact engine uses: ``dense`` (condensed inverse) or ``banded`` (factor).
+
+Both are exact to round-off and give the same trajectory (same seed stream, same events, the same
+record and table columns); they differ in cost.  ``auto`` (the default) picks the one with the lower
+predicted cost per event, from a cost model whose constants were measured on the development machine
+(``benchmarks/crossover.py`` measures them again and writes the crossover table):
+
+* dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
+  into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
+  O(n_b) pool work every event does on either path, ``POOL_S_PER_NB * n_b``;
+* banded (:mod:`frontpile.engine.banded`): one forward and one back substitution of both components
+  over the band factor plus the stored terms and the amortised rebuilds, ``BAND_S_PER_NW * n_f (w + 1)``
+  (n_f free DOFs, w the half-bandwidth), plus the same pool work.
+
+A geometry whose dense store would not fit in memory (``DENSE_BYTES_PER_NB2 * n_b^2`` bytes above
+:func:`available_bytes`) runs banded whatever the costs.  Features the banded store cannot serve
+(:func:`banded_refusal`) keep ``auto`` on dense; a forced ``banded`` refuses in one line.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+
+from .params import ParameterError, Params
+
+__all__ = ["SOLVERS", "choose_solver", "banded_refusal", "predicted_cost", "system_shape"]
+
+SOLVERS = ("auto", "dense", "banded")
+
+# measured on the development machine (2-core x86-64, scipy OpenBLAS, one thread), thin strips
+# H = 10 d, k_on0 d/V = 0.6, marginal cost per event in u = 0.4 L .. 0.8 L (benchmarks/crossover.py)
+DENSE_S_PER_NB2 = 4.0e-11
+BAND_S_PER_NW = 2.0e-9
+POOL_S_PER_NB = 0.0
+#: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
+DENSE_BYTES_PER_NB2 = 77.0
+
+
+def banded_refusal(p: Params, engine: str) -> str | None:
+    """Why the banded store cannot run ``p`` on ``engine`` (one line), or None if it can."""
+    if engine != "exact":
+        return f"engine={engine}: the banded store serves the exact engine only"
+    if p.dU != "spring":
+        return f"dU={p.dU}: needs entries of the inverse (C_i K_A^-1 C_i^T), which the banded store does not keep"
+    return None
+
+
+@functools.lru_cache(maxsize=64)
+def _per_column(H: float, d: float, refine: int, element: str, grading: float, coupling: str, grip: str):
+    from .band_operator import build_band_operator
+    from .params import make_params
+
+    q = make_params({"L": 4 * d, "H": H, "d": d, "refine": refine, "element": element, "grading": grading,
+                     "coupling": coupling, "grip": grip})
+    bo = build_band_operator(q)
+    n_int = int(len({int(j) for j in bo.cidx[bo.cidx >= 0]}))
+    return bo.n_b / 4.0, n_int / 4.0, bo.w
+
+
+def system_shape(p: Params):
+    """(n_b, n_f, w): interface DOFs of the dense store, free DOFs and half-bandwidth of the banded one
+    (from a 4 d strip of the same cross-section, so no large mesh is built)."""
+    nf_per_d, nb_per_d, w = _per_column(p.H, p.d, p.refine, p.element, p.grading, p.coupling, p.grip)
+    nd = p.L / p.d
+    return nb_per_d * nd, nf_per_d * nd, w
+
+
+def predicted_cost(p: Params):
+    """Predicted seconds per event (dense, banded) for ``p``."""
+    n_b, n_f, w = system_shape(p)
+    pool = POOL_S_PER_NB * n_b
+    return DENSE_S_PER_NB2 * n_b * n_b + pool, BAND_S_PER_NW * n_f * (w + 1) + pool
+
+
+def available_bytes() -> float:
+    """Memory this process may use: FRONTPILE_MEM_BYTES if set, else the machine's physical memory."""
+    env = os.environ.get("FRONTPILE_MEM_BYTES")
+    if env:
+        return float(env)
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return float("inf")
+
+
+def choose_solver(p: Params, engine: str, solver: str) -> str:
+    """The store ("dense" or "banded") that runs ``p`` on ``engine`` for the requested ``solver``."""
+    if solver not in SOLVERS:
+        raise ParameterError(f"solver: expected one of {', '.join(SOLVERS)}, got {solver!r}")
+    why = banded_refusal(p, engine)
+    if solver == "banded":
+        if why is not None:
+            raise ParameterError(f"solver=banded: {why}")
+        return "banded"
+    if solver == "dense" or why is not None:
+        return "dense"
+    n_b = system_shape(p)[0]
+    if DENSE_BYTES_PER_NB2 * n_b * n_b > available_bytes():
+        return "banded"
+    dense_s, band_s = predicted_cost(p)
+    return "banded" if band_s < dense_s else "dense"
