@@ -92,12 +92,13 @@ def band_operator(p: Params):
 
 def initial_factor(op, p: Params, exists: np.ndarray) -> np.ndarray:
     """The band Cholesky factor of K_A with every existing spring on its own site (banded store)."""
-    from .engine.banded import band_cholesky, band_system
+    from .engine.band_lapack import pbtrf
+    from .engine.banded import band_system
 
     if p.grip == "roller" and not exists.any():
         raise ModelStateError("state not solvable: grip=roller with no spring at all (every spring is a defect)")
     A = band_system(op.Sc, op.cidx, op.cval, exists, p.k)
-    if not band_cholesky(A):
+    if not pbtrf(A):
         raise ModelStateError(
             "state not solvable: the strip system is singular at u = 0 "
             f"(grip={p.grip}, {int(exists.sum())} springs attached)"

@@ -27,13 +27,17 @@ import math
 import numpy as np
 from numba import njit
 
+from .band_lapack import pbtrf
 from .inverse import ERR_REFACTOR, REFINE_STEPS, RES_TOL, backward_error, has_entries, sparse_dot
 from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 
 @njit(cache=True)
 def band_cholesky(A):
-    """Lower band Cholesky factor of the band A (n x (w + 1)) in place; False if not positive definite."""
+    """Lower band Cholesky factor of the band A (n x (w + 1)) in place; False if not positive definite.
+
+    The plain column algorithm, the reference for LAPACK's blocked dpbtrf (:func:`pbtrf`, ~3x faster),
+    which the store uses."""
     n, w1 = A.shape
     w = w1 - 1
     for j in range(n):
@@ -55,28 +59,39 @@ def band_cholesky(A):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath=True)
 def band_solve(Lf, Y, j0):
-    """Y <- (L L^T)^-1 Y for each row of Y (rows zero before index j0), in place."""
+    """Y <- (L L^T)^-1 Y for both rows of Y (2, n) (rows zero before index j0), in place.
+
+    Both rows share each pass over the factor (memory-bound: ~1.6x faster than one row at a time);
+    fastmath lets the back substitution's dot products vectorise (a different summation order, the
+    same round-off level)."""
     n, w1 = Lf.shape
     w = w1 - 1
-    nr = Y.shape[0]
-    for j in range(j0, n):  # forward: L y = b, column by column
-        d = Lf[j, 0]
+    y0 = Y[0]
+    y1 = Y[1]
+    for j in range(j0, n):  # forward: L y = b, column by column (axpy)
+        dj = 1.0 / Lf[j, 0]
+        a = y0[j] * dj
+        b = y1[j] * dj
+        y0[j] = a
+        y1[j] = b
         kn = min(w, n - 1 - j)
-        for c in range(nr):
-            yj = Y[c, j] / d
-            Y[c, j] = yj
-            if yj != 0.0:
-                for t in range(1, kn + 1):
-                    Y[c, j + t] -= Lf[j, t] * yj
-    for j in range(n - 1, -1, -1):  # backward: L^T x = y
+        row = Lf[j]
+        for t in range(1, kn + 1):
+            y0[j + t] -= row[t] * a
+            y1[j + t] -= row[t] * b
+    for j in range(n - 1, -1, -1):  # backward: L^T x = y (dot products)
         kn = min(w, n - 1 - j)
-        for c in range(nr):
-            s = Y[c, j]
-            for t in range(1, kn + 1):
-                s -= Lf[j, t] * Y[c, j + t]
-            Y[c, j] = s / Lf[j, 0]
+        row = Lf[j]
+        s0 = y0[j]
+        s1 = y1[j]
+        for t in range(1, kn + 1):
+            s0 -= row[t] * y0[j + t]
+            s1 -= row[t] * y1[j + t]
+        dj = 1.0 / row[0]
+        y0[j] = s0 * dj
+        y1[j] = s1 * dj
 
 
 @njit(cache=True)
@@ -159,7 +174,7 @@ def refactor_band(opr, att, k, inv, stv, sti, u, measure=True):
     band, rb, tu, cidx, cval, cp, X = opr
     Lf, Xs, gam, z, r, xbuf = inv
     A = band_system(band, cidx, cval, att, k)
-    if not band_cholesky(A):
+    if not pbtrf(A):
         sti[I_WHY] = WHY_ILLCOND
         return False
     Lf[:, :] = A
