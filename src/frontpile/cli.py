@@ -3,7 +3,7 @@
 ::
 
     frontpile simulate [--set NAME=VALUE]... [--engine exact|stepped|naive] [--dt SECONDS]
-                       [--seed N] [--u-max NM] [--out FILE.parquet] [--plot FILE.png] [--json]
+                       [--solver auto|dense|banded] [--seed N] [--u-max NM] [--out FILE.parquet] [--plot FILE.png] [--json]
     frontpile params [--markdown]
 
 Other tools (the workflow, benchmarks) rely on exactly this contract.  Every input is validated
@@ -72,6 +72,10 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--engine", choices=ENGINES, default="exact",
                      help="exact: event-driven, no time step (default); stepped: the paper's fixed-step "
                      "scheme; naive: stepped with a full FE solve at every step")
+    sim.add_argument("--solver", choices=("auto", "dense", "banded"), default="auto",
+                     help="exact engine's store of the interface inverse: auto (cost model, default), "
+                     "dense (condensed inverse) or banded (band factor of the whole strip, memory linear "
+                     "in L); the trajectory is the same")
     sim.add_argument("--dt", default=None, metavar="SECONDS",
                      help="time step of stepped/naive (default chosen by the simulator; unused by exact)")
     sim.add_argument("--seed", default="0", metavar="N", help="trajectory index i, >= 0 (default 0)")
@@ -104,6 +108,7 @@ class SimulateRequest:
     out: Path | None
     plot: Path | None
     json: bool
+    solver: str = "auto"
 
 
 def _positive_float(option: str, text: str | None, unit: str) -> float | None:
@@ -156,7 +161,11 @@ def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
     u_max = _positive_float("--u-max", args.u_max, "nm")
     out = _output_path("--out", args.out, OUT_SUFFIXES)
     plot = _output_path("--plot", args.plot, PLOT_SUFFIXES)
-    return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json))
+    if args.solver == "banded":
+        from .solver import choose_solver
+
+        choose_solver(params, args.engine, "banded")  # refuses, naming the culprit, before any work
+    return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), args.solver)
 
 
 # ----------------------------------------------------------------------------------- simulate
@@ -230,7 +239,7 @@ def run_simulate(req: SimulateRequest) -> int:
     bar = ProgressBar(label=f"{PROG} {req.engine} seed {req.seed}", enabled=False if req.json else None)
     with bar:
         traj = simulate(req.params, engine=req.engine, dt=req.dt, seed=req.seed, u_max=req.u_max,
-                        record=Record(), progress=bar)
+                        record=Record(), progress=bar, solver=req.solver)
     summary = _jsonable(dict(traj.summary()))
     if req.out is not None:
         from .io import write_parquet_atomic
