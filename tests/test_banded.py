@@ -1,0 +1,171 @@
+"""The banded store (frontpile.band_operator, frontpile.engine.banded) against the dense one.
+
+Same trajectories as the dense engine (deterministic curve to 1e-9, the same event sequence for the
+same seed), the dense path's invariants after every event (force balance, no spring above f_b after
+an avalanche, no drift against fresh factorisations), every feature the exact engine has except the
+attachment energies that need entries of the inverse, which are refused in one line.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from frontpile import make_params
+from frontpile.band_operator import band_dense, build_band_operator
+from frontpile.engine import layout as L
+from frontpile.engine.band_lapack import pbtrf
+from frontpile.engine.banded import band_apply_K, band_cholesky, band_solve, band_system
+from frontpile.engine.inverse import system_matrix
+from frontpile.operator import build_operator
+from frontpile.params import ParameterError
+from frontpile.simulate import simulate
+from frontpile.solver import choose_solver
+
+
+@pytest.mark.parametrize("over", [{}, {"coupling": "patch"}, {"element": "Q9", "grip": "roller"},
+                                  {"refine": 2, "grading": 1.5}])
+def test_band_solution_equals_condensed_solution(over):
+    """K_A u_f = r on the whole strip gives on the interface what the condensed Sc gives, and the
+    grip reaction tu u - rb . u agrees."""
+    p = make_params({"L": 300, "H": 60, **over})
+    bo, op = build_band_operator(p), build_operator(p)
+    assert bo.Sc.shape == (bo.n_b, bo.w + 1) and bo.w < bo.n_b / 10  # no dense n x n anywhere
+    if not over:  # Q4, 7 nodes per column: a node couples 7 + 1 nodes ahead, 2 DOFs each, + 1
+        assert bo.w == 2 * (p.H / p.d + 2) + 1
+    rng = np.random.default_rng(1)
+    att = rng.random(p.n_springs) < 0.7
+    att[0] = True
+    site = np.arange(p.n_springs) + rng.integers(-1, 2, p.n_springs)
+    A = band_system(bo.Sc, bo.cidx, bo.cval, att, p.k)
+    assert pbtrf(A)
+    r = bo.rhs(att, site, p.k, p.d)
+    z = r.copy()
+    band_solve(A, z, 0)
+    rd = op.rhs(att, site, p.k, p.d)
+    zd = np.linalg.solve(system_matrix(op.Sc, op.cidx, op.cval, att, p.k), rd.T).T
+    pos = {int(g): a for a, g in enumerate(bo.b_dofs)}
+    idx = np.array([pos[int(g)] for g in op.b_dofs])
+    assert np.abs(z[:, idx] - zd).max() <= 1e-12 * np.abs(zd).max()
+    for c in range(2):  # reaction per unit: tu - rb . z1 and -rb . z0
+        fb = (bo.tu if c else 0.0) - bo.rb @ z[c]
+        fd = (op.tu if c else 0.0) - op.rb @ zd[c]
+        assert fb == pytest.approx(fd, rel=1e-10, abs=1e-10 * abs(op.tu))
+
+
+def test_band_kernels_equal_dense_algebra():
+    p = make_params({"L": 200, "H": 50})
+    bo = build_band_operator(p)
+    att = np.ones(p.n_springs, bool)
+    A = band_system(bo.Sc, bo.cidx, bo.cval, att, p.k)
+    Ad = band_dense(A)
+    Lf = A.copy()
+    assert band_cholesky(Lf)
+    Lp = A.copy()
+    assert pbtrf(Lp)
+    assert np.abs(Lf - Lp).max() <= 1e-12 * np.abs(Lp).max()
+    Y = np.random.default_rng(0).random((2, bo.n_b))
+    assert np.allclose(band_apply_K(bo.Sc, bo.cidx, bo.cval, att, p.k, Y), Y @ Ad, rtol=1e-13, atol=1e-12)
+    X = Y.copy()
+    band_solve(Lp, X, 0)
+    assert np.abs(X @ Ad - Y).max() <= 1e-11
+    bad = A.copy()
+    bad[3, 0] = -1.0
+    assert not pbtrf(bad) and not band_cholesky(A.copy() * np.r_[[[1.0]] * 3, [[-1.0]], [[1.0]] * (bo.n_b - 4)])
+
+
+@pytest.mark.parametrize("L_d, u_frac", [(150, 1.4), (1000, 0.5)])
+def test_deterministic_curve_equals_dense(L_d, u_frac):
+    p = make_params({"L": 10.0 * L_d, "H": 100, "k_on0": 0})
+    a = simulate(p, solver="banded", u_max=u_frac * p.L)
+    b = simulate(p, solver="dense", u_max=u_frac * p.L)
+    assert len(a.ev_u) == len(b.ev_u) > L_d / 2
+    assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_kind, b.ev_kind)
+    assert np.abs(a.ev_u - b.ev_u).max() <= 1e-9 * p.L
+    # the last few springs hold an almost free strip (the system's condition number explodes): there
+    # the two stores' round-off differs by up to 1e-8 of F (1.5e-6 pN with 2 springs left at 1000 d)
+    held = b.ev_n_attached >= 10
+    assert np.abs(a.ev_F_after - b.ev_F_after)[held].max() <= 1e-9 * max(np.abs(b.ev_F_after).max(), p.f_b)
+
+
+def test_same_seed_same_event_sequence():
+    """Round-off differs between the stores, but not enough to change a thinning decision here."""
+    p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
+    a = simulate(p, solver="banded", seed=2, u_max=1500)
+    b = simulate(p, solver="dense", seed=2, u_max=1500)
+    assert len(a.ev_u) == len(b.ev_u) > 1000
+    for col in ("ev_kind", "ev_spring", "ev_site"):
+        assert np.array_equal(getattr(a, col), getattr(b, col)), col
+    assert np.abs(a.ev_F_after - b.ev_F_after).max() <= 1e-6 * p.f_b
+
+
+@pytest.fixture(scope="module")
+def long_banded():
+    p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
+    return p, simulate(p, solver="banded", seed=7, u_max=2 * p.L, refactor_every=500)
+
+
+def test_banded_invariants_every_event(long_banded):
+    p, tr = long_banded
+    assert tr.summary()["n_events"] > 2000
+    scale = np.maximum(np.abs(tr.ev_F_after), p.f_b)
+    assert np.all(np.abs(tr.ev_F_after - tr.ev_F_reaction) <= 1e-9 * scale)
+    last_of_u = np.r_[tr.ev_u[1:] != tr.ev_u[:-1], True]
+    assert np.all(tr.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))
+    assert np.sum(~last_of_u) > 10
+    assert tr.n_refactor >= 3 and tr.drift < 1e-9
+
+
+@pytest.mark.parametrize("over", [{"breaking": "bell", "k_off0": 1.0}, {"coupling": "patch"},
+                                  {"defects": "3,7,12"}, {"defect_fraction": 0.2, "defect_seed": 5},
+                                  {"element": "Q9"}, {"grip": "roller"}])
+def test_banded_variants_equal_dense(over):
+    p = make_params({"L": 400, "H": 100, **over})
+    u = 100 if p.grip == "roller" else 300
+    a = simulate(p, solver="banded", seed=1, u_max=u)
+    b = simulate(p, solver="dense", seed=1, u_max=u)
+    assert len(a.ev_u) > 20
+    scale = np.maximum(np.abs(a.ev_F_after), p.f_b)
+    assert np.all(np.abs(a.ev_F_after - a.ev_F_reaction) <= 1e-9 * scale)
+    if p.breaking == "threshold":
+        last_of_u = np.r_[a.ev_u[1:] != a.ev_u[:-1], True]
+        assert np.all(a.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))
+    assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_kind, b.ev_kind)
+    assert np.abs(a.ev_F_after - b.ev_F_after).max() <= 1e-6 * p.f_b
+
+
+def test_banded_stops_after_peaks_like_dense():
+    p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
+    a = simulate(p, solver="banded", seed=0, stop_after_peaks=2)
+    b = simulate(p, solver="dense", seed=0, stop_after_peaks=2)
+    assert a.stop_reason == b.stop_reason == "peaks" and a.u_end == pytest.approx(b.u_end, rel=1e-9)
+
+
+def test_refusals_and_choice(monkeypatch):
+    p = make_params({"L": 300, "H": 100, "dU": "relaxed"})
+    with pytest.raises(ParameterError, match="solver=banded: dU=relaxed"):
+        simulate(p, solver="banded")
+    with pytest.raises(ParameterError, match="solver=banded: engine=stepped"):
+        simulate(make_params({"L": 300}), engine="stepped", solver="banded")
+    with pytest.raises(ParameterError, match="solver: expected one of"):
+        simulate(make_params({"L": 300}), solver="sparse")
+    assert choose_solver(p, "exact", "auto") == "dense"  # the culprit keeps auto on dense
+    q = make_params({"L": 1500, "H": 100})
+    assert choose_solver(q, "exact", "auto") == "dense"  # the paper's sizes: dense is faster per event
+    monkeypatch.setenv("FRONTPILE_MEM_BYTES", "1e6")  # the dense store would not fit
+    assert choose_solver(q, "exact", "auto") == "banded"
+    tr = simulate(q, u_max=100)
+    assert tr.summary()["n_events"] > 0
+    assert choose_solver(q, "exact", "dense") == "dense"
+
+
+def test_flag_marks_the_store():
+    from frontpile.engine.pack import pack, springs
+    from frontpile.simulate import initial_factor
+
+    p = make_params({"L": 200, "H": 50})
+    bo = build_band_operator(p)
+    spr = springs(p, 100.0)
+    st = pack(p, bo, initial_factor(bo, p, spr.exists), spr, u_max=100.0, dt=None, prominence=1.0,
+              n_updates=16, check_every=64, refactor_every=1000)
+    assert st.flg[L.F_SOLVER] == L.SOLVER_BANDED and st.z.shape == (2, bo.n_b)
