@@ -169,3 +169,12 @@ def test_flag_marks_the_store():
     st = pack(p, bo, initial_factor(bo, p, spr.exists), spr, u_max=100.0, dt=None, prominence=1.0,
               n_updates=16, check_every=64, refactor_every=1000)
     assert st.flg[L.F_SOLVER] == L.SOLVER_BANDED and st.z.shape == (2, bo.n_b)
+
+
+def test_cli_solver_option(capsys):
+    from frontpile import cli
+
+    assert cli.main(["simulate", "--set", "L=300", "--set", "dU=total", "--solver", "banded"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "solver=banded: dU=total" in err[0]
+    assert cli.main(["simulate", "--set", "L=300", "--solver", "banded", "--u-max", "100", "--json"]) == 0

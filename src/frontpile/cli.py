@@ -239,7 +239,7 @@ def run_simulate(req: SimulateRequest) -> int:
     bar = ProgressBar(label=f"{PROG} {req.engine} seed {req.seed}", enabled=False if req.json else None)
     with bar:
         traj = simulate(req.params, engine=req.engine, dt=req.dt, seed=req.seed, u_max=req.u_max,
-                        record=Record(), progress=bar, solver=req.solver)
+                        record=Record(), progress=bar, **({} if req.solver == "auto" else {"solver": req.solver}))
     summary = _jsonable(dict(traj.summary()))
     if req.out is not None:
         from .io import write_parquet_atomic
