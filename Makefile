@@ -38,7 +38,7 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick bench faithful sensitivity stale prune
+.PHONY: paper quick bench faithful sensitivity extended stale prune
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
 	$(SNAKEMAKE) --profile profiles/default
@@ -58,6 +58,10 @@ faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at 
 sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU choices and a longer window -> results/figures/sensitivity.*
 	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml
 	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml --report results/report.html
+
+extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d, thin (hours: see config/extended.yaml) -> results/figures/size_law.*
+	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml
+	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml --report results/report.html
 
 stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
 	$(PY) workflow/stale.py
