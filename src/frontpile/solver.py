@@ -7,10 +7,10 @@ predicted cost per event, from a cost model whose constants were measured on the
 
 * dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
   into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
-  O(n_b) pool work every event does on either path, ``POOL_S_PER_NB * n_b``;
+  O(n_b) work of the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``;
 * banded (:mod:`frontpile.engine.banded`): one forward and one back substitution of both components
   over the band factor plus the stored terms and the amortised rebuilds, ``BAND_S_PER_NW * n_f (w + 1)``
-  (n_f free DOFs, w the half-bandwidth), plus the same pool work.
+  seconds (n_f free DOFs, w the half-bandwidth; the pool work is small beside it and included).
 
 A geometry whose dense store would not fit in memory (``DENSE_BYTES_PER_NB2 * n_b^2`` bytes above
 :func:`available_bytes`) runs banded whatever the costs.  Features the banded store cannot serve
@@ -28,11 +28,14 @@ __all__ = ["SOLVERS", "choose_solver", "banded_refusal", "predicted_cost", "syst
 
 SOLVERS = ("auto", "dense", "banded")
 
-# measured on the development machine (2-core x86-64, scipy OpenBLAS, one thread), thin strips
-# H = 10 d, k_on0 d/V = 0.6, marginal cost per event in u = 0.4 L .. 0.8 L (benchmarks/crossover.py)
-DENSE_S_PER_NB2 = 4.0e-11
-BAND_S_PER_NW = 2.0e-9
-POOL_S_PER_NB = 0.0
+# fitted to the crossover bench (benchmarks/bench_crossover.py, benchmarks/bench_results.md:
+# 2026-12-16, AMD EPYC 2 cores shared with other work, load average 5-9; CPU ms of the worker):
+# thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per event in u = 1000..2000 nm at
+# L = 150-1000 d; dense 0.024, 0.066, 0.125, 0.512 ms, banded 0.317, 0.664, 1.096, 2.366 ms.
+# With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin) the two meet near L = 5000 d.
+DENSE_S_PER_NB2 = 1.04e-10
+POOL_S_PER_NB = 4.7e-8
+BAND_S_PER_NW = 3.9e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
 
@@ -69,8 +72,7 @@ def system_shape(p: Params):
 def predicted_cost(p: Params):
     """Predicted seconds per event (dense, banded) for ``p``."""
     n_b, n_f, w = system_shape(p)
-    pool = POOL_S_PER_NB * n_b
-    return DENSE_S_PER_NB2 * n_b * n_b + pool, BAND_S_PER_NW * n_f * (w + 1) + pool
+    return DENSE_S_PER_NB2 * n_b * n_b + POOL_S_PER_NB * n_b, BAND_S_PER_NW * n_f * (w + 1)
 
 
 def available_bytes() -> float:
