@@ -101,13 +101,13 @@ def render() -> str:
     md = [f"Measured {dates[0]} to {dates[-1]} on {any_row['cpu']} ({any_row['cores']} cores, shared: load "
           f"average {min(loads):.1f}-{max(loads):.1f} at the workers' starts), commit {any_row['git_commit']}, "
           f"numpy {any_row['numpy']}, numba {any_row['numba']}; one worker process per cell, `nice`d.",
-          f"Thin strip (H = 10 d), k_on0 d/V = 0.6, node Q4, seed 0, run to u = {any_row['u_max']:g} nm; "
-          f"cost per event in u = {any_row['u_lo']:g}..{any_row['u_max']:g} nm (CPU ms of the worker; wall ms "
-          "in brackets); setup = operator (dense: condensed, banded: band of the full strip) from scratch; "
-          "memory = peak RSS of the worker.", "",
-          "| L / d | dense setup (s) | dense memory (MB) | dense ms / event | banded setup (s) | banded memory (MB) "
-          "| banded ms / event | banded / dense per event | total from scratch dense / banded (s) |",
-          "|---|---|---|---|---|---|---|---|---|"]
+          "Thin strip (H = 10 d), k_on0 d/V = 0.6, node Q4, seed 0, run to u = u_max; cost per event in the "
+          "window u_lo..u_max (CPU ms of the worker; wall ms in brackets; the same window for both stores); "
+          "setup = operator (dense: condensed, banded: band of the full strip) from scratch, CPU s; memory = "
+          "peak RSS of the worker; total = setup + run, CPU s (wall s in brackets).", "",
+          "| L / d | window u (nm) | dense setup (s) | dense memory (MB) | dense ms / event | banded setup (s) "
+          "| banded memory (MB) | banded ms / event | banded / dense per event | total from scratch dense / banded (s) |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     for L_d in Ls:
         d, b = rows.get((L_d, "dense")), rows.get((L_d, "banded"))
 
@@ -117,10 +117,14 @@ def render() -> str:
             return [f"{r['build_cpu_s']:.1f}", f"{r['peak_rss_mb']:.0f}",
                     f"{r['ms_per_event_cpu']:.3f} ({r['ms_per_event_wall']:.3f})"]
 
-        ratio = f"{b['ms_per_event_cpu'] / d['ms_per_event_cpu']:.1f}" if d and b else "-"
-        tot = f"{d['total_cpu_s']:.0f}" if d else "-"
-        tot += " / " + (f"{b['total_cpu_s']:.0f}" if b else "-")
-        md.append(f"| {L_d} | " + " | ".join(cells(d) + cells(b) + [ratio, tot]) + " |")
+        ratio = f"{b['ms_per_event_cpu'] / d['ms_per_event_cpu']:.2f}" if d and b else "-"
+
+        def total(r):
+            return f"{r['total_cpu_s']:.0f} ({r['total_wall_s']:.0f})" if r else "-"
+
+        r = d or b
+        window = f"{r['u_lo']:g}..{r['u_max']:g}"
+        md.append(f"| {L_d} | {window} | " + " | ".join(cells(d) + cells(b) + [ratio, total(d) + " / " + total(b)]) + " |")
     text = "\n".join(md) + "\n"
     sys.path.insert(0, str(HERE))
     from benchlib import update_readme

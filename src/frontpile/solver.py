@@ -28,14 +28,17 @@ __all__ = ["SOLVERS", "choose_solver", "banded_refusal", "predicted_cost", "syst
 
 SOLVERS = ("auto", "dense", "banded")
 
-# fitted to the crossover bench (benchmarks/bench_crossover.py, benchmarks/bench_results.md:
-# 2026-12-16, AMD EPYC 2 cores shared with other work, load average 5-9; CPU ms of the worker):
-# thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per event in u = 1000..2000 nm at
-# L = 150-1000 d; dense 0.024, 0.066, 0.125, 0.512 ms, banded 0.317, 0.664, 1.096, 2.366 ms.
-# With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin) the two meet near L = 5000 d.
+# fitted to the crossover bench (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
+# table in benchmarks/bench_results.md: 2026-12-16, Intel Xeon 2 cores shared with other work, load
+# average 3-10; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per
+# event in u = 1000..2000 nm.  Dense at L = 150-2000 d: 0.024, 0.066, 0.125, 0.512, 1.935 ms, fitted
+# by the two terms below (1.85 ms predicted at 2000 d).  Banded: 3.7e-9 s per n_f (w + 1) at 150 d
+# rising to 4.9e-9 at 5000 d (14.1 ms; 5.7e-9 at 10000 d: the factor outgrows the caches); the
+# constant is the 5000 d one, where the two meet.  With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin)
+# the predicted crossover is L = 6500 d; below it auto keeps dense.
 DENSE_S_PER_NB2 = 1.04e-10
 POOL_S_PER_NB = 4.7e-8
-BAND_S_PER_NW = 3.9e-9
+BAND_S_PER_NW = 4.9e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
 
