@@ -32,8 +32,13 @@ METADATA_KEY = b"frontpile"
 
 
 @contextlib.contextmanager
-def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+def atomic_path(path: str | os.PathLike, suffix: str = ".tmp") -> Iterator[Path]:
     """Yield a temporary path beside ``path``; on success move it onto ``path``, else delete it.
+
+    The one atomic writer of the project (tables, text, figures, operators): the directory is
+    created if needed, and the file gets ordinary permissions (``0666`` minus the umask, not
+    ``mkstemp``'s ``0600``).  ``suffix`` ends the temporary name, for writers that choose the
+    format by extension (``np.savez`` appends ``.npz`` to any other name).
 
     Examples
     --------
@@ -46,7 +51,8 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """
     path = Path(path)
     directory = path.parent if str(path.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=directory)
     os.close(fd)
     tmp = Path(tmp)
     try:
@@ -77,7 +83,7 @@ def write_parquet_atomic(df, path: str | os.PathLike, metadata: Mapping[str, Any
     df : pandas.DataFrame
         the table (the index is not stored).
     path : path-like
-        the target; its directory must exist.
+        the target; its directory is created if needed.
     metadata : mapping of str to str
         stored as JSON under the schema-metadata key ``b"frontpile"``; non-string values are
         JSON-encoded first.
