@@ -32,5 +32,4 @@ figures:
       series:
         "L = 150-1000 d (paper run)": [thin_L, thin_L_long]
         "L = 1000-5000 d": [thin_L_extended]
-      paper_slope:
-        - {H: 100, slope: 0.0073}
+      paper_slope: [slope_thin]   # the paper check whose value is the paper's thin slope
