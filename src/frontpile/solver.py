@@ -7,7 +7,8 @@ predicted cost per event, from a cost model whose constants were measured on the
 
 * dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
   into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
-  O(n_b) work of the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``;
+  O(n_b) work of the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``; past
+  ``DENSE_BIG_NB`` (the inverse outgrows the caches) a measured power law;
 * banded (:mod:`frontpile.engine.banded`): one forward and one back substitution of both components
   over the band factor plus the stored terms and the amortised rebuilds, ``BAND_S_PER_NW * n_f (w + 1)``
   seconds (n_f free DOFs, w the half-bandwidth; the pool work is small beside it and included).
@@ -32,12 +33,17 @@ SOLVERS = ("auto", "dense", "banded")
 # table in benchmarks/bench_results.md: 2026-12-16, Intel Xeon 2 cores shared with other work, load
 # average 3-10; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per
 # event in u = 1000..2000 nm.  Dense at L = 150-2000 d: 0.024, 0.066, 0.125, 0.512, 1.935 ms, fitted
-# by the two terms below (1.85 ms predicted at 2000 d).  Banded: 3.7e-9 s per n_f (w + 1) at 150 d
-# rising to 4.9e-9 at 5000 d (14.1 ms; 5.7e-9 at 10000 d: the factor outgrows the caches); the
-# constant is the 5000 d one, where the two meet.  With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin)
-# the predicted crossover is L = 6500 d; below it auto keeps dense.
+# by the two terms below up to n_b = DENSE_BIG_NB (1.85 ms predicted at 2000 d); at 5000 d it took
+# 54 ms (the 800 MB inverse far outgrows the caches; a loaded machine, nice 19), so beyond
+# DENSE_BIG_NB the cost grows as n_b^DENSE_BIG_EXP from the 2000 d value.  Banded: 3.7e-9 s per
+# n_f (w + 1) at 150 d rising to 4.9e-9 at 5000 d (14.1 ms; 5.7e-9 at 10000 d); the constant is the
+# 5000 d one.  With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin) the predicted crossover is
+# L = 3000 d; below it auto keeps dense.
 DENSE_S_PER_NB2 = 1.04e-10
 POOL_S_PER_NB = 4.7e-8
+DENSE_BIG_NB = 4000
+DENSE_BIG_S = 1.935e-3  # measured at n_b = DENSE_BIG_NB
+DENSE_BIG_EXP = 3.63  # log(54 / 1.935) / log(2.5): 2000 d to 5000 d
 BAND_S_PER_NW = 4.9e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
@@ -75,7 +81,11 @@ def system_shape(p: Params):
 def predicted_cost(p: Params):
     """Predicted seconds per event (dense, banded) for ``p``."""
     n_b, n_f, w = system_shape(p)
-    return DENSE_S_PER_NB2 * n_b * n_b + POOL_S_PER_NB * n_b, BAND_S_PER_NW * n_f * (w + 1)
+    if n_b <= DENSE_BIG_NB:
+        dense = DENSE_S_PER_NB2 * n_b * n_b + POOL_S_PER_NB * n_b
+    else:
+        dense = DENSE_BIG_S * (n_b / DENSE_BIG_NB) ** DENSE_BIG_EXP
+    return dense, BAND_S_PER_NW * n_f * (w + 1)
 
 
 def available_bytes() -> float:
