@@ -6,14 +6,16 @@
 # results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
 # run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
 #
-# Run time, estimated from measured costs (benchmarks/bench_results.md, "Dense against banded store";
-# the workflow runs the dense store, the faster per event at every L here, see frontpile.solver):
-# a thin trajectory has ~N events to detach and then ~1.2 events per nm of u per 1000 springs
-# (3400 events to u = 2000 nm at 1000 d, measured), so to u = L: 5000 d ~3e5 events x ~5 ms (dense,
-# marginal, idle machine) ~ 25 min; 3000 d ~1.1e5 x ~1.8 ms ~ 3.3 min; 2000 d ~5e4 x ~0.8 ms ~ 40 s;
-# 1000 d ~15 s. 10 trajectories each: ~4.9 core-hours, ~2.5-3 h on the 2-core machine, plus one
-# dense operator per geometry (5000 d: ~12 min and 7.7 GB; two such jobs at once need 16 GB).
-# Not run yet.
+# Run time, estimated (not measured end to end) from the crossover bench (benchmarks/bench_results.md,
+# "Dense against banded store": cost per event, CPU ms on the shared 2-core machine: dense 0.51 /
+# 1.9 / 54 ms at 1000 / 2000 / 5000 d, banded 5.2 / 14 ms at 2000 / 5000 d) and the paper run's
+# 15 s per 1000 d trajectory to u = L (~3e4 events). Events to u = L grow about as N^2 (N springs,
+# Phase-4 re-attachment for a time L / V): ~1.2e5 at 2000 d, 2.7e5 at 3000 d, 7.5e5 at 5000 d.
+# With the banded store where it is faster (3000 d: ~40 min, 5000 d: ~3 h per trajectory) the 10
+# trajectories per point are ~36 core-hours (~18 h on 2 cores: a SLURM run). With the dense store
+# alone (what the workflow runs today: its operator rule builds the dense operator and simulate
+# follows the operator's kind) 5000 d would be ~11 h per trajectory and 7.7 GB: the workflow needs
+# the `solver:` key and banded-aware operator / memory rules first (frontpile.solver).
 scenes:
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
