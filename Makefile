@@ -66,7 +66,7 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick bench faithful sensitivity study stale prune
+.PHONY: paper quick bench faithful sensitivity extended study stale prune
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
 	$(SNAKEMAKE) --profile profiles/default
@@ -93,6 +93,10 @@ study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon
 	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY)
 	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY) \
 		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
+
+extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d, thin (hours: see config/extended.yaml) -> results/figures/size_law.*
+	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml
+	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml --report results/report.html
 
 stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
 	$(PY) workflow/stale.py

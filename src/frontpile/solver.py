@@ -1,0 +1,117 @@
+"""Which store of K_A^-1 the exact engine uses: ``dense`` (condensed inverse) or ``banded`` (factor).
+
+Both are exact to round-off and give the same trajectory (same seed stream, same events, the same
+record and table columns); they differ in cost.  ``auto`` (the default) picks the one with the lower
+predicted cost per event, from a cost model whose constants were measured on the development machine
+(``benchmarks/crossover.py`` measures them again and writes the crossover table):
+
+* dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
+  into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
+  O(n_b) work of the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``; past
+  ``DENSE_BIG_NB`` (the inverse outgrows the caches) a measured power law;
+* banded (:mod:`frontpile.engine.banded`): one forward and one back substitution of both components
+  over the band factor plus the stored terms and the amortised rebuilds, ``BAND_S_PER_NW * n_f (w + 1)``
+  seconds (n_f free DOFs, w the half-bandwidth; the pool work is small beside it and included).
+
+A geometry whose dense store would not fit in memory (``DENSE_BYTES_PER_NB2 * n_b^2`` bytes above
+:func:`available_bytes`) runs banded whatever the costs.  Features the banded store cannot serve
+(:func:`banded_refusal`) keep ``auto`` on dense; a forced ``banded`` refuses in one line.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+
+from .params import ParameterError, Params
+
+__all__ = ["SOLVERS", "choose_solver", "banded_refusal", "predicted_cost", "system_shape"]
+
+SOLVERS = ("auto", "dense", "banded")
+
+# fitted to the crossover bench (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
+# table in benchmarks/bench_results.md: 2026-12-16, Intel Xeon 2 cores shared with other work, load
+# average 3-10; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per
+# event in u = 1000..2000 nm.  Dense at L = 150-2000 d: 0.024, 0.066, 0.125, 0.512, 1.935 ms, fitted
+# by the two terms below up to n_b = DENSE_BIG_NB (1.85 ms predicted at 2000 d); at 5000 d it took
+# 54 ms (the 800 MB inverse far outgrows the caches; a loaded machine, nice 19), so beyond
+# DENSE_BIG_NB the cost grows as n_b^DENSE_BIG_EXP from the 2000 d value.  Banded: 3.7e-9 s per
+# n_f (w + 1) at 150 d rising to 4.9e-9 at 5000 d (14.1 ms; 5.7e-9 at 10000 d); the constant is the
+# 5000 d one.  With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin) the predicted crossover is
+# L = 3000 d; below it auto keeps dense.
+DENSE_S_PER_NB2 = 1.04e-10
+POOL_S_PER_NB = 4.7e-8
+DENSE_BIG_NB = 4000
+DENSE_BIG_S = 1.935e-3  # measured at n_b = DENSE_BIG_NB
+DENSE_BIG_EXP = 3.63  # log(54 / 1.935) / log(2.5): 2000 d to 5000 d
+BAND_S_PER_NW = 4.9e-9
+#: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
+DENSE_BYTES_PER_NB2 = 77.0
+
+
+def banded_refusal(p: Params, engine: str) -> str | None:
+    """Why the banded store cannot run ``p`` on ``engine`` (one line), or None if it can."""
+    if engine != "exact":
+        return f"engine={engine}: the banded store serves the exact engine only"
+    if p.dU != "spring":
+        return f"dU={p.dU}: needs entries of the inverse (C_i K_A^-1 C_i^T), which the banded store does not keep"
+    return None
+
+
+@functools.lru_cache(maxsize=64)
+def _per_column(H: float, d: float, refine: int, element: str, grading: float, coupling: str, grip: str):
+    from .band_operator import build_band_operator
+    from .params import make_params
+
+    q = make_params({"L": 4 * d, "H": H, "d": d, "refine": refine, "element": element, "grading": grading,
+                     "coupling": coupling, "grip": grip})
+    bo = build_band_operator(q)
+    n_int = int(len({int(j) for j in bo.cidx[bo.cidx >= 0]}))
+    return bo.n_b / 4.0, n_int / 4.0, bo.w
+
+
+def system_shape(p: Params):
+    """(n_b, n_f, w): interface DOFs of the dense store, free DOFs and half-bandwidth of the banded one
+    (from a 4 d strip of the same cross-section, so no large mesh is built)."""
+    nf_per_d, nb_per_d, w = _per_column(p.H, p.d, p.refine, p.element, p.grading, p.coupling, p.grip)
+    nd = p.L / p.d
+    return nb_per_d * nd, nf_per_d * nd, w
+
+
+def predicted_cost(p: Params):
+    """Predicted seconds per event (dense, banded) for ``p``."""
+    n_b, n_f, w = system_shape(p)
+    if n_b <= DENSE_BIG_NB:
+        dense = DENSE_S_PER_NB2 * n_b * n_b + POOL_S_PER_NB * n_b
+    else:
+        dense = DENSE_BIG_S * (n_b / DENSE_BIG_NB) ** DENSE_BIG_EXP
+    return dense, BAND_S_PER_NW * n_f * (w + 1)
+
+
+def available_bytes() -> float:
+    """Memory this process may use: FRONTPILE_MEM_BYTES if set, else the machine's physical memory."""
+    env = os.environ.get("FRONTPILE_MEM_BYTES")
+    if env:
+        return float(env)
+    try:
+        return float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return float("inf")
+
+
+def choose_solver(p: Params, engine: str, solver: str) -> str:
+    """The store ("dense" or "banded") that runs ``p`` on ``engine`` for the requested ``solver``."""
+    if solver not in SOLVERS:
+        raise ParameterError(f"solver: expected one of {', '.join(SOLVERS)}, got {solver!r}")
+    why = banded_refusal(p, engine)
+    if solver == "banded":
+        if why is not None:
+            raise ParameterError(f"solver=banded: {why}")
+        return "banded"
+    if solver == "dense" or why is not None:
+        return "dense"
+    n_b = system_shape(p)[0]
+    if DENSE_BYTES_PER_NB2 * n_b * n_b > available_bytes():
+        return "banded"
+    dense_s, band_s = predicted_cost(p)
+    return "banded" if band_s < dense_s else "dense"
