@@ -53,6 +53,10 @@ BENCH_SECTIONS = {
     "bench:accuracy": "Deterministic accuracy",
     "bench:dt": "Time-step accuracy",
     "bench:engines": "Engines side by side",
+    "bench:ab": "Engine A/B, interleaved",
+    "bench:breakdown": "Cost per event, step by step (",
+    "bench:breakdown-before": "Cost per event, step by step, before",
+    "bench:crossover": "Dense against banded store",
 }
 BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
@@ -98,6 +102,8 @@ def bench_blocks(path: Path = BENCH_RESULTS) -> dict[str, str]:
     sections = {}
     for part in re.split(r"^## ", text, flags=re.M)[1:]:
         title, _, body = part.partition("\n")
+        # the writers of some sections keep their own <!-- name --> markers there: not copied
+        body = "\n".join(line for line in body.splitlines() if not re.fullmatch(r"<!-- /?[\w:-]+ -->", line))
         sections[title.strip()] = body.strip("\n")
     out = {}
     for name, start in BENCH_SECTIONS.items():
