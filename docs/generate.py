@@ -55,7 +55,7 @@ BENCH_SECTIONS = {
     "bench:engines": "Engines side by side",
     "bench:ab": "Engine A/B, interleaved",
     "bench:breakdown": "Cost per event, step by step (",
-    "bench:breakdown-before": "Cost per event, step by step, before",
+    "bench:breakdown_before": "Cost per event, step by step, before",
     "bench:crossover": "Dense against banded store",
 }
 BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
