@@ -28,7 +28,7 @@ import numpy as np
 from numba import njit
 
 from .band_lapack import pbtrf
-from .inverse import ERR_REFACTOR, REFINE_STEPS, RES_TOL, backward_error, has_entries, sparse_dot
+from .inverse import ERR_REFACTOR, REFINE_STEPS, RES_TOL, add_spring_terms, backward_error, has_entries, sparse_dot
 from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 
@@ -129,16 +129,7 @@ def band_apply_K(band, cidx, cval, att, k, Z):
                 s += a * z[j + t]
                 v[j + t] += a * zj
             v[j] += s
-    for i in range(att.shape[0]):
-        if att[i]:
-            for e in range(2):
-                ci = cidx[i, e]
-                cv = cval[i, e]
-                for c in range(Z.shape[0]):
-                    t = k * sparse_dot(ci, cv, Z[c])
-                    for a in range(ci.shape[0]):
-                        if ci[a] >= 0:
-                            V[c, ci[a]] += t * cv[a]
+    add_spring_terms(cidx, cval, att, k, Z, V)
     return V
 
 

@@ -216,6 +216,14 @@ def apply_K(Sc, cidx, cval, att, k, Z):
     V = np.empty_like(Z)
     for c in range(Z.shape[0]):
         V[c] = np.dot(Sc, Z[c])
+    add_spring_terms(cidx, cval, att, k, Z, V)
+    return V
+
+
+@njit(cache=True)
+def add_spring_terms(cidx, cval, att, k, Z, V):
+    """V += k sum_A C_i^T C_i z for each row z of Z: the attached springs' part of K_A z (shared by
+    the dense and the banded store)."""
     for i in range(att.shape[0]):
         if att[i]:
             for e in range(2):
@@ -226,7 +234,6 @@ def apply_K(Sc, cidx, cval, att, k, Z):
                     for a in range(ci.shape[0]):
                         if ci[a] >= 0:
                             V[c, ci[a]] += t * cv[a]
-    return V
 
 
 @njit(cache=True)
