@@ -108,7 +108,7 @@ rule study_simulate:
         cpus_per_task=1,
     threads: 1
     script:
-        "scripts/study/simulate.py"
+        "scripts/simulate.py"  # the paper's own batch adapter (no second copy)
 
 
 rule study_point:
