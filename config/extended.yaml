@@ -24,14 +24,47 @@ scenes:
     trajectories: 10
     batch_size: 1
     u_max: 1.0
+    record: {profiles_at: [0.5, 0.75, 1.0]}   # Phase-4 profiles: fronts per length (docs/findings.md)
+  # Fronts per length and force per front in Phase 4, threshold against Bell breaking, at the paper's
+  # sizes: why F_S(L) is concave under threshold breaking and linear under Bell (docs/findings.md).
+  thin_L_fronts:
+    description: "fronts in Phase 4: threshold breaking, thin, k_on0 d/V = 0.6, profiles at u/L = 0.5, 0.75, 1"
+    params: {H: 100, k_on0: 3}
+    grid: {L: [1500, 3000, 5000, 10000]}
+    trajectories: 5
+    batch_size: 1
+    u_max: 1.0
+    record: {profiles_at: [0.5, 0.75, 1.0]}
+  bell_L_fronts:
+    description: "fronts in Phase 4: Bell breaking, thin, k_on0 = 3 /s, k_off0 = 1 /s, profiles at u/L = 0.5, 0.75, 1"
+    params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
+    grid: {L: [1500, 3000, 5000]}
+    trajectories: 5
+    batch_size: 1
+    u_max: 1.0
+    record: {profiles_at: [0.5, 0.75, 1.0]}
+  bell_L_extended:
+    description: "Fig. 5c carried on: Bell breaking beyond the paper's 500 d, thin, k_on0 = 3 /s, k_off0 = 1 /s"
+    params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
+    grid: {L: [10000]}
+    trajectories: 5
+    batch_size: 1
+    u_max: 1.0
+    record: {profiles_at: [0.5, 0.75, 1.0]}
 figures:
   size_law:
-    title: "F_S(L) out to L = 5000 d, thin, k_on0 d/V = 0.6"
+    title: "F_S(L) out to L = 5000 d, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
     script: slope_sensitivity.py
-    scenes: [thin_L, thin_L_long, thin_L_extended]
+    scenes: [thin_L, thin_L_long, thin_L_extended, bell_L, bell_L_extended]
     table: true
     options:
       series:
-        "L = 150-1000 d (paper run)": [thin_L, thin_L_long]
-        "L = 1000-5000 d": [thin_L_extended]
+        "threshold, L = 150-1000 d (paper run)": [thin_L, thin_L_long]
+        "threshold, L = 1000-5000 d": [thin_L_extended]
+        "Bell, L = 150-1000 d": [bell_L, bell_L_extended]
       paper_slope: [slope_thin]   # the paper check whose value is the paper's thin slope
+  fronts_L:
+    title: "Phase-4 fronts against L, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
+    script: fronts_L.py
+    scenes: [thin_L_fronts, thin_L_extended, bell_L_fronts, bell_L_extended]
+    table: true

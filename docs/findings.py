@@ -23,6 +23,8 @@ from pathlib import Path
 
 import pandas as pd
 
+import findings_size
+
 __all__ = ["CHECK_COLUMNS", "SUMMARY_COLUMNS", "SENSITIVITY_COLUMNS", "SLOPE_CHECKS", "read_checks",
            "read_summaries", "provenance", "blocks"]
 
@@ -181,6 +183,7 @@ def blocks(results: Path) -> dict[str, str]:
         "findings:context": _notes(checks, ("context",)),
         "findings:shear_off": _shear_off(checks, summary),
         "findings:sensitivity": _sensitivity(results),
+        **findings_size.blocks(results, summary),
     }
 
 

@@ -647,3 +647,26 @@ def test_trajectory_summary_means_use_the_one_rule():
     assert s["A_mean_nm"] == mean_over_u(u, n * t.params.d, 0.5 * t.params.L, t.u_end)
     short = simulate(make_params({"L": 300, "H": 100}), seed=1, u_max=100.0)  # u_end < L / 2
     assert np.isnan(short.summary()["F_mean_pN"]) and np.isnan(short.summary()["A_mean_nm"])
+
+
+def test_front_census_counts_fronts_per_length_and_force_per_front():
+    from frontpile.analysis import CENSUS_COLUMNS, front_census
+
+    summary = pd.DataFrame({"scene": ["s", "s"], "point": ["L~1500", "L~3000"], "breaking": ["threshold", "bell"],
+                            "H": 100.0, "L": [1500.0, 3000.0], "d": 10.0, "F0T_pN": 100.0, "n_run": [2, 1]})
+    fronts = pd.DataFrame({
+        "scene": "s", "point": ["L~1500", "L~1500", "L~1500", "L~3000", "L~3000"],
+        "label": ["profile", "profile", "early", "profile", "profile"],
+        "F_pN": [200.0, 300.0, 999.0, 400.0, 400.0], "n_fronts": [1, 3, 9, 0, 2],
+        "front_force_sum_pN": [100.0, 240.0, 1.0, 0.0, 300.0], "total_force_pN": [200.0, 300.0, 1.0, 400.0, 400.0],
+        "front_length_mean_nm": [400.0, 200.0, 1.0, np.nan, 500.0]})
+    c = front_census(fronts, summary)
+    assert tuple(c.columns) == CENSUS_COLUMNS and list(c["point"]) == ["L~1500", "L~3000"]
+    a, b = c.iloc[0], c.iloc[1]
+    assert a["profiles"] == 2 and a["F_over_F0T"] == pytest.approx(2.5)  # the "early" snapshot is left out
+    assert a["fronts_per_profile"] == 2.0 and a["fronts_per_1000d"] == pytest.approx(2.0 / 150 * 1000)
+    assert a["force_per_front_over_F0T"] == pytest.approx((100.0 + 80.0) / 2 / 100.0)
+    assert a["share_in_fronts"] == pytest.approx((0.5 + 0.8) / 2) and a["front_length_d"] == pytest.approx(30.0)
+    assert b["force_per_front_over_F0T"] == pytest.approx(1.5)  # profiles without a front do not count
+    assert b["share_in_fronts"] == pytest.approx(0.375) and b["breaking"] == "bell"
+    assert front_census(fronts.iloc[:0], summary).empty

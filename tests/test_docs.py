@@ -26,7 +26,8 @@ README = ROOT / "README.md"
 PAGES = [README, *sorted(DOCS.glob("*.md"))]
 README_LIMIT = 16_000
 FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:checks", "findings:misses", "findings:context",
-                   "findings:shear_off", "findings:sensitivity"}
+                   "findings:shear_off", "findings:sensitivity", "findings:size_law", "findings:fronts",
+                   "findings:external"}
 
 
 def _text(path: Path) -> str:
@@ -179,6 +180,32 @@ def test_findings_from_a_run(tmp_path):
     assert "context_slope_F_s_thin" in b["findings:context"]
     assert b["findings:shear_off"].count("| `slope_thin` | thin_L |") == 2
     assert "make sensitivity" in b["findings:sensitivity"]  # no sensitivity.csv in this run
+    assert "make extended" in b["findings:size_law"] and "make extended" in b["findings:fronts"]
+    assert b["findings:external"].count("**External reference:") == 2
+    assert "This run's F_S (thin_L): 270 at L = 150 d, 340 at L = 300 d." in b["findings:external"]
+
+
+def test_size_law_and_fronts_blocks_from_a_run(tmp_path):
+    import findings_size
+
+    run = _fake_run(tmp_path / "results")
+    (run / "figures").mkdir()
+    pd.DataFrame([{"H_nm": 100.0, "H_d": 10.0, "series": "threshold, L = 1000-5000 d", "statistic": "F_S",
+                   "slope": 0.0012, "stderr": 0.0003, "intercept": 2.0, "r": 0.97, "n_L": 3, "L_d": "1000 2000 3000",
+                   "trajectories": "10 10 4", "paper_slope": 0.0073, "ours_over_paper": 0.16}]).to_csv(
+        run / "figures" / "size_law.csv", index=False)
+    census = pd.DataFrame([{"scene": "bell_L_fronts", "point": "L~1500", "breaking": "bell", "H_d": 10.0,
+                            "L_d": 150.0, "trajectories": 5, "profiles": 15, "F_over_F0T": 2.5,
+                            "fronts_per_profile": 1.5, "fronts_per_1000d": 10.0, "force_per_front_over_F0T": 1.2,
+                            "share_in_fronts": 0.8, "front_length_d": 40.0}])
+    census.to_csv(run / "figures" / "fronts_L.csv", index=False)
+    b = findings.blocks(run)
+    assert "| threshold, L = 1000-5000 d | F_S | 1000 2000 3000 | 0.0012 ± 0.0003 | 0.97 | 0.16 |" in b["findings:size_law"]
+    assert "| thin_L | threshold | 10 | 150 | 100 | 270 (260 to 280) |" in b["findings:size_law"]
+    assert "| bell_L_fronts | bell | 150 | 5 | 15 | 2.5 | 1.5 | 10 | 1.2 | 0.8 | 40 |" in b["findings:fronts"]
+    census.drop(columns=["share_in_fronts"]).to_csv(run / "figures" / "fronts_L.csv", index=False)
+    with pytest.raises(KeyError, match=r"fronts_L.csv: column\(s\) share_in_fronts missing"):
+        findings_size.fronts(run)
 
 
 @pytest.mark.parametrize("column", ["holds", "paper", "scenes"])

@@ -24,7 +24,7 @@ from .fronts import FRONT_COLUMNS, count_fronts, find_fronts, front_decay_length
 from .peaks import PEAK_COLUMNS, default_prominence, find_peaks_F, phase4_peak_summary, shear_off, trajectory_stats
 from .phase4 import mean_over_u, phase4_onset
 from .size_effect import SLOPE_COLUMNS, SLOPE_STATISTICS, SPLIT, fit_shear_off_vs_L, series_groups, slope_table
-from .summary import fronts_table, summary_table
+from .summary import CENSUS_COLUMNS, front_census, fronts_table, summary_table
 from .theory import kendall_force, shear_lag_length
 
 __all__ = [
@@ -54,6 +54,8 @@ __all__ = [
     "slope_table",
     "fronts_table",
     "summary_table",
+    "front_census",
+    "CENSUS_COLUMNS",
     "kendall_force",
     "shear_lag_length",
 ]

@@ -26,7 +26,8 @@ from .bootstrap import mean_ci, point_seed
 from .fronts import find_fronts, front_decay_length
 from .peaks import shear_off
 
-__all__ = ["FRONTS_TABLE_COLUMNS", "SHEAR_OFF_COLUMNS", "MEAN_CI_COLUMNS", "fronts_table", "summary_table"]
+__all__ = ["FRONTS_TABLE_COLUMNS", "SHEAR_OFF_COLUMNS", "MEAN_CI_COLUMNS", "CENSUS_COLUMNS", "fronts_table",
+           "summary_table", "front_census"]
 
 #: Columns of :func:`fronts_table`.
 FRONTS_TABLE_COLUMNS = (
@@ -127,3 +128,41 @@ def summary_table(scene: str, points: Mapping[str, Mapping], stats: pd.DataFrame
         f = fronts[fronts["point"] == point]
         rows.append(_point_row(scene, point, swept, s, p, f, analysis))
     return pd.DataFrame(rows)
+
+
+#: Columns of :func:`front_census`.
+CENSUS_COLUMNS = ("scene", "point", "breaking", "H_d", "L_d", "trajectories", "profiles", "F_over_F0T",
+                  "fronts_per_profile", "fronts_per_1000d", "force_per_front_over_F0T", "share_in_fronts",
+                  "front_length_d")
+
+
+def front_census(fronts: pd.DataFrame, summary: pd.DataFrame, label: str = "profile") -> pd.DataFrame:
+    """Fronts per length and force per front, one row per point with stored profiles.
+
+    ``fronts`` is a :func:`fronts_table` with a ``scene`` column (rows of snapshot ``label`` only are
+    used), ``summary`` the matching :func:`summary_table` rows (``scene``, ``point``, the parameters,
+    ``F0T_pN``, ``n_run``).  Per point, over its profiles: the mean grip force F / F_0T at the
+    profiles, the mean number of fronts, that number per 1000 d of interface, the mean force a front
+    carries (``front_force_sum / n_fronts`` over profiles with a front) over F_0T, the mean share of
+    the interface force carried by fronts, and the mean front length in d.  Columns
+    :data:`CENSUS_COLUMNS`, ordered as the summary rows.
+    """
+    rows = []
+    fr = fronts[fronts["label"] == label]
+    for _, r in summary.iterrows():
+        g = fr[(fr["scene"] == r["scene"]) & (fr["point"] == r["point"])]
+        if g.empty:
+            continue
+        d, f0 = float(r["d"]), float(r["F0T_pN"])
+        has = g[g["n_fronts"] > 0]
+        per_front = float((has["front_force_sum_pN"] / has["n_fronts"]).mean()) if len(has) else np.nan
+        total = g["total_force_pN"].to_numpy(float)
+        share = np.where(total > 0, g["front_force_sum_pN"].to_numpy(float) / np.where(total > 0, total, 1.0), np.nan)
+        rows.append({"scene": r["scene"], "point": r["point"], "breaking": r["breaking"], "H_d": float(r["H"]) / d,
+                     "L_d": float(r["L"]) / d, "trajectories": int(r["n_run"]), "profiles": int(len(g)),
+                     "F_over_F0T": float(g["F_pN"].mean()) / f0, "fronts_per_profile": float(g["n_fronts"].mean()),
+                     "fronts_per_1000d": float(g["n_fronts"].mean()) / (float(r["L"]) / d) * 1000.0,
+                     "force_per_front_over_F0T": per_front / f0,
+                     "share_in_fronts": float(np.nanmean(share)) if np.isfinite(share).any() else np.nan,
+                     "front_length_d": float(g["front_length_mean_nm"].mean()) / d})
+    return pd.DataFrame(rows, columns=list(CENSUS_COLUMNS))
