@@ -94,9 +94,12 @@ study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon
 	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY) \
 		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
 
-extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d, thin (hours: see config/extended.yaml) -> results/figures/size_law.*
-	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml
-	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml --report results/report.html
+# EXTENDED: more config files on top of config/extended.yaml, e.g. config/extended_2core.yaml (the part
+# one 2-core machine affords: L up to 2000 d).
+EXTENDED ?=
+extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/{size_law,fronts_L}.*
+	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml $(EXTENDED)
+	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml $(EXTENDED) --report results/report.html
 
 stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
 	$(PY) workflow/stale.py
