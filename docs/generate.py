@@ -114,10 +114,45 @@ def bench_blocks(path: Path = BENCH_RESULTS) -> dict[str, str]:
     return out
 
 
+#: strip heights (in d) and interface sizes (in d) of the cost-model table, and the memory it assumes
+MODEL_H_D, MODEL_L_D, MODEL_MEM_GIB = (10, 100), (150, 500, 1000, 2000, 3000, 5000, 10000), 24
+
+
+def solver_model_block() -> str:
+    """What :mod:`frontpile.solver`'s cost model predicts per store, thin and thick (code, not a run)."""
+    import os
+
+    from frontpile import make_params, solver
+
+    lines = [f"Predicted by `frontpile.solver` (its constants, fitted to the crossover table above) for a "
+             f"{MODEL_MEM_GIB} GiB machine, k_on0 d/V = 0.6, node Q4; dense memory = "
+             f"`DENSE_BYTES_PER_NB2` n_b^2, the band factor 8 n_f (w + 1) bytes; `auto` is what "
+             "`choose_solver` picks.", "",
+             "| H / d | L / d | n_b | dense memory (GB) | dense ms / event | n_f | w | band factor (MB) | "
+             "banded ms / event | auto |", "|---" * 10 + "|"]
+    old = os.environ.get("FRONTPILE_MEM_BYTES")
+    os.environ["FRONTPILE_MEM_BYTES"] = str(MODEL_MEM_GIB * 2**30)
+    try:
+        for H in MODEL_H_D:
+            for L in MODEL_L_D:
+                p = make_params({"L": 10.0 * L, "H": 10.0 * H, "d": 10.0})
+                n_b, n_f, w = solver.system_shape(p)
+                dense, band = solver.predicted_cost(p)
+                lines.append(f"| {H} | {L} | {n_b:.0f} | {solver.DENSE_BYTES_PER_NB2 * n_b * n_b / 1e9:.2f} | "
+                             f"{dense * 1e3:.3g} | {n_f:.0f} | {w} | {8 * n_f * (w + 1) / 1e6:.0f} | {band * 1e3:.3g} | "
+                             f"{solver.choose_solver(p, 'exact', 'auto')} |")
+    finally:
+        if old is None:
+            os.environ.pop("FRONTPILE_MEM_BYTES")
+        else:
+            os.environ["FRONTPILE_MEM_BYTES"] = old
+    return "\n".join(lines)
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
     pages = {ROOT / "README.md": {"parameters": parameter_block()},
-             HERE / "benchmarks.md": bench_blocks()}
+             HERE / "benchmarks.md": {**bench_blocks(), "solver:model": solver_model_block()}}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))
         pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}
