@@ -30,7 +30,12 @@ import scipy.sparse as sp
 from .operator import Operator, build_mesh, coupling_rows, prescribed_dofs
 from .params import Params, geometry_key
 
-__all__ = ["BandOperator", "build_band_operator", "band_width", "band_from_sparse", "band_dense"]
+__all__ = ["BandOperator", "build_band_operator", "load_band_operator", "band_width", "band_from_sparse",
+           "band_dense"]
+
+#: format of a saved band operator (``store = "banded"`` in the file tells it from a dense one)
+BAND_FORMAT_VERSION = 1
+_FIELDS = ("Sc", "rb", "cidx", "cval", "cp", "X", "b_dofs")
 
 
 @dataclasses.dataclass
@@ -61,6 +66,32 @@ class BandOperator:
         return self.Sc.shape[1] - 1
 
     rhs = Operator.rhs  # the same right-hand side with b = the free DOFs
+
+    def save(self, path) -> None:
+        """Write the band operator to ``path`` (``.npz``) atomically (:func:`frontpile.io.atomic_path`);
+        it holds the band (n_f x (w + 1)), never a dense n x n matrix."""
+        from .io import atomic_path
+
+        with atomic_path(path, suffix=".npz") as tmp:
+            np.savez(tmp, store="banded", format_version=BAND_FORMAT_VERSION, key=self.key, tu=self.tu,
+                     n_dof=self.n_dof, setup_s=self.setup_s, **{f: getattr(self, f) for f in _FIELDS})
+
+
+def load_band_operator(path, params: Params | None = None) -> BandOperator:
+    """Load a saved band operator; if ``params`` is given, check it belongs to that geometry."""
+    with np.load(path, allow_pickle=False) as z:
+        if "store" not in z.files or str(z["store"]) != "banded":
+            raise ValueError(f"operator file {path}: not a band operator "
+                             "(a dense one: frontpile.operator.load_operator)")
+        version = int(z["format_version"])
+        if version != BAND_FORMAT_VERSION:
+            raise ValueError(f"operator file {path}: band format version {version}, expected {BAND_FORMAT_VERSION}")
+        op = BandOperator(key=str(z["key"]), tu=float(z["tu"]), n_dof=int(z["n_dof"]), setup_s=float(z["setup_s"]),
+                          **{f: z[f] for f in _FIELDS})
+    if params is not None and op.key != geometry_key(params):
+        raise ValueError(f"operator file {path} was built for another geometry (key {op.key}, "
+                         f"expected {geometry_key(params)})")
+    return op
 
 
 def band_width(K: sp.spmatrix, cidx: np.ndarray) -> int:

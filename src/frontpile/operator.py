@@ -95,6 +95,8 @@ class Operator:
 def load_operator(path, params: Params | None = None) -> Operator:
     """Load a saved operator; if ``params`` is given, check it belongs to that geometry."""
     with np.load(path, allow_pickle=False) as z:
+        if "store" in z.files:  # a band operator (frontpile.band_operator.load_band_operator)
+            raise ValueError(f"operator file {path}: a {z['store']} operator, not a dense (condensed) one")
         version = int(z["format_version"])
         if version not in (1, FORMAT_VERSION):
             raise ValueError(f"operator file {path}: format version {version}, expected {FORMAT_VERSION}")

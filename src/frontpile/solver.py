@@ -21,13 +21,17 @@ A geometry whose dense store would not fit in memory (``DENSE_BYTES_PER_NB2 * n_
 from __future__ import annotations
 
 import functools
+import math
 import os
 
 from .params import ParameterError, Params
 
-__all__ = ["SOLVERS", "choose_solver", "banded_refusal", "predicted_cost", "system_shape"]
+__all__ = ["SOLVERS", "STAGES", "choose_solver", "banded_refusal", "predicted_cost", "predicted_memory_mb",
+           "system_shape"]
 
 SOLVERS = ("auto", "dense", "banded")
+#: the workflow's jobs whose memory :func:`predicted_memory_mb` predicts
+STAGES = ("operator", "simulate")
 
 # fitted to the crossover bench (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
 # table in benchmarks/bench_results.md: 2026-12-16, Intel Xeon 2 cores shared with other work, load
@@ -47,6 +51,27 @@ DENSE_BIG_EXP = 3.63  # log(54 / 1.935) / log(2.5): 2000 d to 5000 d
 BAND_S_PER_NW = 4.9e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
+
+# Memory (peak resident set of one trajectory run from scratch, operator build included, measured
+# for project issue 14 on the development machine; thin strips H = 10 d, node Q4): a Python process with numpy,
+# scipy, numba and the compiled engine loaded holds ~270 MB (MEM_BASE_MB).  Dense: 508 MB at
+# L = 1000 d, 1397 MB at 2000 d (n_b = 4000), 7499 MB at 5000 d (n_b = 10000), i.e. the base plus
+# DENSE_BYTES_PER_NB2 n_b^2 (77 bytes: Sc, the inverse, the system matrix and the rebuild copies;
+# the condensation's own peak is below it).  Banded: 268 MB at 150 d, 451 MB at 5000 d
+# (n_f = 110000, w = 25), 598 MB at 10000 d (n_f = 220000): the base plus BAND_BYTES_PER_NW
+# n_f (w + 1) (57-63 bytes measured: the band, its factor and the rebuild copy, the coupling and
+# the records).  A request is MEM_MARGIN times the prediction, never below MEM_FLOOR_MB (the fixed
+# request the workflow made before, under which every job of the paper's runs fitted); a dense
+# operator job also never below the former mesh rule, MEM_MESH_MB + MEM_MB_PER_NODE per mesh node
+# (tall strips: the layered condensation works on whole columns; the banded build is an O(N)
+# assembly, inside its measured peaks).  SLURM kills a job past its
+# request, so every constant errs high.
+MEM_BASE_MB = 270.0
+BAND_BYTES_PER_NW = 64.0
+MEM_MARGIN = 1.3
+MEM_FLOOR_MB = 1000
+MEM_MESH_MB = 500.0
+MEM_MB_PER_NODE = 0.03
 
 
 def banded_refusal(p: Params, engine: str) -> str | None:
@@ -115,3 +140,23 @@ def choose_solver(p: Params, engine: str, solver: str) -> str:
         return "banded"
     dense_s, band_s = predicted_cost(p)
     return "banded" if band_s < dense_s else "dense"
+
+
+def predicted_memory_mb(p: Params, solver: str, stage: str = "simulate") -> int:
+    """Memory (MB) to request for a workflow job of ``p`` run on the ``solver`` store ("dense" or
+    "banded"; "auto" is resolved for the exact engine): ``stage`` "operator" (building the operator
+    file of that store) or "simulate" (a batch of trajectories).  From the measured peaks above:
+    MEM_MARGIN x (MEM_BASE_MB + the store's bytes), at least MEM_FLOOR_MB; monotone in L and H."""
+    if stage not in STAGES:
+        raise ValueError(f"stage: expected one of {', '.join(STAGES)}, got {stage!r}")
+    if solver == "auto":
+        solver = choose_solver(p, "exact", "auto")
+    if solver not in ("dense", "banded"):
+        raise ValueError(f"solver: expected dense, banded or auto, got {solver!r}")
+    n_b, n_f, w = system_shape(p)
+    store = DENSE_BYTES_PER_NB2 * n_b * n_b if solver == "dense" else BAND_BYTES_PER_NW * n_f * (w + 1)
+    mb = max(float(MEM_FLOOR_MB), MEM_MARGIN * (MEM_BASE_MB + store / 1e6))
+    if stage == "operator" and solver == "dense":
+        nodes = (p.L / p.d * p.refine + 1) * (p.H / p.d * p.refine + 1)
+        mb = max(mb, MEM_MESH_MB + MEM_MB_PER_NODE * nodes)
+    return int(math.ceil(mb))
