@@ -36,6 +36,8 @@ model:
   dU: spring
 
 engine: exact
+solver: auto   # the exact engine's store: auto | dense | banded (a scene may set its own); same results,
+               # it picks the operator file and the jobs' memory (docs/simulator.md)
 
 analysis:
   prominence: 0.1        # a stick-slip peak must be followed by a slip of >= 0.1 F0T

@@ -17,7 +17,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from frontpile.batch import TABLES
-from frontpile.plan import runtime_minutes
+from frontpile.plan import operator_memory_mb, runtime_minutes, simulate_memory_mb
 from frontpile.provenance import provenance
 from frontpile.study import StudyError, load_study
 
@@ -33,7 +33,7 @@ if not config.get("study"):
     sys.exit(1)
 try:
     STUDY = load_study(config["study"], config.get("model") or {}, Path(workflow.basedir) / "schemas",
-                       config.get("engine", "exact"))
+                       config.get("engine", "exact"), config.get("solver", "auto"))
 except StudyError as e:  # one line, and no job starts
     sys.stderr.write(f"{e}\n")
     sys.exit(1)
@@ -69,13 +69,12 @@ def simulate_spec(wildcards):
         "engine": SPEC["engine"], "u_max": SPEC["u_max"], "stop_after_peaks": SPEC["stop_after_peaks"],
         "min_phase4_peaks": SPEC["min_phase4_peaks"], "record": SPEC["record"],
         "prominence": config["analysis"]["prominence"],
+        **({"solver": p.solver} if p.solver != "dense" else {}),  # banded points only, as the paper's
     }
 
 
 def operator_mem_mb(wildcards):
-    g = PLAN.geometries[wildcards.geometry]
-    nodes = (g["L"] / g["d"] * g["refine"] + 1) * (g["H"] / g["d"] * g["refine"] + 1)
-    return int(500 + 0.03 * nodes)
+    return operator_memory_mb(PLAN.geometries[wildcards.geometry])  # frontpile.solver.predicted_memory_mb
 
 
 include: "rules/operators.smk"  # rule `operator`: <outdir>/operators/<geometry>.npz, shared with the paper
@@ -103,7 +102,7 @@ rule study_simulate:
     group:
         "short"
     resources:
-        mem_mb=1000,
+        mem_mb=lambda wc: simulate_memory_mb(STUDY.point(wc.point)),
         runtime=lambda wc: runtime_minutes(STUDY.point(wc.point), SPEC),
         cpus_per_task=1,
     threads: 1

@@ -2,7 +2,8 @@
 
 A *batch spec* is the plain dict the workflow hands every ``simulate`` job (``workflow/rules/
 common.smk: simulate_spec``): ``scene``, ``point``, ``params`` (every model parameter),
-``first``/``last`` (the seeds), ``engine``, ``u_max`` (x L), ``stop_after_peaks``,
+``first``/``last`` (the seeds), ``engine``, optionally ``solver`` (the exact engine's store; default
+``auto``), ``u_max`` (x L), ``stop_after_peaks``,
 ``min_phase4_peaks``, ``record`` (``curves``, ``curve_points``, ``profiles_at``, ``kymograph``) and
 ``prominence`` (x F_0T).  :func:`run_batch` runs it and returns one table per :data:`TABLES`
 (one row per curve sample, stick-slip peak, spring of a stored profile, and trajectory), every row
@@ -59,7 +60,8 @@ def run_trajectory(p, spec: Mapping, seed: int, *, u_max: float, prominence: flo
     while True:
         runs += 1
         traj = simulate(p, engine=spec["engine"], seed=seed, u_max=u_max, record=record,
-                        stop_after_peaks=stop, operator=operator, prominence=prominence)
+                        stop_after_peaks=stop, operator=operator, prominence=prominence,
+                        solver=spec.get("solver", "auto"))
         u, F, _ = traj.polyline()
         peaks = analysis.find_peaks_F(u, F, prominence, traj.u_phase4)
         n4 = int(peaks["phase4"].sum())
@@ -117,6 +119,13 @@ def _tables_of(p, spec, traj, peaks, seed):
     return cv, pk, pr
 
 
+def _store_name(spec: Mapping, operator) -> str:
+    """The store the batch ran on, for its metadata: the given operator's kind, else the spec's solver."""
+    if operator is not None:
+        return "banded" if getattr(operator, "banded", False) else "dense"
+    return spec.get("solver", "auto")
+
+
 def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     """Run a batch spec.
 
@@ -124,8 +133,8 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     ----------
     spec : mapping
         The batch spec (module docstring).
-    operator : frontpile.operator.Operator, optional
-        The condensed operator of the point's geometry (built when None).
+    operator : frontpile.operator.Operator or frontpile.band_operator.BandOperator, optional
+        The point's operator, dense or banded (when None, built for the spec's ``solver``).
     log : logging.Logger
         Progress, one line per trajectory.
 
@@ -133,7 +142,7 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     -------
     tuple of dict
         ``({table name: DataFrame}, metadata)``: the :data:`TABLES` with the parameter columns,
-        and the batch's metadata (scene, point, parameters, engine, seeds, stop rule, record).
+        and the batch's metadata (scene, point, parameters, engine, solver, seeds, stop rule, record).
     """
     from .simulate import Record, trajectory_seed
 
@@ -165,7 +174,7 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
         tables["peaks"]["phase4"] = tables["peaks"]["phase4"].astype(bool)
     tables = {name: with_params(tables[name], p.as_dict()) for name in TABLES}
     meta = dict(scene=spec["scene"], point=spec["point"], parameters=json.loads(p.canonical()),
-                engine=spec["engine"], trajectories=[spec["first"], spec["last"]],
+                engine=spec["engine"], solver=_store_name(spec, operator), trajectories=[spec["first"], spec["last"]],
                 seeds={str(i): trajectory_seed(p, i) for i in seeds}, u_max_nm=u_max,
                 stop_after_peaks=spec["stop_after_peaks"], record=rec, prominence_pN=prom)
     log.info("ran %s in %.1f s", ", ".join(f"{k}: {len(v)} rows" for k, v in tables.items()), time.perf_counter() - t0)

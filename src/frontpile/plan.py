@@ -9,6 +9,12 @@ the scene's swept parameters, written canonically (``snakemake.utils.Paramspace`
 ``name~value_name~value``; 1 and 1.0 are both ``1``, so they are one point).  Every point is
 validated by :func:`frontpile.make_params` before any job exists.  The paper checks are split here
 into those to run and those the config cannot feed (:func:`frontpile.checks.select`).
+
+The store of the exact engine (``solver``: top level, or per scene; :mod:`frontpile.solver`) is
+resolved here per point (:func:`frontpile.solver.choose_solver`: ``auto`` -> ``dense`` or
+``banded``; a forced ``banded`` the point cannot run stops the plan).  It never enters a point's id,
+seeds or columns; it enters only its operator file: a banded point's geometry id ends in
+``_solver~banded`` (a band operator, no dense matrix), a dense point's is the plain geometry id.
 """
 
 from __future__ import annotations
@@ -24,8 +30,10 @@ import pandas as pd
 from . import checks
 from .batch import TABLES
 from .params import PARAMETERS, ParameterError, make_params
+from .solver import SOLVERS, choose_solver, predicted_memory_mb
 
-__all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES"]
+__all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES", "operator_memory_mb",
+           "simulate_memory_mb"]
 
 
 GEOMETRY = [n for n, s in PARAMETERS.items() if s.geometry]
@@ -67,6 +75,7 @@ class Point:
     geometry: str  # readable id of the condensed operator
     n_traj: int
     batch_size: int
+    solver: str = "dense"  # the exact engine's store, resolved: "dense" or "banded"
 
     @property
     def batches(self) -> list[str]:
@@ -84,8 +93,8 @@ class Plan:
     def table(self) -> pd.DataFrame:
         rows = []
         for p in self.points.values():
-            rows.append({"scene": p.scene, "point": p.point, "geometry": p.geometry, "n_traj": p.n_traj,
-                         "batches": len(p.batches), **p.canon})
+            rows.append({"scene": p.scene, "point": p.point, "geometry": p.geometry, "solver": p.solver,
+                         "n_traj": p.n_traj, "batches": len(p.batches), **p.canon})
         return pd.DataFrame(rows)
 
 
@@ -98,8 +107,42 @@ def _paramspace_ids(df: pd.DataFrame) -> list[str]:
     return list(Paramspace(df, filename_params="*", param_sep="~").instance_patterns)
 
 
-def geometry_id(canon: dict) -> str:
-    return "_".join(f"{n}~{canon[n]}" for n in GEOMETRY)
+def geometry_id(canon: dict, solver: str = "dense") -> str:
+    """Readable id of a point's operator file: the geometry, plus ``_solver~banded`` for a band one."""
+    geo = "_".join(f"{n}~{canon[n]}" for n in GEOMETRY)
+    return geo if solver == "dense" else f"{geo}_solver~{solver}"
+
+
+def _solver_of(config: dict, name: str, scene: dict) -> tuple[str, str]:
+    """(requested solver, config key it came from) of a scene, checked against SOLVERS."""
+    if "solver" in scene:
+        key, value = f"scenes.{name}.solver", scene["solver"]
+    else:
+        key, value = "solver", config.get("solver", "auto")
+    if value not in SOLVERS:
+        raise ConfigError(f"config: {key}: expected one of {', '.join(SOLVERS)}, got {value!r}")
+    return value, key
+
+
+def _resolve_solver(p, engine: str, requested: str, key: str, where: str) -> str:
+    """The store a point runs on; a forced banded the point cannot run names the key and the point."""
+    try:
+        return choose_solver(p, engine, requested)
+    except ParameterError as e:
+        why = str(e).removeprefix(f"solver={requested}: ")
+        raise ConfigError(f"config: {key}: {requested} refused at point {where} ({why})") from None
+
+
+def operator_memory_mb(geometry: dict) -> int:
+    """Memory request (MB) of the operator job of a plan geometry (:func:`frontpile.solver.predicted_memory_mb`)."""
+    g = dict(geometry)
+    solver = g.pop("solver", "dense")
+    return predicted_memory_mb(make_params(g), solver, "operator")
+
+
+def simulate_memory_mb(point: Point) -> int:
+    """Memory request (MB) of one simulate job of ``point`` on its store."""
+    return predicted_memory_mb(make_params(point.params), point.solver, "simulate")
 
 
 def _scene_points(name: str, scene: dict, model: dict) -> list[tuple[dict, dict]]:
@@ -129,11 +172,13 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
     except ParameterError as e:
         raise ConfigError(f"config: model: {e}") from None
     scenes_cfg = config["scenes"]
+    engine = config.get("engine", "exact")
     points: dict = {}
     scenes: dict = {}
     geometries: dict = {}
     for name, scene in scenes_cfg.items():
         fixed = dict(scene.get("params") or {})
+        requested, solver_key = _solver_of(config, name, scene)
         overrides = _scene_points(name, scene, model)
         swept_keys: list[str] = []
         for ov in overrides:
@@ -158,11 +203,13 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
             if pid in scenes[name]:
                 continue  # the same point written twice (e.g. 1 and 1.0)
             n_traj = 1 if is_deterministic(p) else int(scene.get("trajectories", 1))
-            geo = geometry_id(canon)
-            geometries[geo] = {n: getattr(p, n) for n in GEOMETRY}
+            kind = _resolve_solver(p, engine, requested, solver_key, f"{name}/{pid}")
+            geo = geometry_id(canon, kind)
+            # a dense geometry's params stay exactly the former ones (no rerun of existing operators)
+            geometries[geo] = {n: getattr(p, n) for n in GEOMETRY} | ({} if kind == "dense" else {"solver": kind})
             points[(name, pid)] = Point(
                 scene=name, point=pid, swept=dict(row), params=p.as_dict(), canon=canon, geometry=geo,
-                n_traj=n_traj, batch_size=int(scene.get("batch_size", 25)),
+                n_traj=n_traj, batch_size=int(scene.get("batch_size", 25)), solver=kind,
             )
             scenes[name].append(pid)
         for k, v in (scene.get("record") or {}).items():

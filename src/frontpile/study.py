@@ -42,7 +42,7 @@ RENAME = {"F_s_mean": "F_s"}
 DEFAULT_Y = ("F_S", "F_s", "F_max", "F_mean")
 #: the study keys that make its scene for the paper's planner
 SCENE_KEYS = ("params", "grid", "points", "trajectories", "batch_size", "u_max", "stop_after_peaks",
-              "min_phase4_peaks", "record")
+              "min_phase4_peaks", "record", "solver")
 
 
 class StudyError(ValueError):
@@ -141,7 +141,8 @@ def _expand(spec: dict, model: dict, where: str):
     name = spec["name"]
     scene = {k: spec[k] for k in SCENE_KEYS if k in spec}
     try:
-        plan = make_plan({"model": model, "scenes": {name: scene}, "figures": {}})
+        plan = make_plan({"model": model, "scenes": {name: scene}, "figures": {},
+                          "engine": spec.get("engine", "exact")})
     except ConfigError as e:
         msg = re.sub(rf"^config: scenes\.{re.escape(name)} \(point (.*?)\): ", rf"{where}: point \1: ", str(e))
         msg = re.sub(rf"^config: scenes\.{re.escape(name)}[.:]\s*", f"{where}: ", msg)
@@ -183,7 +184,7 @@ def _resolve_plot(plot: dict, varied: list, points: list, where: str) -> dict:
     return out
 
 
-def load_study(path, model: dict, schema_dir, engine: str = "exact") -> Study:
+def load_study(path, model: dict, schema_dir, engine: str = "exact", solver: str = "auto") -> Study:
     """Read, validate and expand a study file.
 
     Parameters
@@ -196,6 +197,8 @@ def load_study(path, model: dict, schema_dir, engine: str = "exact") -> Study:
         ``workflow/schemas`` (``study.schema.yaml`` and the ``config.schema.yaml`` it refers to).
     engine : str
         The engine of a study that names none (the config's ``engine``).
+    solver : str
+        The exact engine's store for a study that names none (the config's ``solver``).
 
     Raises
     ------
@@ -211,6 +214,8 @@ def load_study(path, model: dict, schema_dir, engine: str = "exact") -> Study:
         raise StudyError(f"{where}: not valid YAML ({str(e).splitlines()[0]})") from None
     if isinstance(data, dict) and "engine" not in data:
         data["engine"] = engine  # the config's engine, before the schema's default
+    if isinstance(data, dict) and "solver" not in data:
+        data["solver"] = solver  # likewise the config's solver (checked by the planner)
     spec = validate_spec(data, schema_dir, where)
     spec.setdefault("params", {})
     varied, points, geometries = _expand(spec, dict(model or {}), where)
@@ -329,7 +334,8 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     cfg = yaml.safe_load(Path(a.config).read_text()) or {}
     try:
-        st = load_study(a.study, cfg.get("model") or {}, a.schemas, cfg.get("engine", "exact"))
+        st = load_study(a.study, cfg.get("model") or {}, a.schemas, cfg.get("engine", "exact"),
+                        cfg.get("solver", "auto"))
     except StudyError as e:
         print(e, file=sys.stderr)
         return 2

@@ -10,7 +10,14 @@ from snakemake.utils import validate
 WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
 sys.path.insert(0, str(WORKFLOW_DIR / "scripts"))
 
-from plan import TABLES, ConfigError, make_plan, runtime_minutes  # noqa: E402  (workflow/scripts/plan.py)
+from plan import (  # noqa: E402  (workflow/scripts/plan.py)
+    TABLES,
+    ConfigError,
+    make_plan,
+    operator_memory_mb,
+    runtime_minutes,
+    simulate_memory_mb,
+)
 from frontpile.provenance import provenance  # noqa: E402
 
 
@@ -104,11 +111,18 @@ def simulate_spec(wildcards):
         "min_phase4_peaks": scene["min_phase4_peaks"],
         "record": scene["record"],
         "prominence": config["analysis"]["prominence"],
+        # banded points only: a dense point's spec stays the former one, so nothing of it reruns
+        **({"solver": p.solver} if p.solver != "dense" else {}),
     }
 
 
 def simulate_runtime(wildcards):
     return runtime_minutes(point_of(wildcards), SCENES[wildcards.scene])
+
+
+def simulate_mem_mb(wildcards):
+    """Memory of a batch on its point's store (frontpile.solver.predicted_memory_mb, measured peaks)."""
+    return simulate_memory_mb(point_of(wildcards))
 
 
 # ------------------------------------------------------------- fault injection (tests only)
@@ -146,9 +160,8 @@ if FAIL_ONCE and not any(
 
 
 def operator_mem_mb(wildcards):
-    g = PLAN.geometries[wildcards.geometry]
-    nodes = (g["L"] / g["d"] * g["refine"] + 1) * (g["H"] / g["d"] * g["refine"] + 1)
-    return int(500 + 0.03 * nodes)
+    """Memory of an operator build, dense or banded (frontpile.solver.predicted_memory_mb)."""
+    return operator_memory_mb(PLAN.geometries[wildcards.geometry])
 
 
 def scene_inputs(scenes, tables=("summary", "fronts")):

@@ -21,7 +21,7 @@ rule simulate:
     group:
         "short"
     resources:
-        mem_mb=1000,
+        mem_mb=simulate_mem_mb,  # MB, from the point's store (dense: grows as L^2; banded: as L)
         runtime=simulate_runtime,  # minutes, from L, k_on0 and the batch size of the point
         cpus_per_task=1,
         **fail_once_resources(),  # only with config debug.fail_once (tests), see common.smk

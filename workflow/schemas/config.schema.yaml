@@ -131,6 +131,11 @@ $defs:
         exclusiveMinimum: 0
         default: 1.4
         description: grip displacement at which a trajectory ends, in units of L
+      solver:
+        type: string
+        description: >
+          the exact engine's store for this scene's points (auto, dense or banded; default: the
+          top-level `solver`). Checked by the plan (frontpile.plan), which names the scene.
       stop_after_peaks:
         type: [integer, "null"]
         minimum: 1
@@ -288,6 +293,14 @@ properties:
     enum: [exact, stepped]
     default: exact
     description: simulator engine of every trajectory (exact = event-driven, no time step)
+  solver:
+    type: string
+    default: auto
+    description: >
+      the exact engine's store of K_A^-1 (frontpile.solver): auto (cost model, per point), dense
+      (condensed interface inverse) or banded (band factor of the whole strip, memory linear in L).
+      Same trajectories, seeds, point ids and columns; it chooses the operator file and the jobs'
+      memory. A scene's `solver` overrides it. Checked by the plan: one line naming the key.
   analysis:
     type: object
     additionalProperties: false

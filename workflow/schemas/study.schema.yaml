@@ -39,6 +39,9 @@ properties:
   engine:
     $ref: "config.schema.yaml#/properties/engine"
     description: "simulator engine of every trajectory (default: config/config.yaml engine)"
+  solver:
+    $ref: "config.schema.yaml#/properties/solver"
+    description: "the exact engine's store: auto, dense or banded (default: config/config.yaml solver)"
   plot:
     type: object
     additionalProperties: false

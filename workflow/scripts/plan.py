@@ -12,5 +12,7 @@ from frontpile.plan import (  # noqa: F401
     canonical,
     fmt_seconds,
     make_plan,
+    operator_memory_mb,
     runtime_minutes,
+    simulate_memory_mb,
 )
