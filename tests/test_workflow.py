@@ -233,6 +233,10 @@ BAD = {
     "unknown parameter in a grid": ({"scenes": {"thin_kon": {"grid": {"k_onn": [1]}}}}, ["k_onn"]),
     "figure naming an unknown scene": ({"figures": {"fig2": {"scenes": ["thin_profile_L"]}}},
                                        ["figures.fig2.scenes", "thin_profile_L"]),
+    "misspelt solver in a scene": ({"scenes": {"thin_kon": {"solver": "band"}}},
+                                   ["config: scenes.thin_kon.solver: expected one of auto, dense, banded, got 'band'"]),
+    "banded solver the engine cannot run": ({"solver": "banded", "engine": "stepped"},
+                                            ["config: solver: banded refused at point", "engine=stepped"]),
 }
 
 
