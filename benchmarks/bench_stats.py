@@ -26,7 +26,11 @@ Pass: |z| < 3 for both.  Per comparison also: how many seeds took the identical 
 which the sequences part and the largest |F| and |u| difference before it.
 
     python benchmarks/bench_stats.py --a /work/base/src --b src [--case thin] [--seeds 100]
-        [--out benchmarks/stats.json] [--md]
+        [--banded-seeds 10] [--out benchmarks/stats.json] [--md]
+    python benchmarks/bench_stats.py --render benchmarks/stats.json --md   # table only, no run
+
+``--out`` merges each case's rows (with every per-seed sample) into the JSON as soon as the case is
+done, so cases can be run one invocation at a time.
 
 ``--md`` writes the table into block ``bench:stats`` of benchmarks/bench_results.md (appended with
 its section if missing); ``python docs/generate.py`` then copies it into docs/benchmarks.md.
@@ -185,35 +189,60 @@ def z_tests(x, y) -> dict:
     return {**out, "identical": identical, "z_paired": zp, "z_unpaired": zu, "max_abs_diff": float(np.abs(d).max())}
 
 
-def measure(a: str, b: str, case: str, seeds: int, scratch: str) -> list[dict]:
-    """Run ``seeds`` seeds of ``case`` on A (dense), B dense and B banded, in turn; z-test both comparisons."""
-    from benchlib import log
+def measure(a: str, b: str, case: str, seeds: int, scratch: str, banded_seeds: int | None = None) -> list[dict]:
+    """Run ``seeds`` seeds of ``case`` on A (dense), B dense and B banded (its first ``banded_seeds``
+    seeds only, default all), in turn; z-test both comparisons."""
+    from benchlib import log, machine
+
+    m0 = machine()
+    nb = seeds if banded_seeds is None else min(banded_seeds, seeds)
 
     names = {"A": (a, None), "B_dense": (b, "dense"), "B_banded": (b, "banded")}
-    workers = {k: Worker(src, case, solver, scratch, f"{case}_{k}") for k, (src, solver) in names.items()}
+    workers = {k: Worker(src, case, solver, scratch, f"{case}_{k}") for k, (src, solver) in names.items()
+               if nb > 0 or k != "B_banded"}
     rows = {k: [] for k in names}
     div = {"A_vs_B": [], "dense_vs_banded": []}
     try:
         for seed in range(seeds):
             arrs = {}
             for k, w in workers.items():
+                if k == "B_banded" and seed >= nb:
+                    continue
                 r, arrs[k] = trajectory_row(w.run(seed))
                 rows[k].append(r)
             div["A_vs_B"].append({"seed": seed, **divergence(arrs["A"], arrs["B_dense"])})
-            div["dense_vs_banded"].append({"seed": seed, **divergence(arrs["B_dense"], arrs["B_banded"])})
-            log(f"  {case} seed {seed}: events A {rows['A'][-1]['n_events']}, B dense {rows['B_dense'][-1]['n_events']}, "
-                f"B banded {rows['B_banded'][-1]['n_events']}; F_max {rows['A'][-1]['F_max']:.3f} / "
-                f"{rows['B_dense'][-1]['F_max']:.3f} / {rows['B_banded'][-1]['F_max']:.3f}")
+            if "B_banded" in arrs:
+                div["dense_vs_banded"].append({"seed": seed, **divergence(arrs["B_dense"], arrs["B_banded"])})
+            log(f"  {case} seed {seed}: events " + ", ".join(f"{k} {rows[k][-1]['n_events']}" for k in arrs)
+                + "; F_max " + " / ".join(f"{rows[k][-1]['F_max']:.3f}" for k in arrs))
     finally:
         for w in workers.values():
             w.close()
     out = []
     for comp, (ka, kb) in {"A_vs_B": ("A", "B_dense"), "dense_vs_banded": ("B_dense", "B_banded")}.items():
-        stats = {s: z_tests([r[s] for r in rows[ka]], [r[s] for r in rows[kb]]) for s in STATS}
-        out.append({"case": case, "comparison": comp, "seeds": seeds, "params": CASES[case][0],
+        if not rows[kb]:
+            continue
+        n = len(rows[kb])
+        stats = {s: z_tests([r[s] for r in rows[ka][:n]], [r[s] for r in rows[kb]]) for s in STATS}
+        out.append({"case": case, "comparison": comp, "seeds": n, "machine": m0, "params": CASES[case][0],
                     "simulate_kw": CASES[case][1], "stats": stats, "divergence": div[comp],
-                    "samples": {ka: rows[ka], kb: rows[kb]}})
+                    "samples": {ka: rows[ka][:n], kb: rows[kb]}})
     return out
+
+
+#: a per-seed difference this small against the statistic's size is round-off, not a difference in
+#: distribution (the paired z of such differences measures a deterministic round-off bias)
+ROUNDOFF = 1e-9
+
+
+def verdict(t: dict) -> str:
+    """identical / round-off (every |diff| <= ROUNDOFF max(|mean|, 1)) / pass (|z| < 3) / **fail**."""
+    if t["identical"]:
+        return "identical"
+    if t["max_abs_diff"] <= ROUNDOFF * max(abs(t["mean_a"]), abs(t["mean_b"]), 1.0):
+        return "round-off"
+    ok = all(abs(t[k]) < 3 for k in ("z_paired", "z_unpaired") if not math.isnan(t[k]))
+    return "pass" if ok else "**fail**"
 
 
 def _fmt(v: float) -> str:
@@ -245,31 +274,35 @@ def divergence_line(r: dict) -> str:
     return s + "."
 
 
-def markdown(out: list, a: str, b: str, m: dict, elapsed: float) -> str:
-    lines = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores, shared: load average "
-             f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}, numba {m['numba']}; this run "
-             f"took {elapsed:.0f} s. A = `{a}` (dense store), B = `{b}`; every sample in a worker process of its "
+def markdown(out: list, a: str, b: str, elapsed: float) -> str:
+    ms = [r["machine"] for r in out]
+    m = ms[0]
+    lines = [f"Measured {min(x['date'] for x in ms)} to {max(x['date'] for x in ms)} on {m['cpu']} ({m['cores']} "
+             f"cores, shared: load average {min(x['load_avg_at_start'] for x in ms):.1f}-"
+             f"{max(x['load_avg_at_start'] for x in ms):.1f} at the cases' starts), commit {m['git_commit']}, numba "
+             f"{m['numba']}; the runs took {elapsed:.0f} s. A = `{a}` (dense store), B = `{b}`; every sample in a worker process of its "
              "tree, the statistics by this tree's analysis. Comparisons on the same seeds: A against B dense, "
              "B dense against B banded. Paired z = mean of the per-seed differences / its standard error "
              "('identical': every difference exactly 0, z = 0); unpaired z = (m_A - m_B) / sqrt(s_A^2 / n + "
              "s_B^2 / n); pass: |z| < 3. Statistics: F_max the record's largest force; Phase-4 peaks by "
              "`analysis.trajectory_stats` (prominence 0.1 F0T); F_mean, A_mean by `Trajectory.summary` "
-             "(u >= L / 2; `-` where no trajectory reaches it).", ""]
+             "(u >= L / 2; rows left out where no trajectory reaches it). Verdict: `identical`; `round-off` when "
+             f"every per-seed |diff| <= {ROUNDOFF:g} max(|mean|, 1) (the same trajectory to round-off, whatever "
+             "the paired z of those differences); else `pass` if both |z| < 3.", ""]
     for r in out:
         lines.append(divergence_line(r))
         lines.append("")
     lines += ["| case | comparison | seeds | statistic | mean A | mean B | paired z | unpaired z | max per-seed "
-              "\\|diff\\| | pass |", "|---|---|---|---|---|---|---|---|---|---|"]
+              "\\|diff\\| | verdict |", "|---|---|---|---|---|---|---|---|---|---|"]
     for r in out:
         for s, label in STATS.items():
             t = r["stats"][s]
             if t["n"] == 0:
                 continue
             zp = "identical" if t["identical"] else _fmt(t["z_paired"])
-            ok = all(abs(t[k]) < 3 for k in ("z_paired", "z_unpaired") if not math.isnan(t[k]))
             lines.append(f"| {r['case']} | {r['comparison'].replace('_', ' ')} | {t['n']} | {label} | "
                          f"{_fmt(t['mean_a'])} | {_fmt(t['mean_b'])} | {zp} | {_fmt(t['z_unpaired'])} | "
-                         f"{_fmt(t['max_abs_diff'])} | {'yes' if ok else '**no**'} |")
+                         f"{_fmt(t['max_abs_diff'])} | {verdict(t)} |")
     return "\n".join(lines) + "\n"
 
 
@@ -288,37 +321,51 @@ def write_block(md: str, tag: str, title: str) -> None:
     os.replace(tmp, path)
 
 
+def save(path: str, rows: list, a: str, b: str, elapsed: float) -> dict:
+    """Merge ``rows`` into the JSON at ``path`` (rows of the same case replaced), atomically."""
+    p = Path(path)
+    old = json.loads(p.read_text()) if p.exists() else {"rows": [], "elapsed_s": 0.0}
+    cases = {r["case"] for r in rows}
+    data = {"a": a, "b": b, "elapsed_s": float(old.get("elapsed_s", 0.0)) + elapsed,
+            "rows": [r for r in old["rows"] if r["case"] not in cases] + rows}
+    tmp = p.with_suffix(".tmp")
+    tmp.write_text(json.dumps(data, indent=1) + "\n")
+    tmp.replace(p)
+    return data
+
+
 def main(argv=None):
     import time
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--a", required=True, help="source dir of A (the old engine), e.g. /work/base/src")
-    ap.add_argument("--b", required=True, help="source dir of B (this tree's src)")
+    ap.add_argument("--a", default="/work/base/src", help="source dir of A (the old engine)")
+    ap.add_argument("--b", default=str(HERE.parent / "src"), help="source dir of B (this tree's src)")
     ap.add_argument("--case", action="append", choices=sorted(CASES), help="default: all")
     ap.add_argument("--seeds", type=int, help="seeds 0..n-1 (default: the case's, 100 thin, 30 N = 1001)")
-    ap.add_argument("--out", help="write the results (with every sample) as JSON here")
+    ap.add_argument("--banded-seeds", type=int, help="the banded store on the first n seeds only (default: all)")
+    ap.add_argument("--out", help="merge the results (with every sample) into this JSON, case by case")
+    ap.add_argument("--render", help="no run: the table from this JSON (written by --out)")
     ap.add_argument("--md", action="store_true", help="write block bench:stats of benchmarks/bench_results.md")
     args = ap.parse_args(argv)
     sys.path.insert(0, str(HERE))
-    from benchlib import machine
-
-    m0 = machine()
-    t0 = time.perf_counter()
-    out = []
-    with tempfile.TemporaryDirectory(prefix="bench_stats_") as scratch:
-        for c in args.case or list(CASES):
-            out += measure(args.a, args.b, c, args.seeds or CASES[c][2], scratch)
-    elapsed = time.perf_counter() - t0
-    md = markdown(out, args.a, args.b, m0, elapsed)
+    if args.render:
+        data = json.loads(Path(args.render).read_text())
+    else:
+        data = {"a": args.a, "b": args.b, "elapsed_s": 0.0, "rows": []}
+        with tempfile.TemporaryDirectory(prefix="bench_stats_") as scratch:
+            for c in args.case or list(CASES):
+                t0 = time.perf_counter()
+                rows = measure(args.a, args.b, c, args.seeds or CASES[c][2], scratch, args.banded_seeds)
+                el = time.perf_counter() - t0
+                data = save(args.out, rows, args.a, args.b, el) if args.out else {
+                    **data, "elapsed_s": data["elapsed_s"] + el, "rows": data["rows"] + rows}
+    order = {c: i for i, c in enumerate(CASES)}
+    rows = sorted(data["rows"], key=lambda r: (order[r["case"]], r["comparison"]))
+    md = markdown(rows, data["a"], data["b"], data["elapsed_s"])
     print(md)
     if args.md:
         write_block(md, "bench:stats", "Engines and stores in distribution (bench_stats.py)")
-    if args.out:
-        tmp = Path(args.out).with_suffix(".tmp")
-        tmp.write_text(json.dumps({"machine": m0, "elapsed_s": elapsed, "a": args.a, "b": args.b, "rows": out},
-                                  indent=1) + "\n")
-        tmp.replace(args.out)
-    return out
+    return rows
 
 
 if __name__ == "__main__":
