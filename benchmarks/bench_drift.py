@@ -208,7 +208,10 @@ def markdown(rows: list) -> str:
         if not d:
             continue
         if d["identical_events"]:
-            s = f"took the same {r['events']} events as `dense` (same kind, spring, site)"
+            s = (f"took the same {r['events']} events as `dense` (same kind, spring, site); the largest |F| "
+                 f"difference at an event was {d['max_dF_before_pN']:.2g} pN (" + ", ".join(
+                     f"{d[k]:.2g} pN over the first {k.rsplit('_', 1)[1]}" for k in d if k.startswith("max_dF_first_"))
+                 + f"), |u| {d['max_du_before_nm']:.2g} nm")
         elif d["u_at_divergence"] is None:
             s = (f"took the same events as `dense` over all {d['first_divergent_event']} events of the shorter "
                  f"run (same kind, spring, site; largest |F| difference at an event {d['max_dF_before_pN']:.2g} pN)")

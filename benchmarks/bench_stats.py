@@ -172,10 +172,11 @@ def z_tests(x, y) -> dict:
     x, y = x[ok], y[ok]
     n = int(x.size)
     out = {"n": n, "mean_a": float(x.mean()) if n else math.nan, "mean_b": float(y.mean()) if n else math.nan}
-    if n < 2:
-        return {**out, "identical": False, "z_paired": math.nan, "z_unpaired": math.nan, "max_abs_diff": math.nan}
     d = x - y
-    identical = bool(np.all(d == 0))
+    identical = bool(n and np.all(d == 0))
+    if n < 2:
+        return {**out, "identical": identical, "z_paired": 0.0 if identical else math.nan,
+                "z_unpaired": 0.0 if identical else math.nan, "max_abs_diff": float(np.abs(d).max()) if n else math.nan}
     sd = float(d.std(ddof=1))
     if identical:
         zp = 0.0
@@ -241,6 +242,8 @@ def verdict(t: dict) -> str:
         return "identical"
     if t["max_abs_diff"] <= ROUNDOFF * max(abs(t["mean_a"]), abs(t["mean_b"]), 1.0):
         return "round-off"
+    if t["n"] < 2:
+        return "n < 2"
     ok = all(abs(t[k]) < 3 for k in ("z_paired", "z_unpaired") if not math.isnan(t[k]))
     return "pass" if ok else "**fail**"
 
@@ -348,8 +351,11 @@ def main(argv=None):
     ap.add_argument("--md", action="store_true", help="write block bench:stats of benchmarks/bench_results.md")
     args = ap.parse_args(argv)
     sys.path.insert(0, str(HERE))
-    if args.render:
+    if args.render:  # the z-tests again from the stored samples (the rule may have changed since)
         data = json.loads(Path(args.render).read_text())
+        for r in data["rows"]:
+            xa, xb = r["samples"].values()
+            r["stats"] = {s: z_tests([x[s] for x in xa], [x[s] for x in xb]) for s in STATS}
     else:
         data = {"a": args.a, "b": args.b, "elapsed_s": 0.0, "rows": []}
         with tempfile.TemporaryDirectory(prefix="bench_stats_") as scratch:
