@@ -15,7 +15,9 @@ block                     source                                      page
 parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
 ``bench:dt``,             (written by ``python benchmarks/bench.py
-``bench:engines``         readme`` after ``make bench``)
+``bench:engines``,        readme`` after ``make bench``; bench:ab,
+``bench:stats``,          bench:stats, bench:drift ... by their own
+``bench:drift``, ...      benchmarks/bench_*.py ``--md``)
 ``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
                           paper_check.csv, data/summary, figures/     README.md (tally)
 docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
@@ -57,6 +59,8 @@ BENCH_SECTIONS = {
     "bench:breakdown": "Cost per event, step by step (",
     "bench:breakdown_before": "Cost per event, step by step, before",
     "bench:crossover": "Dense against banded store",
+    "bench:stats": "Engines and stores in distribution",
+    "bench:drift": "Drift over 10^6 events",
 }
 BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
