@@ -29,6 +29,7 @@ CASES = {
     "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 2500.0}),
     "N1001_thin": ({"L": 10000.0, "H": 100.0}, {"u_max": 3000.0}),  # N = 1001: the fold's sizes
     "N1001_thick": ({"L": 10000.0, "H": 1000.0}, {"u_max": 3000.0}),
+    "banded_thin": ({"L": 1500.0, "H": 100.0}, {"solver": "banded"}),  # the banded store at the thin default
 }
 
 WORKER = r"""
@@ -38,7 +39,7 @@ from frontpile.operator import get_operator
 from frontpile.simulate import simulate
 over, kw = json.loads(sys.argv[1])
 p = make_params(over)
-op = get_operator(p)
+op = None if kw.get("solver") == "banded" else get_operator(p)  # banded: simulate builds its band
 simulate(p, seed=0, operator=op, u_max=5 * p.d)  # compile, factorise
 print(json.dumps({"ready": True}), flush=True)
 for line in sys.stdin:
@@ -103,7 +104,7 @@ def measure(a: str, b: str, case: str, repeats: int, seeds: int, u_max: float | 
 
 def write_markdown(out: list, a: str, b: str, m: dict) -> None:
     """The A/B table as block ``bench:ab`` of benchmarks/bench_results.md (appended if missing)."""
-    from bench_breakdown import write_block
+    from benchlib import write_block
 
     lines = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores, shared: load average "
              f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = `{a}`, B = `{b}`; CPU time "

@@ -28,7 +28,7 @@ import numpy as np
 from numba import njit
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import ROOT, log, machine, update_readme  # noqa: E402
+from benchlib import ROOT, log, machine, write_block  # noqa: E402
 
 #: (N springs, H/d, law, engine); N = 2001 stepped is left out (the stepped loop's rates, not the
 #: inverse store, and about a minute a point on a shared core)
@@ -336,18 +336,6 @@ def markdown(rows, rates, m, elapsed, label) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_block(md: str, tag: str, title: str = "Cost per event, step by step (bench_breakdown.py)") -> None:
-    """Put md in the ``tag`` block of benchmarks/bench_results.md (appended with its heading if missing)."""
-    path = ROOT / "benchmarks" / "bench_results.md"
-    text = path.read_text()
-    if f"<!-- {tag} -->" not in text:
-        text = text.rstrip("\n") + f"\n\n## {title}\n\n<!-- {tag} -->\n<!-- /{tag} -->\n"
-        tmp = path.with_suffix(".md.tmp")
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    update_readme(md, tag, path)
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="N = 151 and 1001 only")
@@ -378,7 +366,7 @@ def main(argv=None):
     md = markdown(rows, rates, m, time.perf_counter() - t0, a.label)
     print(md)
     if not a.no_write:
-        write_block(md, a.tag)
+        write_block(md, a.tag, "Cost per event, step by step (bench_breakdown.py)")
 
 
 if __name__ == "__main__":

@@ -127,12 +127,9 @@ def render() -> str:
         md.append(f"| {L_d} | {window} | " + " | ".join(cells(d) + cells(b) + [ratio, total(d) + " / " + total(b)]) + " |")
     text = "\n".join(md) + "\n"
     sys.path.insert(0, str(HERE))
-    from benchlib import update_readme
+    from benchlib import write_block
 
-    if "<!-- crossover -->" not in RESULTS.read_text():
-        with open(RESULTS, "a") as f:
-            f.write("\n## Dense against banded store (crossover)\n\n<!-- crossover -->\n<!-- /crossover -->\n")
-    update_readme(text, "crossover", RESULTS)
+    write_block(text, "crossover", "Dense against banded store (crossover)", RESULTS)
     return text
 
 

@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 __all__ = [
     "ROOT", "machine", "mean_se", "ks_distance", "ks_null_mean", "ks_critical", "bias_se", "noise",
-    "fit_power_law", "richardson", "write_table", "log", "timed",
+    "fit_power_law", "richardson", "write_table", "write_block", "log", "timed",
 ]
 
 
@@ -208,3 +208,23 @@ def write_table(df, path, **meta) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = {"machine": meta.pop("machine", None) or machine(), "frontpile_version": frontpile.__version__, **meta}
     return write_parquet_atomic(df, path, meta)
+
+
+RESULTS_MD = ROOT / "benchmarks" / "bench_results.md"
+
+
+def write_block(md: str, tag: str, title: str, path: Path = RESULTS_MD) -> None:
+    """Put ``md`` into the ``<!-- tag -->`` block of benchmarks/bench_results.md, atomically; a missing
+    block is appended under the heading ``## title`` (docs/generate.py copies the sections into
+    docs/benchmarks.md by heading)."""
+    import re
+
+    path = Path(path)
+    text = path.read_text(encoding="utf-8")
+    if f"<!-- {tag} -->" not in text:
+        text = text.rstrip("\n") + f"\n\n## {title}\n\n<!-- {tag} -->\n<!-- /{tag} -->\n"
+    pat = re.compile(rf"(<!-- {re.escape(tag)} -->\n).*?(<!-- /{re.escape(tag)} -->)", re.S)
+    text = pat.sub(lambda m: m.group(1) + md.rstrip("\n") + "\n" + m.group(2), text)
+    tmp = path.with_suffix(".md.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)
