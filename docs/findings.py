@@ -183,7 +183,7 @@ def blocks(results: Path) -> dict[str, str]:
         "findings:context": _notes(checks, ("context",)),
         "findings:shear_off": _shear_off(checks, summary),
         "findings:sensitivity": _sensitivity(results),
-        **findings_size.blocks(results, summary),
+        **findings_size.blocks(results, summary, metas),
     }
 
 

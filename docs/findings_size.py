@@ -50,7 +50,16 @@ def _law(r) -> str:
     return str(r.get("breaking", "threshold"))
 
 
-def size_law(results: Path, summary: pd.DataFrame) -> str:
+def _provenance(path: Path, metas: list[dict]) -> str:
+    import datetime as dt
+
+    commits = sorted({m.get("git_commit", "unknown") for m in metas})
+    when = dt.datetime.fromtimestamp(path.stat().st_mtime, dt.timezone.utc)
+    return (f"From the run of commit {', '.join(f'`{c[:12]}`' for c in commits)} (Parquet metadata of "
+            f"`results/data/summary`), `{path.parent.name}/{path.name}` written {when:%Y-%m-%d %H:%M} UTC.")
+
+
+def size_law(results: Path, summary: pd.DataFrame, metas: list[dict] | None = None) -> str:
     """F_S(L) of the size-law scenes and the slopes of ``figures/size_law.csv``."""
     path = Path(results) / "figures" / "size_law.csv"
     if not path.exists():
@@ -67,7 +76,7 @@ def size_law(results: Path, summary: pd.DataFrame) -> str:
                      f"{_num(r['F_s_hi'])}) | {_num(r['F_s_mean'] / r['F0T_pN'])} | "
                      f"{_num(r['wall_s'] / max(int(r['n_run']), 1), 3)} |")
     sl = _need(pd.read_csv(path), SLOPE_COLUMNS, path)
-    out = ["F_S(L) point by point (summary tables of the run):", "", *lines, "",
+    out = [_provenance(path, metas or []) + " F_S(L) point by point (summary tables of the run):", "", *lines, "",
            "Slopes of F / F_0T against L / d fitted per series (`results/figures/size_law.csv`, ± standard "
            "error of the fit):", "", "| series | statistic | L / d | slope | r | slope / paper's |", "|---" * 6 + "|"]
     for _, r in sl.iterrows():
@@ -114,7 +123,12 @@ def external(path: Path = EXTERNAL, summary: pd.DataFrame | None = None) -> str:
     return "\n".join(out)
 
 
-def blocks(results: Path, summary: pd.DataFrame) -> dict[str, str]:
-    """Block name -> Markdown for the size-law part of docs/findings.md."""
-    return {"findings:size_law": size_law(results, summary), "findings:fronts": fronts(results),
+#: the figures of ``make extended`` whose tables these blocks read
+FIGURES = ("size_law.csv", "fronts_L.csv")
+
+
+def blocks(results: Path, summary: pd.DataFrame, metas: list[dict] | None = None) -> dict[str, str]:
+    """Block name -> Markdown for the size-law part of docs/findings.md (a run with the paper check
+    gives them with the other findings blocks; a run of ``make extended``'s figures alone, these only)."""
+    return {"findings:size_law": size_law(results, summary, metas), "findings:fronts": fronts(results),
             "findings:external": external(EXTERNAL, summary)}

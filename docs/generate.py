@@ -46,6 +46,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 import findings  # noqa: E402
+import findings_size  # noqa: E402
 
 __all__ = ["BENCH_SECTIONS", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
            "expected", "regenerate", "copy_figure", "main"]
@@ -161,6 +162,9 @@ def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
         fb = findings.blocks(Path(results))
         pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}
         pages[ROOT / "README.md"]["findings:tally"] = fb["findings:tally_short"]
+    elif results is not None and any((Path(results) / "figures" / f).exists() for f in findings_size.FIGURES):
+        summary, metas = findings.read_summaries(Path(results))  # `make extended`'s figures alone
+        pages[HERE / "findings.md"] = findings_size.blocks(Path(results), summary, metas)
     return pages
 
 
@@ -210,8 +214,10 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     try:
         if not (a.results / "paper_check.csv").exists():
+            only = [f for f in findings_size.FIGURES if (a.results / "figures" / f).exists()]
             print(f"docs: {a.results}/paper_check.csv not found: findings blocks and picture left as they are "
-                  "(give --results DIR of a `make paper` run)", file=sys.stderr)
+                  + (f"except the size-law blocks (from {', '.join(only)})" if only else
+                     "(give --results DIR of a `make paper` run)"), file=sys.stderr)
         elif not a.check and copy_figure(a.results) is None:
             print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
         changed = regenerate(a.results, check=a.check)

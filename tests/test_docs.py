@@ -203,6 +203,11 @@ def test_size_law_and_fronts_blocks_from_a_run(tmp_path):
     assert "| threshold, L = 1000-5000 d | F_S | 1000 2000 3000 | 0.0012 ± 0.0003 | 0.97 | 0.16 |" in b["findings:size_law"]
     assert "| thin_L | threshold | 10 | 150 | 100 | 270 (260 to 280) |" in b["findings:size_law"]
     assert "| bell_L_fronts | bell | 150 | 5 | 15 | 2.5 | 1.5 | 10 | 1.2 | 0.8 | 40 |" in b["findings:fronts"]
+    assert "From the run of commit `0123456789ab`" in b["findings:size_law"]
+    (run / "paper_check.csv").unlink()  # `make extended`'s figures alone: the size-law blocks only
+    only = generate.expected(run)[generate.HERE / "findings.md"]
+    assert set(only) == {"findings:size_law", "findings:fronts", "findings:external"}
+    assert only["findings:size_law"] == b["findings:size_law"]
     census.drop(columns=["share_in_fronts"]).to_csv(run / "figures" / "fronts_L.csv", index=False)
     with pytest.raises(KeyError, match=r"fronts_L.csv: column\(s\) share_in_fronts missing"):
         findings_size.fronts(run)
