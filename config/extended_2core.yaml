@@ -8,13 +8,14 @@
 scenes:
   thin_L_extended:
     grid: {L: [10000, 20000]}
-  # One point beyond: L = 3000 d with 3 trajectories (about a quarter of an hour each on this machine),
-  # as its own scene so that the 10 of the full overlay are not implied; a full run recomputes it there.
+  # One point beyond: L = 3000 d with 2 trajectories (half an hour each on the loaded machine of the
+  # run docs/findings.md quotes), as its own scene so that the 10 of the full overlay are not implied;
+  # a full run recomputes it there.
   thin_L_extended_3000:
-    description: "size law at L = 3000 d, 3 trajectories (config/extended_2core.yaml)"
+    description: "size law at L = 3000 d, 2 trajectories (config/extended_2core.yaml)"
     params: {H: 100, k_on0: 3}
     grid: {L: [30000]}
-    trajectories: 3
+    trajectories: 2
     batch_size: 1
     u_max: 1.0
     record: {profiles_at: [0.5, 0.75, 1.0]}
