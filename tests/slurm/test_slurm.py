@@ -235,7 +235,7 @@ def test_quick_set_on_slurm_matches_local_and_retries(slurm_cluster, quick_local
     assert (work / OUT / "paper_check.csv").read_text() == (local / OUT / "paper_check.csv").read_text()
 
     # ---- every job went through sbatch: SLURM's own record (finished jobs stay visible to
-    # squeue for MinJobAge = 600 s) ...
+    # squeue for MinJobAge = 3600 s, .ci/slurm/start.sh: the run must end within it) ...
     assert "Falling back to 'sacct'" not in log  # no accounting here: sacct would hang the run
     run_id = re.search(r"SLURM run ID: (\S+)", log).group(1)
     sq = subprocess.run(
