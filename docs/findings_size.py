@@ -26,8 +26,7 @@ __all__ = ["SIZE_LAW_SCENES", "SLOPE_COLUMNS", "CENSUS_COLUMNS", "size_law", "fr
 HERE = Path(__file__).resolve().parent
 EXTERNAL = HERE / "external_references.yaml"
 #: scenes whose F_S(L) the size-law table lists (paper run, then config/extended.yaml), in this order
-SIZE_LAW_SCENES = ("thin_L", "thin_L_long", "thin_L_extended", "thin_L_extended_3000", "bell_L",
-                   "bell_L_extended")
+SIZE_LAW_SCENES = ("thin_L", "thin_L_long", "thin_L_extended", "bell_L", "bell_L_extended")
 SLOPE_COLUMNS = ("H_d", "series", "statistic", "slope", "stderr", "r", "L_d", "trajectories", "ours_over_paper")
 CENSUS_COLUMNS = ("scene", "breaking", "L_d", "trajectories", "profiles", "F_over_F0T", "fronts_per_profile",
                   "fronts_per_1000d", "force_per_front_over_F0T", "share_in_fronts", "front_length_d")
