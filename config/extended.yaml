@@ -6,16 +6,15 @@
 # results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
 # run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
 #
-# Run time, estimated (not measured end to end) from the crossover bench (benchmarks/bench_results.md,
-# "Dense against banded store": cost per event, CPU ms on the shared 2-core machine: dense 0.51 /
-# 1.9 / 54 ms at 1000 / 2000 / 5000 d, banded 5.2 / 14 ms at 2000 / 5000 d) and the paper run's
-# 15 s per 1000 d trajectory to u = L (~3e4 events). Events to u = L grow about as N^2 (N springs,
-# Phase-4 re-attachment for a time L / V): ~1.2e5 at 2000 d, 2.7e5 at 3000 d, 7.5e5 at 5000 d.
-# With the banded store where it is faster (3000 d: ~40 min, 5000 d: ~3 h per trajectory) the 10
-# trajectories per point are ~36 core-hours (~18 h on 2 cores: a SLURM run). With the dense store
-# alone (what the workflow runs today: its operator rule builds the dense operator and simulate
-# follows the operator's kind) 5000 d would be ~11 h per trajectory and 7.7 GB: the workflow needs
-# the `solver:` key and banded-aware operator / memory rules first (frontpile.solver).
+# Run time. Measured in the run docs/findings.md quotes (config/extended_2core.yaml, a shared 2-core
+# machine under load, core-seconds per trajectory to u = L): threshold 1000 d ~20,000 events, 22 s;
+# 2000 d ~45,000 events, 250 s (dense store, 5.6 ms per event); Bell 1000 d ~316,000 events, 306 s.
+# Not measured: 3000 d (two trajectories had not finished after 23 CPU minutes each) and 5000 d. With
+# events growing as about L^1.2 (1000 -> 2000 d) and the cost per event of the crossover bench
+# (docs/benchmarks.md: dense about 8 ms at 3000 d by the cost model, banded 14 ms measured at 5000 d; about 3x
+# that under load) a 5000 d trajectory is one to several core-hours, so the 10 trajectories per point
+# at 3000 and 5000 d are a cluster run (docs/cluster.md). The workflow picks the store per point
+# (`solver: auto`, frontpile.solver) and asks for the memory of that store.
 scenes:
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
