@@ -79,7 +79,8 @@ def size_law(results: Path, summary: pd.DataFrame, metas: list[dict] | None = No
            "Slopes of F / F_0T against L / d fitted per series (`results/figures/size_law.csv`, ± standard "
            "error of the fit):", "", "| series | statistic | L / d | slope | r | slope / paper's |", "|---" * 6 + "|"]
     for _, r in sl.iterrows():
-        out.append(f"| {r['series']} | {r['statistic']} | {r['L_d']} | {_num(r['slope'])} ± {_num(r['stderr'], 2)} | "
+        err = f"± {_num(r['stderr'], 2)}" if len(str(r["L_d"]).split()) > 2 else "(two points: no error)"
+        out.append(f"| {r['series']} | {r['statistic']} | {r['L_d']} | {_num(r['slope'])} {err} | "
                    f"{_num(r['r'], 3)} | {_num(r['ours_over_paper'], 2)} |")
     return "\n".join(out)
 
