@@ -185,15 +185,21 @@ def regenerate(results: Path | None = None, check: bool = False) -> list[Path]:
     return changed
 
 
-def copy_figure(results: Path, width_px: int = FIGURE_WIDTH_PX) -> Path | None:
-    """Copy of the run's ``figures/fig1.png`` as docs/img/fig1.png, at most ``width_px`` wide
-    (Lanczos resampling and a 256-colour palette, with Pillow, which matplotlib requires); None if
-    the run has no figure."""
+#: the size-law figures of ``make extended``, copied for docs/findings.md like fig1
+EXTENDED_FIGURES = (("figures/size_law.png", HERE / "img" / "size_law.png"),
+                    ("figures/fronts_L.png", HERE / "img" / "fronts_L.png"))
+
+
+def copy_figure(results: Path, width_px: int = FIGURE_WIDTH_PX, figure=None) -> Path | None:
+    """Copy of the run's ``figures/fig1.png`` (or ``figure``: (source in the run, destination)) as
+    docs/img/fig1.png, at most ``width_px`` wide (Lanczos resampling and a 256-colour palette, with
+    Pillow, which matplotlib requires); None if the run has no figure."""
     from PIL import Image
 
     from frontpile.io import atomic_path
 
-    src, dst = Path(results) / FIGURE[0], FIGURE[1]
+    src, dst = figure or FIGURE
+    src = Path(results) / src
     if not src.exists():
         return None
     with Image.open(src) as im:
@@ -215,6 +221,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if not (a.results / "paper_check.csv").exists():
             only = [f for f in findings_size.FIGURES if (a.results / "figures" / f).exists()]
+            for fig in EXTENDED_FIGURES if only and not a.check else ():
+                copy_figure(a.results, figure=fig)
             print(f"docs: {a.results}/paper_check.csv not found: findings blocks and picture left as they are "
                   + (f"except the size-law blocks (from {', '.join(only)})" if only else
                      "(give --results DIR of a `make paper` run)"), file=sys.stderr)
