@@ -15,8 +15,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -52,28 +50,13 @@ for line in sys.stdin:
 """
 
 
-class Worker:
-    """A frontpile process on one source tree, answering one trajectory per seed sent."""
+def Worker(src: str, case: str, u_max: float | None = None):
+    """A worker on one source tree answering one trajectory of ``case`` per seed sent."""
+    from benchlib import TreeWorker
 
-    def __init__(self, src: str, case: str, u_max: float | None = None):
-        env = {**os.environ, "PYTHONPATH": str(Path(src).resolve())}
-        over, kw = CASES[case]
-        kw = {**kw, "u_max": u_max} if u_max else kw
-        self.proc = subprocess.Popen([sys.executable, "-c", WORKER, json.dumps([over, kw])], env=env,
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
-        assert json.loads(self.proc.stdout.readline())["ready"], f"worker on {src} did not start"
-
-    def run(self, seed: int) -> dict:
-        self.proc.stdin.write(f"{seed}\n")
-        self.proc.stdin.flush()
-        line = self.proc.stdout.readline()
-        if not line:
-            raise RuntimeError("worker died")
-        return json.loads(line)
-
-    def close(self):
-        self.proc.stdin.close()
-        self.proc.wait(60)
+    over, kw = CASES[case]
+    kw = {**kw, "u_max": u_max} if u_max else kw
+    return TreeWorker(src, WORKER, json.dumps([over, kw]))
 
 
 def measure(a: str, b: str, case: str, repeats: int, seeds: int, u_max: float | None = None) -> dict:

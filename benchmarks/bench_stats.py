@@ -42,7 +42,6 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -107,28 +106,12 @@ for line in sys.stdin:
 """
 
 
-class Worker:
-    """A frontpile process on one source tree and store, answering one trajectory per seed sent."""
+def Worker(src: str, case: str, solver: str | None, scratch: str, label: str):
+    """A worker on one source tree and store answering one trajectory of ``case`` per seed sent."""
+    from benchlib import TreeWorker
 
-    def __init__(self, src: str, case: str, solver: str | None, scratch: str, label: str):
-        env = {**os.environ, "PYTHONPATH": str(Path(src).resolve())}
-        over, kw, _ = CASES[case]
-        arg = json.dumps([over, kw, solver, scratch, label])
-        self.proc = subprocess.Popen([sys.executable, "-c", WORKER, arg], env=env, stdin=subprocess.PIPE,
-                                     stdout=subprocess.PIPE, text=True)
-        assert json.loads(self.proc.stdout.readline())["ready"], f"worker on {src} did not start"
-
-    def run(self, seed: int) -> dict:
-        self.proc.stdin.write(f"{seed}\n")
-        self.proc.stdin.flush()
-        line = self.proc.stdout.readline()
-        if not line:
-            raise RuntimeError("worker died")
-        return json.loads(line)
-
-    def close(self):
-        self.proc.stdin.close()
-        self.proc.wait(60)
+    over, kw, _ = CASES[case]
+    return TreeWorker(src, WORKER, json.dumps([over, kw, solver, scratch, label]))
 
 
 def trajectory_row(res: dict) -> tuple[dict, dict]:

@@ -228,3 +228,35 @@ def write_block(md: str, tag: str, title: str, path: Path = RESULTS_MD) -> None:
     tmp = path.with_suffix(".md.tmp")
     tmp.write_text(text, encoding="utf-8")
     os.replace(tmp, path)
+
+
+class TreeWorker:
+    """A Python process running ``script`` on the source tree ``src`` (``PYTHONPATH=<src>``), so that two
+    trees can be measured side by side in one run.  ``script`` gets ``arg`` as ``sys.argv[1]``, prints
+    one JSON line when ready, then answers each seed read from stdin (one per line) with one JSON line."""
+
+    def __init__(self, src: str, script: str, arg: str):
+        import json
+        import subprocess
+
+        self.src = src
+        env = {**os.environ, "PYTHONPATH": str(Path(src).resolve())}
+        self.proc = subprocess.Popen([sys.executable, "-c", script, arg], env=env, stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, text=True)
+        line = self.proc.stdout.readline()
+        if not line or not json.loads(line).get("ready"):
+            raise RuntimeError(f"worker on {src} did not start")
+
+    def run(self, seed: int) -> dict:
+        import json
+
+        self.proc.stdin.write(f"{seed}\n")
+        self.proc.stdin.flush()
+        line = self.proc.stdout.readline()
+        if not line:
+            raise RuntimeError(f"worker on {self.src} died at seed {seed}")
+        return json.loads(line)
+
+    def close(self) -> None:
+        self.proc.stdin.close()
+        self.proc.wait(60)
