@@ -69,19 +69,21 @@ def measure(a: str, b: str, case: str, repeats: int, seeds: int, u_max: float | 
             for seed in range(seeds):
                 order = (("A", wa), ("B", wb)) if (rep + seed) % 2 == 0 else (("B", wb), ("A", wa))
                 res = {name: w.run(seed) for name, w in order}
-                if res["A"]["events"] != res["B"]["events"] or res["A"]["F_end"] != res["B"]["F_end"]:
-                    raise RuntimeError(f"{case} seed {seed}: A and B took different trajectories")
-                rows.append((res["A"]["cpu_s"], res["B"]["cpu_s"], res["A"]["events"]))
-                print(f"  {case} rep {rep} seed {seed}: A {res['A']['cpu_s']:.3f} s, B {res['B']['cpu_s']:.3f} s, "
-                      f"{res['A']['events']} events", file=sys.stderr, flush=True)
+                same = res["A"]["events"] == res["B"]["events"] and res["A"]["F_end"] == res["B"]["F_end"]
+                rows.append((res["A"]["cpu_s"], res["B"]["cpu_s"], res["A"]["events"], res["B"]["events"], same))
+                print(f"  {case} rep {rep} seed {seed}: A {res['A']['cpu_s']:.3f} s ({res['A']['events']} events), "
+                      f"B {res['B']['cpu_s']:.3f} s ({res['B']['events']} events)" + ("" if same else ", different"),
+                      file=sys.stderr, flush=True)
     finally:
         wa.close()
         wb.close()
-    A, B, ev = (np.array(x, float) for x in zip(*rows))
-    r = B / A
-    return {"case": case, "u_max": u_max or CASES[case][1].get("u_max", "1.4 L"), "pairs": len(rows), "events_per_traj": float(ev.mean()),
-            "us_per_event_A": float(A.sum() / ev.sum() * 1e6), "us_per_event_B": float(B.sum() / ev.sum() * 1e6),
-            "ratio_B_over_A": float(B.sum() / A.sum()), "median_pair_ratio": float(np.median(r)),
+    A, B, ea, eb, same = (np.array(x, float) for x in zip(*rows))
+    r = (B / eb) / (A / ea)  # per event: trajectories that round-off parted need not have the same count
+    return {"case": case, "u_max": u_max or CASES[case][1].get("u_max", "1.4 L"), "pairs": len(rows),
+            "identical_pairs": int(same.sum()), "events_per_traj": float(ea.mean()),
+            "events_per_traj_B": float(eb.mean()),
+            "us_per_event_A": float(A.sum() / ea.sum() * 1e6), "us_per_event_B": float(B.sum() / eb.sum() * 1e6),
+            "ratio_B_over_A": float((B.sum() / eb.sum()) / (A.sum() / ea.sum())), "median_pair_ratio": float(np.median(r)),
             "pair_ratio_q25": float(np.quantile(r, 0.25)), "pair_ratio_q75": float(np.quantile(r, 0.75))}
 
 
@@ -91,12 +93,15 @@ def write_markdown(out: list, a: str, b: str, m: dict) -> None:
 
     lines = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores, shared: load average "
              f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = `{a}`, B = `{b}`; CPU time "
-             "of each worker per event, set-up excluded; A and B run the same seeds alternately (A B, then B A) "
-             "and every pair took the same trajectory (event count and last force equal).", "",
-             "| case | u_max | pairs | events / trajectory | A us / event | B us / event | B / A | median pair B / A "
-             "(IQR) |", "|---|---|---|---|---|---|---|---|"]
+             "of each worker per event, set-up excluded; A and B run the same seeds alternately (A B, then B A). "
+             "Identical pairs: those whose A and B took the same trajectory (event count and last force equal); "
+             "where round-off parted them (a changed summation order, a rebuild by another factorisation) the "
+             "ratio is still per event, of each tree's own events.", "",
+             "| case | u_max | pairs (identical) | events / trajectory A (B) | A us / event | B us / event | B / A "
+             "| median pair B / A (IQR) |", "|---|---|---|---|---|---|---|---|"]
     for r in out:
-        lines.append(f"| {r['case']} | {r['u_max']} | {r['pairs']} | {r['events_per_traj']:.0f} | "
+        lines.append(f"| {r['case']} | {r['u_max']} | {r['pairs']} ({r.get('identical_pairs', r['pairs'])}) | "
+                     f"{r['events_per_traj']:.0f} ({r.get('events_per_traj_B', r['events_per_traj']):.0f}) | "
                      f"{r['us_per_event_A']:.1f} | {r['us_per_event_B']:.1f} | {r['ratio_B_over_A']:.3f} | "
                      f"{r['median_pair_ratio']:.3f} ({r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f}) |")
     write_block("\n".join(lines) + "\n", "bench:ab", "Engine A/B, interleaved (bench_ab.py)")
@@ -119,7 +124,7 @@ def main(argv=None):
     m0 = machine()
     out = [measure(args.a, args.b, c, args.repeats, args.seeds, args.u_max) for c in (args.case or list(CASES))]
     for r in out:
-        print(f"{r['case']:12s} {r['pairs']:3d} pairs, {r['events_per_traj']:.0f} events/trajectory: "
+        print(f"{r['case']:12s} {r['pairs']:3d} pairs ({r['identical_pairs']} identical), {r['events_per_traj']:.0f} events/trajectory: "
               f"A {r['us_per_event_A']:.1f} us/event, B {r['us_per_event_B']:.1f} us/event, "
               f"B/A = {r['ratio_B_over_A']:.3f} (median pair {r['median_pair_ratio']:.3f}, "
               f"IQR {r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f})")

@@ -135,6 +135,25 @@ def _import_engine():
     _make_repeaters()
 
 
+def events_per_net_change(springs, batch: int) -> float:
+    """Events per net change of the attached set, in windows that close when ``batch`` springs have
+    changed net (a spring that breaks and re-attaches within a window leaves K_A as it was: no net
+    change).  The gain a store of net changes could make over today's store of events (issue 13's
+    "net changes, not events"), at the same fold size (``batch`` = stored terms / 2); nan if no window
+    closed."""
+    changed: set = set()
+    events = windows = total = 0
+    for s in springs:
+        events += 1
+        changed ^= {int(s)}
+        if len(changed) >= batch:
+            windows += 1
+            total += events
+            events = 0
+            changed = set()
+    return total / (windows * batch) if windows else float("nan")
+
+
 def _best(fn, *a, reps=3):
     """Min over ``reps`` of the CPU time of fn(*a)."""
     best = math.inf
@@ -237,7 +256,9 @@ def measure(N: int, H_d: float, law: str, engine: str, span_d: float | None) -> 
     lawc = int(flg[L.F_LAW])
     rho = cst[L.C_FB] / k
     rng = np.random.default_rng(0)
+    net = events_per_net_change(st.evi[:nev, L.EI_SPRING], mu // 2)
     out = {"N": N, "n": n, "H_d": H_d, "law": law, "engine": engine, "u_max_d": u_max / d, "events": nev,
+           "events_per_net": net,
            "windows": nwin, "folds": nfold, "checks": nres, "rebuilds": int(sti[L.I_NREF]),
            "cpu_s": cpu, "chunks": chunks, "m_store": mu,
            "us_event": cpu / nev * 1e6}
@@ -319,15 +340,15 @@ def markdown(rows, rates, m, elapsed, label) -> str:
              "final state x how often the trajectory ran it per event); rest = total - the parts (it holds the "
              "rebuilds of the inverse, O(n^3), that the error bound asked for, and the cache misses of the "
              "running loop).  N = 2001 has no stepped rows (a minute a point on a shared core).", "",
-             "| N | n | H/d | law | engine | span (d) | events | windows / event | rebuilds (in rest) | "
-             "total us / event | "
+             "| N | n | H/d | law | engine | span (d) | events | events / net change | windows / event | "
+             "rebuilds (in rest) | total us / event | "
              + " | ".join(PARTS) + " | fold GFlop/s (dsyrk rate) |",
-             "|---" * (12 + len(PARTS)) + "|"]
+             "|---" * (13 + len(PARTS)) + "|"]
     rate = {rr["n"]: rr["dsyrk"] for rr in rates}
     for r in rows:
         ref = rate.get(r["n"])
         lines.append(f"| {r['N']} | {r['n']} | {r['H_d']:g} | {r['law']} | {r['engine']} | {r['u_max_d']:.0f} | "
-                     f"{r['events']} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "
+                     f"{r['events']} | {r.get('events_per_net', float('nan')):.2f} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "
                      + " | ".join(f(r[p]) for p in PARTS)
                      + f" | {r['fold_gflops']:.1f}" + (f" ({ref:.1f})" if ref else "") + " |")
     lines += ["", "This core's BLAS-3 rate (scipy.linalg.blas, Fortran order, one thread; GFlop/s, dsyrk "

@@ -97,17 +97,19 @@ def render() -> str:
     Ls = sorted({k[0] for k in rows})
     any_row = next(iter(rows.values()))
     dates = sorted({r["date"] for r in rows.values()})
-    loads = [r["load_avg_at_start"] for r in rows.values()]
-    md = [f"Measured {dates[0]} to {dates[-1]} on {any_row['cpu']} ({any_row['cores']} cores, shared: load "
-          f"average {min(loads):.1f}-{max(loads):.1f} at the workers' starts), commit {any_row['git_commit']}, "
-          f"numpy {any_row['numpy']}, numba {any_row['numba']}; one worker process per cell, `nice`d.",
+    commits = sorted({r["git_commit"] for r in rows.values()})
+    md = [f"Measured {dates[0]} to {dates[-1]} on {any_row['cpu']} ({any_row['cores']} cores, shared), commits "
+          f"{', '.join(commits)}, numpy {any_row['numpy']}, numba {any_row['numba']}; one worker process per "
+          "cell, `nice`d; each row says when, at which commit and under what load (load average at the "
+          "workers' starts) its two cells were measured: compare the stores within a row.",
           "Thin strip (H = 10 d), k_on0 d/V = 0.6, node Q4, seed 0, run to u = u_max; cost per event in the "
           "window u_lo..u_max (CPU ms of the worker; wall ms in brackets; the same window for both stores); "
           "setup = operator (dense: condensed, banded: band of the full strip) from scratch, CPU s; memory = "
           "peak RSS of the worker; total = setup + run, CPU s (wall s in brackets).", "",
           "| L / d | window u (nm) | dense setup (s) | dense memory (MB) | dense ms / event | banded setup (s) "
-          "| banded memory (MB) | banded ms / event | banded / dense per event | total from scratch dense / banded (s) |",
-          "|---|---|---|---|---|---|---|---|---|---|"]
+          "| banded memory (MB) | banded ms / event | banded / dense per event | total from scratch dense / banded (s) "
+          "| measured (date, commit, load) |",
+          "|---|---|---|---|---|---|---|---|---|---|---|"]
     for L_d in Ls:
         d, b = rows.get((L_d, "dense")), rows.get((L_d, "banded"))
 
@@ -124,7 +126,10 @@ def render() -> str:
 
         r = d or b
         window = f"{r['u_lo']:g}..{r['u_max']:g}"
-        md.append(f"| {L_d} | {window} | " + " | ".join(cells(d) + cells(b) + [ratio, total(d) + " / " + total(b)]) + " |")
+        when = sorted({(x["date"][:10], x["git_commit"]) for x in (d, b) if x})
+        load = "-".join(f"{x['load_avg_at_start']:.1f}" for x in (d, b) if x)
+        md.append(f"| {L_d} | {window} | " + " | ".join(cells(d) + cells(b) + [ratio, total(d) + " / " + total(b)])
+                  + f" | {'; '.join(f'{a} {c}' for a, c in when)}, {load} |")
     text = "\n".join(md) + "\n"
     sys.path.insert(0, str(HERE))
     from benchlib import write_block

@@ -46,6 +46,19 @@ FIGURES = ("accuracy", "dt_study", "scaling")
 
 
 # ------------------------------------------------------------------------------ statistics
+def test_events_per_net_change_counts_only_net_changes():
+    from bench_breakdown import events_per_net_change
+
+    # every spring changes once: one event per net change
+    assert events_per_net_change(range(8), 4) == 1.0
+    # 0 breaks and re-attaches (no net change) before 1, 2 change: 4 events for a window of 2
+    assert events_per_net_change([0, 0, 1, 2], 2) == 2.0
+    # no window closes: nan, not a made-up ratio
+    assert math.isnan(events_per_net_change([5, 5, 5, 5], 2))
+    # the open tail after the last full window is not counted
+    assert events_per_net_change([0, 1, 2, 2, 2], 2) == 1.0
+
+
 def test_ks_distance_known_cases():
     rng = np.random.default_rng(1)
     x = rng.normal(size=50)

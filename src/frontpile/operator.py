@@ -72,12 +72,11 @@ class Operator:
         r0 = -k sum_A C_x^T (X_i - s_j), r1 = rb - k sum_A C_x^T cp_x."""
         r = np.zeros((2, self.n_b))
         r[1] = self.rb
-        for i in np.flatnonzero(att):
-            for a in range(self.cidx.shape[2]):
-                j = self.cidx[i, 0, a]
-                if j >= 0:
-                    r[0, j] -= k * self.cval[i, 0, a] * (self.X[i] - site[i] * d)
-                    r[1, j] -= k * self.cval[i, 0, a] * self.cp[i, 0]
+        ii = np.flatnonzero(att)
+        ci, cv = self.cidx[ii, 0], self.cval[ii, 0]
+        on = ci >= 0  # entries in (spring, entry) order: np.subtract.at sums them in the same order as a loop
+        np.subtract.at(r[0], ci[on], (k * cv * (self.X[ii] - site[ii] * d)[:, None])[on])
+        np.subtract.at(r[1], ci[on], (k * cv * self.cp[ii, 0][:, None])[on])
         return r
 
     def save(self, path) -> None:

@@ -18,7 +18,7 @@ import math
 import time
 
 import numpy as np
-from threadpoolctl import threadpool_limits
+from threadpoolctl import ThreadpoolController
 
 from .engine import layout as L
 from .engine.blas import spd_inverse
@@ -171,6 +171,17 @@ def default_check_every(n: int) -> int:
     return 64 if n < LARGE_N else 256
 
 
+_BLAS: list = []
+
+
+def one_blas_thread():
+    """A context holding BLAS to one thread.  The controller (which scans the loaded libraries, ~0.6 ms)
+    is made once per process; ``threadpool_limits(1)`` would make it anew for every trajectory."""
+    if not _BLAS:
+        _BLAS.append(ThreadpoolController())
+    return _BLAS[0].limit(limits=1)
+
+
 def simulate(
     p: Params,
     engine: str = "exact",
@@ -251,7 +262,7 @@ def simulate(
     F0, slope0, n0 = friction(spr.att, spr.site, op.X, st.wa, st.wb, p.d, p.k, 0.0)
     seed_rng(trajectory_seed(p, seed))
     loop = run_exact if engine == "exact" else run_stepped
-    with threadpool_limits(1):  # one trajectory, one core: BLAS threads only fight over tiny products
+    with one_blas_thread():  # one trajectory, one core: BLAS threads only fight over tiny products
         stop_reason = _drive(loop, p, u_max, progress, st)
     sti, stv = st.sti, st.stv
     return Trajectory.from_record(

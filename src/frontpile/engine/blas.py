@@ -7,9 +7,10 @@ on-disk cache stays valid across processes.
 * dsyrk (symmetric rank-k update) does half the flops of a general product and runs about 3x faster
   than numba's np.dot for the folds of the inverse store.
 * dpotrf + dpotri (Cholesky factorisation and the inverse from it, n^3 flops in all, about 2.5x faster
-  than inv() at n = 2002) make the initial inverse.  The rebuilds keep LU-based inv(): on the stiffest
-  stress-grid case, k = 300 pN/nm, the Cholesky inverse left the force balance just outside its 1e-9
-  bound.
+  than inv() at n = 2002) make the initial inverse and the rebuilds (``inverse.refactor``, which falls
+  back to LU-based inv() only if K_A is not positive definite).  A rebuild refines the solution twice
+  from the fresh inverse, and the stress grid (tests/test_stability.py, k up to 300 pN/nm) holds the
+  force balance to 1e-9 with it.
 
 With NUMBA_DISABLE_JIT=1 (the bench's compiled-against-interpreted comparison, debugging) the
 registered symbols cannot be called from Python; the same operations go through numpy / scipy

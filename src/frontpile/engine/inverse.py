@@ -7,7 +7,7 @@ x_s^T``); a break (``sigma = -k``) or an attachment (``sigma = +k``) of spring `
 per displacement component (:func:`change_spring`), costing O(n m) for ``m`` stored terms.  When the
 list is full the terms are folded into ``P0`` by symmetric rank-k updates (:func:`fold`, BLAS dsyrk).
 :func:`keep_accurate` runs after every update: every ``flg[F_REFACT]`` events ``P0`` is rebuilt from
-scratch (:func:`refactor`, ``inv(K_A)``) and the updated solution compared with a fresh solve (the
+scratch (:func:`refactor`, a Cholesky inverse of K_A) and the updated solution compared with a fresh solve (the
 largest relative difference is the reported drift); every ``flg[F_CHECK]`` events, or when the
 accumulated error bound passes ``ERR_REFACTOR``, the backward error of the updated solution is
 measured and the solution refined (:func:`refine`) or, if that fails, the inverse rebuilt.
@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .blas import mirror_upper, syrk_upper
+from .blas import mirror_upper, spd_inverse, syrk_upper
 from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
                      WHY_ILLCOND)
 
@@ -175,8 +175,10 @@ def refactor(opr, att, k, inv, stv, sti, u, measure=True):
     Sc, rb, tu, cidx, cval, cp, X = opr
     P0, Xs, gam, z, r, xbuf = inv
     K = system_matrix(Sc, cidx, cval, att, k)
-    P = np.linalg.inv(K)
-    P0[:, :] = 0.5 * (P + P.T)
+    P0[:, :] = K
+    if not spd_inverse(P0):  # Cholesky inverse (n^3 flops); LU (inv, 2 n^3) if K_A is not positive definite
+        P = np.linalg.inv(K)
+        P0[:, :] = 0.5 * (P + P.T)
     sti[I_M] = 0
     # the fresh solution from the fresh inverse (no stored terms now), with two refinement steps
     zn = np.empty_like(z)
