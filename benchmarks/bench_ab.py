@@ -27,6 +27,7 @@ CASES = {
     "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 2500.0}),
     "N1001_thin": ({"L": 10000.0, "H": 100.0}, {"u_max": 3000.0}),  # N = 1001: the fold's sizes
     "N1001_thick": ({"L": 10000.0, "H": 1000.0}, {"u_max": 3000.0}),
+    "N2001_thin": ({"L": 20000.0, "H": 100.0}, {"u_max": 1500.0, "solver": "dense"}),  # n = 4000
     "banded_thin": ({"L": 1500.0, "H": 100.0}, {"solver": "banded"}),  # the banded store at the thin default
 }
 
