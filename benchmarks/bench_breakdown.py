@@ -368,6 +368,8 @@ def main(argv=None):
     ap.add_argument("--label", default="Breakdown.", help="first words of the block")
     ap.add_argument("--tag", default="bench:breakdown")
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--append", metavar="MD", help="write the block as the table in MD (an earlier run's "
+                    "output, e.g. the before table) followed by this run's")
     a = ap.parse_args(argv)
     _import_engine()
     m = machine()
@@ -386,6 +388,8 @@ def main(argv=None):
     rates = blas_rates([(300, 48), (1000, 48), (2000, 128), (4000, 128)])
     md = markdown(rows, rates, m, time.perf_counter() - t0, a.label)
     print(md)
+    if a.append:
+        md = open(a.append, encoding="utf-8").read().rstrip("\n") + "\n\n" + md
     if not a.no_write:
         write_block(md, a.tag, "Cost per event, step by step (bench_breakdown.py)")
 
