@@ -129,6 +129,13 @@ FIGURES = ("size_law.csv", "fronts_L.csv")
 
 def blocks(results: Path, summary: pd.DataFrame, metas: list[dict] | None = None) -> dict[str, str]:
     """Block name -> Markdown for the size-law part of docs/findings.md (a run with the paper check
-    gives them with the other findings blocks; a run of ``make extended``'s figures alone, these only)."""
-    return {"findings:size_law": size_law(results, summary, metas), "findings:fronts": fronts(results),
-            "findings:external": external(EXTERNAL, summary)}
+    gives them with the other findings blocks; a run of ``make extended``'s figures alone, these only).
+    The size-law and fronts blocks only if the run has their figure's table: a plain ``make paper`` run
+    leaves those of an earlier extended run in place."""
+    out = {"findings:external": external(EXTERNAL, summary)}
+    # a run without `make extended`'s figures leaves their blocks as they are (they name their own run)
+    if (Path(results) / "figures" / "size_law.csv").exists():
+        out["findings:size_law"] = size_law(results, summary, metas)
+    if (Path(results) / "figures" / "fronts_L.csv").exists():
+        out["findings:fronts"] = fronts(results)
+    return out

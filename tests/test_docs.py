@@ -180,7 +180,8 @@ def test_findings_from_a_run(tmp_path):
     assert "context_slope_F_s_thin" in b["findings:context"]
     assert b["findings:shear_off"].count("| `slope_thin` | thin_L |") == 2
     assert "make sensitivity" in b["findings:sensitivity"]  # no sensitivity.csv in this run
-    assert "make extended" in b["findings:size_law"] and "make extended" in b["findings:fronts"]
+    # no `make extended` figures in this run: their blocks are left as an earlier extended run wrote them
+    assert "findings:size_law" not in b and "findings:fronts" not in b
     assert b["findings:external"].count("**External reference:") == 2
     assert "This run's F_S (thin_L): 270 at L = 150 d, 340 at L = 300 d." in b["findings:external"]
 
@@ -208,6 +209,8 @@ def test_size_law_and_fronts_blocks_from_a_run(tmp_path):
     only = generate.expected(run)[generate.HERE / "findings.md"]
     assert set(only) == {"findings:size_law", "findings:fronts", "findings:external"}
     assert only["findings:size_law"] == b["findings:size_law"]
+    (run / "figures" / "size_law.csv").unlink()  # a run without the size-law figure leaves its block alone
+    assert set(findings_size.blocks(run, *findings.read_summaries(run))) == {"findings:fronts", "findings:external"}
     census.drop(columns=["share_in_fronts"]).to_csv(run / "figures" / "fronts_L.csv", index=False)
     with pytest.raises(KeyError, match=r"fronts_L.csv: column\(s\) share_in_fronts missing"):
         findings_size.fronts(run)
