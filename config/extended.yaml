@@ -11,10 +11,9 @@
 # 2000 d ~45,000 events, 250 s (dense store, 5.6 ms per event); Bell 1000 d ~316,000 events, 306 s.
 # Not measured: 3000 d (two trajectories had not finished after 23 CPU minutes each) and 5000 d. With
 # events growing as about L^1.2 (1000 -> 2000 d) and the cost per event of the crossover bench
-# (docs/benchmarks.md: dense about 8 ms at 3000 d by the cost model; at 5000 d, measured idle in one
-# run, banded 7.6 ms and dense 48 ms; two to four times that under load) a 5000 d trajectory is a
-# fraction of a core-hour to several, so the 10 trajectories per point at 3000 and 5000 d are a
-# cluster run (docs/cluster.md). The workflow picks the store per point
+# (docs/benchmarks.md, measured idle: dense 1.7 ms at 3000 d; at 5000 d banded 7.6 ms and dense
+# 48 ms; two to four times that under load) a 5000 d trajectory is a fraction of a core-hour to
+# several, so the 10 trajectories per point at 3000 and 5000 d are a cluster run (docs/cluster.md). The workflow picks the store per point
 # (`solver: auto`, frontpile.solver) and asks for the memory of that store.
 scenes:
   thin_L_extended:

@@ -34,21 +34,23 @@ SOLVERS = ("auto", "dense", "banded")
 STAGES = ("operator", "simulate")
 
 # fitted to the crossover bench (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
-# table in benchmarks/bench_results.md: 2026-12-16, Intel Xeon 2 cores shared with other work, load
-# average 3-10; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per
-# event in u = 1000..2000 nm.  Dense at L = 150-2000 d: 0.024, 0.066, 0.125, 0.512, 1.935 ms, fitted
-# by the two terms below up to n_b = DENSE_BIG_NB (1.85 ms predicted at 2000 d); at 5000 d it took
-# 54 ms (the 800 MB inverse far outgrows the caches; a loaded machine, nice 19), so beyond
-# DENSE_BIG_NB the cost grows as n_b^DENSE_BIG_EXP from the 2000 d value.  Banded: 3.7e-9 s per
-# n_f (w + 1) at 150 d rising to 4.9e-9 at 5000 d (14.1 ms; 5.7e-9 at 10000 d); the constant is the
-# 5000 d one.  With n_b = 2 L/d and n_f (w + 1) = 572 L/d (thin) the predicted crossover is
-# L = 3000 d; below it auto keeps dense.
-DENSE_S_PER_NB2 = 1.04e-10
+# table in benchmarks/bench_results.md) on an idle machine (2026-12-18, Intel Xeon 2 cores, load
+# average 1; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per event in
+# u = 1000..2000 nm.  Dense: 1.139, 1.671, 2.811 ms at L = 2500, 3000, 4000 d (n_b = 2 L/d), fitted
+# exactly at 3000 and 4000 d by DENSE_S_PER_NB2 n_b^2 + POOL_S_PER_NB n_b; the same two terms give
+# 17.5 us at 150 d and 0.25 ms at 1000 d, against the idle 17 us (bench_ab's thin default) and
+# 0.26-0.29 ms (bench_breakdown at N = 1001).  At 5000 d the dense store took 47.9 ms (the 800 MB
+# inverse: residual checks and O(n_b^3) rebuilds dominate; measured with the LU rebuilds of 025c4d6),
+# so beyond DENSE_BIG_NB (4000 d) the cost grows as n_b^DENSE_BIG_EXP from the 4000 d value; between
+# 4000 and 5000 d nothing is measured and the predicted crossover (about 4250 d) is that power law's.
+# Banded: 2.34e-9 to 2.64e-9 s per n_f (w + 1) from 2500 to 5000 d (7.55 ms at 5000 d); the constant
+# rounds them up.  With n_f (w + 1) = 572 L/d (thin) auto keeps dense up to about 4250 d.
+DENSE_S_PER_NB2 = 3.80e-11
 POOL_S_PER_NB = 4.7e-8
-DENSE_BIG_NB = 4000
-DENSE_BIG_S = 1.935e-3  # measured at n_b = DENSE_BIG_NB
-DENSE_BIG_EXP = 3.63  # log(54 / 1.935) / log(2.5): 2000 d to 5000 d
-BAND_S_PER_NW = 4.9e-9
+DENSE_BIG_NB = 8000
+DENSE_BIG_S = 2.811e-3  # measured at n_b = DENSE_BIG_NB (4000 d)
+DENSE_BIG_EXP = 12.7  # log(47.9 / 2.811) / log(1.25): 4000 d to 5000 d
+BAND_S_PER_NW = 2.5e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
 
