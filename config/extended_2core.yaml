@@ -1,12 +1,13 @@
-# The part of config/extended.yaml that one 2-core machine affords in about an hour (docs/findings.md
-# quotes this run): every scene of the extended overlay, with the thin size-law sweep stopped at
-# L = 2000 d. Applied on top of extended.yaml (Snakemake merges the two, this file winning):
+# The part of config/extended.yaml that one 2-core machine affords (docs/findings.md quotes its run):
+# every scene of the extended overlay, with the thin size-law sweep stopped at L = 3000 d. Applied on
+# top of extended.yaml (Snakemake merges the two, this file winning):
 #   make extended EXTENDED=config/extended_2core.yaml
 # Same trajectories, seeds and point paths as the full overlay, so a later full run (on a cluster:
-# docs/cluster.md) reuses every trajectory computed here and adds L = 3000 and 5000 d. Their cost,
-# estimated in config/extended.yaml, is what keeps them off a 2-core machine: two trajectories at
-# 3000 d, tried on the loaded machine of the run docs/findings.md quotes, had not finished after
-# 23 CPU minutes each and were stopped.
+# docs/cluster.md) reuses every trajectory computed here and adds L = 5000 d. One 3000 d trajectory
+# (seed 0, to u = L, dense store: auto's choice there) took 69,867 events, 243 s of run and 296 s of
+# operator build (once per geometry), 2.8 GB, on a 2-core machine shared with a test run; a 5000 d
+# one, with the banded store's 7.6 ms per event measured idle at that size and events growing as
+# about L^1.1 from 2000 to 3000 d, would take about a quarter of a core-hour, ten of them hours.
 scenes:
   thin_L_extended:
-    grid: {L: [10000, 20000]}
+    grid: {L: [10000, 20000, 30000]}
