@@ -226,8 +226,11 @@ def main(argv: list[str] | None = None) -> int:
             print(f"docs: {a.results}/paper_check.csv not found: findings blocks and picture left as they are "
                   + (f"except the size-law blocks (from {', '.join(only)})" if only else
                      "(give --results DIR of a `make paper` run)"), file=sys.stderr)
-        elif not a.check and copy_figure(a.results) is None:
-            print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
+        elif not a.check:
+            if copy_figure(a.results) is None:
+                print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
+            for fig in EXTENDED_FIGURES:  # a paper run that also ran `make extended`
+                copy_figure(a.results, figure=fig)
         changed = regenerate(a.results, check=a.check)
     except (ValueError, KeyError, OSError) as exc:
         print(f"docs: error: {exc}", file=sys.stderr)
