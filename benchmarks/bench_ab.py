@@ -101,8 +101,8 @@ def write_markdown(out: list, a: str, b: str, m: dict) -> None:
              "| case | u_max | pairs (identical) | events / trajectory A (B) | A us / event | B us / event | B / A "
              "| median pair B / A (IQR) |", "|---|---|---|---|---|---|---|---|"]
     for r in out:
-        lines.append(f"| {r['case']} | {r['u_max']} | {r['pairs']} ({r.get('identical_pairs', r['pairs'])}) | "
-                     f"{r['events_per_traj']:.0f} ({r.get('events_per_traj_B', r['events_per_traj']):.0f}) | "
+        lines.append(f"| {r['case']} | {r['u_max']} | {r['pairs']} ({r['identical_pairs']}) | "
+                     f"{r['events_per_traj']:.0f} ({r['events_per_traj_B']:.0f}) | "
                      f"{r['us_per_event_A']:.1f} | {r['us_per_event_B']:.1f} | {r['ratio_B_over_A']:.3f} | "
                      f"{r['median_pair_ratio']:.3f} ({r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f}) |")
     write_block("\n".join(lines) + "\n", "bench:ab", "Engine A/B, interleaved (bench_ab.py)")

@@ -348,7 +348,7 @@ def markdown(rows, rates, m, elapsed, label) -> str:
     for r in rows:
         ref = rate.get(r["n"])
         lines.append(f"| {r['N']} | {r['n']} | {r['H_d']:g} | {r['law']} | {r['engine']} | {r['u_max_d']:.0f} | "
-                     f"{r['events']} | {r.get('events_per_net', float('nan')):.2f} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "
+                     f"{r['events']} | {r['events_per_net']:.2f} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "
                      + " | ".join(f(r[p]) for p in PARTS)
                      + f" | {r['fold_gflops']:.1f}" + (f" ({ref:.1f})" if ref else "") + " |")
     lines += ["", "This core's BLAS-3 rate (scipy.linalg.blas, Fortran order, one thread; GFlop/s, dsyrk "

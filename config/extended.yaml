@@ -8,7 +8,7 @@
 #
 # Run time. Measured in the run docs/findings.md quotes (config/extended_2core.yaml, session 8: a
 # 2-core machine, shared with a test run for part of it; core-seconds per trajectory to u = L, the
-# last column of its size-law table): threshold 1000 d ~20,000 events, 6 s; 2000 d ~44,000 events,
+# last column of its size-law table): threshold 1000 d ~20,000 events, 6 s; 2000 d ~45,000 events,
 # 62 s; 3000 d ~70,000 events, 168 s (dense store: auto's choice there); Bell 1000 d ~316,000
 # events, 87 s; the size-law figure's share of the overlay (the fronts scenes left out) took 29
 # minutes on the two cores. Not run here: 5000 d.

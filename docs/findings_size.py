@@ -59,11 +59,8 @@ def _provenance(path: Path, metas: list[dict]) -> str:
 
 
 def size_law(results: Path, summary: pd.DataFrame, metas: list[dict] | None = None) -> str:
-    """F_S(L) of the size-law scenes and the slopes of ``figures/size_law.csv``."""
+    """F_S(L) of the size-law scenes and the slopes of ``figures/size_law.csv`` (which must exist)."""
     path = Path(results) / "figures" / "size_law.csv"
-    if not path.exists():
-        return ("This run has no `results/figures/size_law.csv`: `make extended` (after `make paper`) adds it, "
-                "and `make docs` then fills this block.")
     rows = summary[summary["scene"].isin(SIZE_LAW_SCENES)].copy()
     rows["order"] = rows["scene"].map({s: i for i, s in enumerate(SIZE_LAW_SCENES)})
     lines = ["| scene | breaking | H / d | L / d | trajectories | F_S (pN, interval) | F_S / F_0T | "
@@ -87,11 +84,8 @@ def size_law(results: Path, summary: pd.DataFrame, metas: list[dict] | None = No
 
 def fronts(results: Path) -> str:
     """Fronts per length and force per front in Phase 4, threshold against Bell breaking
-    (``figures/fronts_L.csv``, :func:`frontpile.analysis.front_census`)."""
+    (``figures/fronts_L.csv``, which must exist; :func:`frontpile.analysis.front_census`)."""
     path = Path(results) / "figures" / "fronts_L.csv"
-    if not path.exists():
-        return ("This run has no `results/figures/fronts_L.csv`: `make extended` (after `make paper`) adds it, "
-                "and `make docs` then fills this block.")
     c = _need(pd.read_csv(path), CENSUS_COLUMNS, path)
     lines = ["| scene | breaking | L / d | trajectories | profiles | F / F_0T at the profiles | fronts per profile | "
              "fronts per 1000 d | force per front / F_0T | share of the force in fronts | mean front length (d) |",

@@ -219,18 +219,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--check", action="store_true", help="write nothing; exit 1 if a block would change")
     a = ap.parse_args(argv)
     try:
+        for fig in EXTENDED_FIGURES if not a.check else ():  # `make extended`'s, with or without a paper run
+            copy_figure(a.results, figure=fig)
         if not (a.results / "paper_check.csv").exists():
             only = [f for f in findings_size.FIGURES if (a.results / "figures" / f).exists()]
-            for fig in EXTENDED_FIGURES if only and not a.check else ():
-                copy_figure(a.results, figure=fig)
             print(f"docs: {a.results}/paper_check.csv not found: findings blocks and picture left as they are "
                   + (f"except the size-law blocks (from {', '.join(only)})" if only else
                      "(give --results DIR of a `make paper` run)"), file=sys.stderr)
-        elif not a.check:
-            if copy_figure(a.results) is None:
-                print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
-            for fig in EXTENDED_FIGURES:  # a paper run that also ran `make extended`
-                copy_figure(a.results, figure=fig)
+        elif not a.check and copy_figure(a.results) is None:
+            print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
         changed = regenerate(a.results, check=a.check)
     except (ValueError, KeyError, OSError) as exc:
         print(f"docs: error: {exc}", file=sys.stderr)

@@ -14,6 +14,7 @@ True
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 
@@ -171,15 +172,15 @@ def default_check_every(n: int) -> int:
     return 64 if n < LARGE_N else 256
 
 
-_BLAS: list = []
+@functools.cache
+def _blas_controller() -> ThreadpoolController:
+    return ThreadpoolController()
 
 
 def one_blas_thread():
     """A context holding BLAS to one thread.  The controller (which scans the loaded libraries, ~0.6 ms)
     is made once per process; ``threadpool_limits(1)`` would make it anew for every trajectory."""
-    if not _BLAS:
-        _BLAS.append(ThreadpoolController())
-    return _BLAS[0].limit(limits=1)
+    return _blas_controller().limit(limits=1)
 
 
 def simulate(

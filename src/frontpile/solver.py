@@ -36,8 +36,9 @@ STAGES = ("operator", "simulate")
 # fitted to the crossover bench (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
 # table in benchmarks/bench_results.md) on an idle machine (2026-12-18, Intel Xeon 2 cores, load
 # average 1; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per event in
-# u = 1000..2000 nm.  Dense: 1.139, 1.671, 2.811 ms at L = 2500, 3000, 4000 d (n_b = 2 L/d), fitted
-# exactly at 3000 and 4000 d by DENSE_S_PER_NB2 n_b^2 + POOL_S_PER_NB n_b; the same two terms give
+# u = 1000..2000 nm.  Dense: 1.139, 1.671, 2.811 ms at L = 2500, 3000, 4000 d (n_b = 2 L/d), fitted by
+# DENSE_S_PER_NB2 n_b^2 + POOL_S_PER_NB n_b through the 4000 d value (1.185 and 1.650 ms predicted at
+# 2500 and 3000 d, within 4 %; the 3500 d cell, 5.4 ms, holds a rebuild); the same two terms give
 # 17.5 us at 150 d and 0.25 ms at 1000 d, against the idle 17 us (bench_ab's thin default) and
 # 0.26-0.29 ms (bench_breakdown at N = 1001).  At 5000 d the dense store took 47.9 ms (the 800 MB
 # inverse: residual checks and O(n_b^3) rebuilds dominate; measured with the LU rebuilds of 025c4d6),
