@@ -49,8 +49,8 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
     d = cst[C_D]
     off = flg[F_OFF]
     rho2 = (cst[C_FB] / k) ** 2 * (1.0 - cst[C_TOL])
+    Fb = friction(att, site, X, wa, wb, d, k, u)[0]
     while True:
-        Fb, sb, nb = friction(att, site, X, wa, wb, d, k, u)
         if kind == EV_BREAK:
             if flg[F_ROLLER] == 1 and sti[I_NATT] <= 1:
                 sti[I_WHY] = WHY_ROLLER
@@ -95,3 +95,4 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
             return True  # buffer full: the caller resumes; the avalanche continues on re-entry
         kind = EV_BREAK
         i = best
+        Fb = Fa  # the next break is at the same u, in the state this event left

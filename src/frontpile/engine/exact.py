@@ -77,6 +77,13 @@ def horizon(law, u, u_brk, u_stop, d, kon, sig0, vmax, rho, emax):
     return min(u_brk, u_stop, u + dh)
 
 
+@njit(cache=True, inline="always")
+def reach(q00, q01, q11, Ecut):
+    """The largest |g| with 1/2 g^T Q g <= E_cut: sqrt(2 E_cut / lambda_min(Q))."""
+    lmin = 0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2)
+    return math.sqrt(2.0 * Ecut / max(lmin, 1e-300))
+
+
 @njit(cache=True)
 def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
     """Pool every open pair within the cut-off with its rate bound over [u, u_h).  Returns
@@ -96,12 +103,15 @@ def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
     np_ = 0
     tot = 0.0
     m = sti[I_M]
+    # Q and the search radius R: the same for every spring under dU = spring (Q = k I), worked out once
+    q00, q01, q11 = energy_matrix(0, 0, k, cidx, cval, P0, Xs, gam, m)
+    R = reach(q00, q01, q11, Ecut)
     for i in range(att.shape[0]):
         if att[i] or not exists[i]:
             continue
-        q00, q01, q11 = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
-        lmin = 0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2)
-        R = math.sqrt(2.0 * Ecut / max(lmin, 1e-300))
+        if mode != 0:
+            q00, q01, q11 = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
+            R = reach(q00, q01, q11, Ecut)
         x0 = X[i] + wa[i, 0] + wb[i, 0] * u
         x1 = X[i] + wa[i, 0] + wb[i, 0] * u_h
         y0 = wa[i, 1] + wb[i, 1] * u
@@ -242,13 +252,14 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
     cap = evf.shape[0]
     affine(z, cidx, cval, cp, wa, wb)
     u = stv[S_U]
+    settled = False  # True right after an event whose avalanche ran to its end (no spring at f_b at u)
     while True:
         if sti[I_NEV] + EV_ROOM_PER_SPRING * N + EV_ROOM_EXTRA >= cap:
             stv[S_U] = u
             return ST_FULL
         if flg[F_MAXPEAKS] > 0 and sti[I_PEAKS] >= flg[F_MAXPEAKS]:
             return ST_PEAKS
-        if thr:
+        if thr and not settled:
             q = pending_avalanche(att, site, X, wa, wb, d, u, rho2)
             if q >= 0:  # an avalanche interrupted by a full buffer
                 if not apply_event(EV_BREAK, q, 0, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
@@ -279,10 +290,13 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
                 uc = u_brk
             else:
                 u = u_h
+                settled = False
                 continue
         snapshots(uc, snap_u, snap, sti, att, site, X, wa, wb, d, k, False)
         u = uc
         if not apply_event(kind, ie, je, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
             stv[S_U] = u
             return ST_SINGULAR
+        # the avalanche stops at a spring below f_b at u or at a full buffer (then it resumes above)
+        settled = sti[I_NEV] < evf.shape[0]
         stv[S_U] = u

@@ -17,11 +17,21 @@ from .inverse import sparse_dot
 @njit(cache=True)
 def affine(z, cidx, cval, cp, wa, wb):
     """Spring-point displacements w_i(u) = wa_i + wb_i u for every spring."""
-    N = cidx.shape[0]
-    for i in range(N):
+    N, _, S = cidx.shape
+    z0 = z[0]
+    z1 = z[1]
+    for i in range(N):  # each sum in sparse_dot's order, both rows in one pass over the entries
         for c in range(2):
-            wa[i, c] = sparse_dot(cidx[i, c], cval[i, c], z[0])
-            wb[i, c] = sparse_dot(cidx[i, c], cval[i, c], z[1]) + cp[i, c]
+            s0 = 0.0
+            s1 = 0.0
+            for a in range(S):
+                j = cidx[i, c, a]
+                if j >= 0:
+                    v = cval[i, c, a]
+                    s0 += v * z0[j]
+                    s1 += v * z1[j]
+            wa[i, c] = s0
+            wb[i, c] = s1 + cp[i, c]
 
 
 @njit(cache=True)
