@@ -62,6 +62,7 @@ def worker(L_d: int, solver: str, u_max: float, u_lo: float) -> dict:
         "ms_per_event_cpu": 1e3 * (marks[-1][1] - marks[i0][1]) / max(n_win, 1),
         "ms_per_event_wall": 1e3 * (marks[-1][2] - marks[i0][2]) / max(n_win, 1),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "rebuilds": int(tr.n_refactor),  # O(n_b^3) rebuilds of the dense inverse (band: refactorisations)
     }
 
 
@@ -103,7 +104,8 @@ def render() -> str:
           "cell, `nice`d; each row says when, at which commit and under what load (load average at the "
           "workers' starts) its two cells were measured: compare the stores within a row.",
           "Thin strip (H = 10 d), k_on0 d/V = 0.6, node Q4, seed 0, run to u = u_max; cost per event in the "
-          "window u_lo..u_max (CPU ms of the worker; wall ms in brackets; the same window for both stores); "
+          "window u_lo..u_max (CPU ms of the worker; wall ms in brackets, with the run's rebuilds of the inverse or "
+          "refactorisations of the band where recorded; the same window for both stores); "
           "setup = operator (dense: condensed, banded: band of the full strip) from scratch, CPU s; memory = "
           "peak RSS of the worker; total = setup + run, CPU s (wall s in brackets).", "",
           "| L / d | window u (nm) | dense setup (s) | dense memory (MB) | dense ms / event | banded setup (s) "
@@ -116,8 +118,9 @@ def render() -> str:
         def cells(r):
             if r is None:
                 return ["does not fit" if L_d >= 10000 else "-"] * 3
+            rebuilds = f"; {r['rebuilds']} rebuilds" if "rebuilds" in r else ""  # recorded since session 9
             return [f"{r['build_cpu_s']:.1f}", f"{r['peak_rss_mb']:.0f}",
-                    f"{r['ms_per_event_cpu']:.3f} ({r['ms_per_event_wall']:.3f})"]
+                    f"{r['ms_per_event_cpu']:.3f} ({r['ms_per_event_wall']:.3f}{rebuilds})"]
 
         ratio = f"{b['ms_per_event_cpu'] / d['ms_per_event_cpu']:.2f}" if d and b else "-"
 
