@@ -95,7 +95,9 @@ study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon
 		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
 
 # EXTENDED: more config files on top of config/extended.yaml, e.g. config/extended_2core.yaml (the part
-# one 2-core machine affords: L up to 2000 d).
+# one 2-core machine affords: L up to 3000 d). Overlays do not stack by themselves: after `make faithful`
+# pass EXTENDED=config/faithful.yaml too, or the summaries and the paper check are re-aggregated at the
+# paper run's trajectory counts (faithful's extra trajectories stay on disk, unused).
 EXTENDED ?=
 extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/{size_law,fronts_L}.*
 	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml $(EXTENDED)

@@ -2,6 +2,8 @@
 # L as in the thin_L scenes. An opt-in overlay, not part of `make paper`; after `make paper`, into the
 # same results/ tree:
 #   snakemake --profile profiles/default --configfile config/extended.yaml        (make extended)
+# After `make faithful` as well, keep its trajectory counts: make extended EXTENDED=config/faithful.yaml
+# (overlays do not stack by themselves; without it the paper scenes are re-aggregated at config.yaml's counts).
 # It adds the scene thin_L_extended (L = 1000, 2000, 3000, 5000 d, 10 trajectories each) and the figure
 # results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
 # run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
