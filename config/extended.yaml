@@ -8,17 +8,15 @@
 # results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
 # run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
 #
-# Run time. Measured in the run docs/findings.md quotes (config/extended_2core.yaml, session 8: a
-# 2-core machine, shared with a test run for part of it; core-seconds per trajectory to u = L, the
-# last column of its size-law table): threshold 1000 d ~20,000 events, 6 s; 2000 d ~45,000 events,
-# 62 s; 3000 d ~70,000 events, 168 s (dense store: auto's choice there); Bell 1000 d ~316,000
-# events, 87 s; the size-law figure's share of the overlay (the fronts scenes left out) took 29
-# minutes on the two cores. Not run here: 5000 d.
-# With events growing as about L^1.1 (2000 -> 3000 d) and the banded store's 7.6 ms per event at
-# 5000 d (docs/benchmarks.md, measured idle) a 5000 d trajectory is about a quarter of a core-hour,
-# its 10 trajectories about 2.6 core-hours: a cluster run (docs/cluster.md), or a 2-core session that
-# does nothing else. The workflow picks the store per point (`solver: auto`, frontpile.solver) and
-# asks for the memory of that store.
+# Run time. Measured on a 2-core machine (core-seconds per trajectory to u = L, the last column of the
+# size-law table in docs/findings.md): threshold 1000 d ~20,000 events, 6 s; 2000 d ~45,000 events,
+# 62 s; 3000 d ~70,000 events, 168 s (dense store: auto's choice there); 5000 d ~120,000 events
+# (117,721 to 127,372 in session 9's run), 1,300-1,630 s each (banded store, two at a time on the two
+# cores); Bell 1000 d ~316,000 events, 87 s. The whole overlay after `make paper` and `make faithful`
+# (config/extended_2core.yaml's part already on disk, so mostly the ten 5000 d trajectories and the
+# fronts scenes) took 2 h 2 min on the two cores; from nothing, add about half an hour for the rest.
+# The workflow picks the store per point (`solver: auto`, frontpile.solver) and asks for the memory of
+# that store.
 scenes:
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"

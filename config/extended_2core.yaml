@@ -6,8 +6,8 @@
 # docs/cluster.md) reuses every trajectory computed here and adds L = 5000 d. One 3000 d trajectory
 # (seed 0, to u = L, dense store: auto's choice there) took 69,867 events, 243 s of run and 296 s of
 # operator build (once per geometry), 2.8 GB, on a 2-core machine shared with a test run; a 5000 d
-# one, with the banded store's 7.6 ms per event measured idle at that size and events growing as
-# about L^1.1 from 2000 to 3000 d, would take about a quarter of a core-hour, ten of them hours.
+# one took 1,300-1,630 s (banded store, about 120,000 events), its ten about 2 hours on two cores
+# (config/extended.yaml).
 scenes:
   thin_L_extended:
     grid: {L: [10000, 20000, 30000]}
