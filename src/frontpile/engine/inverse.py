@@ -89,9 +89,9 @@ def apply_P(P0, Xs, gam, m, ci, cv, out):
 
 
 @njit(cache=True)
-def apply_P2(P0, Xs, gam, m, ci, cv, di, dv, out, out2):
-    """out = P c and out2 = P d in one pass over the stored terms (each term read once): every
-    entry is summed in the same order as by two calls of :func:`apply_P`."""
+def apply_P2(P0, Xs, gam, m, ci, cv, di, dv, out, out2, cf):
+    """out = P c and out2 = P d with the stored terms read once (cf: scratch for their 2 x m
+    coefficients): every entry is summed in the same order as by two calls of :func:`apply_P`."""
     n = P0.shape[0]
     for t in range(n):
         out[t] = 0.0
@@ -106,18 +106,74 @@ def apply_P2(P0, Xs, gam, m, ci, cv, di, dv, out, out2):
             add_P0_row(P0, j, dv[a], out2)
     for s in range(m):
         xs = Xs[s]
-        coef = gam[s] * sparse_dot(ci, cv, xs)
-        coef2 = gam[s] * sparse_dot(di, dv, xs)
-        if coef != 0.0 and coef2 != 0.0:
-            for t in range(n):
-                out[t] -= coef * xs[t]
-                out2[t] -= coef2 * xs[t]
-        elif coef != 0.0:
-            for t in range(n):
-                out[t] -= coef * xs[t]
-        elif coef2 != 0.0:
-            for t in range(n):
-                out2[t] -= coef2 * xs[t]
+        cf[0, s] = gam[s] * sparse_dot(ci, cv, xs)
+        cf[1, s] = gam[s] * sparse_dot(di, dv, xs)
+    sub_terms(Xs, cf, m, out, out2)
+
+
+@njit(cache=True)
+def sub_terms(Xs, cf, m, out, out2):
+    """out -= sum_s cf[0, s] x_s and out2 -= sum_s cf[1, s] x_s, the terms subtracted one by one in
+    the order s = 0, 1, ... at every entry (as apply_P's loop does; a zero coefficient subtracts a
+    zero), eight and then four terms per pass over out and out2: each pass loads and stores them
+    once instead of once per term, which is what the one-term loop is bound by."""
+    n = out.shape[0]
+    s = 0
+    while s + 8 <= m:
+        a0, a1, a2, a3 = cf[0, s], cf[0, s + 1], cf[0, s + 2], cf[0, s + 3]
+        a4, a5, a6, a7 = cf[0, s + 4], cf[0, s + 5], cf[0, s + 6], cf[0, s + 7]
+        b0, b1, b2, b3 = cf[1, s], cf[1, s + 1], cf[1, s + 2], cf[1, s + 3]
+        b4, b5, b6, b7 = cf[1, s + 4], cf[1, s + 5], cf[1, s + 6], cf[1, s + 7]
+        x0, x1, x2, x3 = Xs[s], Xs[s + 1], Xs[s + 2], Xs[s + 3]
+        x4, x5, x6, x7 = Xs[s + 4], Xs[s + 5], Xs[s + 6], Xs[s + 7]
+        for t in range(n):
+            o = out[t]
+            q = out2[t]
+            o -= a0 * x0[t]
+            q -= b0 * x0[t]
+            o -= a1 * x1[t]
+            q -= b1 * x1[t]
+            o -= a2 * x2[t]
+            q -= b2 * x2[t]
+            o -= a3 * x3[t]
+            q -= b3 * x3[t]
+            o -= a4 * x4[t]
+            q -= b4 * x4[t]
+            o -= a5 * x5[t]
+            q -= b5 * x5[t]
+            o -= a6 * x6[t]
+            q -= b6 * x6[t]
+            o -= a7 * x7[t]
+            q -= b7 * x7[t]
+            out[t] = o
+            out2[t] = q
+        s += 8
+    if s + 4 <= m:
+        a0, a1, a2, a3 = cf[0, s], cf[0, s + 1], cf[0, s + 2], cf[0, s + 3]
+        b0, b1, b2, b3 = cf[1, s], cf[1, s + 1], cf[1, s + 2], cf[1, s + 3]
+        x0, x1, x2, x3 = Xs[s], Xs[s + 1], Xs[s + 2], Xs[s + 3]
+        for t in range(n):
+            o = out[t]
+            q = out2[t]
+            o -= a0 * x0[t]
+            q -= b0 * x0[t]
+            o -= a1 * x1[t]
+            q -= b1 * x1[t]
+            o -= a2 * x2[t]
+            q -= b2 * x2[t]
+            o -= a3 * x3[t]
+            q -= b3 * x3[t]
+            out[t] = o
+            out2[t] = q
+        s += 4
+    while s < m:
+        a0 = cf[0, s]
+        b0 = cf[1, s]
+        x0 = Xs[s]
+        for t in range(n):
+            out[t] -= a0 * x0[t]
+            out2[t] -= b0 * x0[t]
+        s += 1
 
 
 @njit(cache=True)
@@ -286,7 +342,8 @@ def change_spring(i, sigma, Dx, opr, inv, stv, sti):
     done_y = False
     both = has_entries(cidx[i, 0]) and has_entries(cidx[i, 1])
     if both:  # both columns in one pass over the stored terms; the y column gets the x term below
-        apply_P2(P0, Xs, gam, sti[I_M], cidx[i, 0], cval[i, 0], cidx[i, 1], cval[i, 1], xbuf[0], xbuf[1])
+        apply_P2(P0, Xs, gam, sti[I_M], cidx[i, 0], cval[i, 0], cidx[i, 1], cval[i, 1], xbuf[0], xbuf[1],
+                 np.empty((2, sti[I_M])))
     for c in range(2):
         ci = cidx[i, c]
         cv = cval[i, c]
