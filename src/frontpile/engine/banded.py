@@ -281,12 +281,12 @@ def keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u):
     elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
         res = r - band_apply_K(band, cidx, cval, att, k, z)
         stv[S_ERR] = 0.0
-        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+        if backward_error(res, z, r, cst[C_SCN], u) > RES_TOL:
             ok = False
             for _ in range(REFINE_STEPS):
                 refine_band(Lf, Xs, gam, sti, z, res)
                 res = r - band_apply_K(band, cidx, cval, att, k, z)
-                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
+                if backward_error(res, z, r, cst[C_SCN], u) <= RES_TOL:
                     ok = True
                     break
             if not ok:

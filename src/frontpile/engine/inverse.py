@@ -295,17 +295,31 @@ def add_spring_terms(cidx, cval, att, k, Z, V):
 
 
 @njit(cache=True)
-def backward_error(res, z, r, scn):
-    """Relative backward error max|res| / (|K_A| |z| + |r|), the worst of the rows."""
+def backward_error(res, z, r, scn, u):
+    """Relative backward error of the solution the state uses, the worse of two: the field
+    u_b(u) = z0 + z1 u at the current u (residual res0 + res1 u against |K_A| |u_b| + |r0 + r1 u|)
+    and its slope z1 (res1 against |K_A| |z1| + |r1|), the same two measures as the drift of
+    :func:`refactor`.  The constant row z0 is not measured on its own scale: while every attached
+    spring holds its own site r0 is zero, z0 is zero up to round-off, and its relative error is
+    round-off over nothing (at N = 1001 that alone failed a check every few thousand events and
+    forced an O(n^3) rebuild of a sound inverse)."""
     worst = 0.0
-    for c in range(res.shape[0]):
+    for c in range(2):
         num = 0.0
         zn = 0.0
         rn = 0.0
         for t in range(res.shape[1]):
-            num = max(num, abs(res[c, t]))
-            zn = max(zn, abs(z[c, t]))
-            rn = max(rn, abs(r[c, t]))
+            if c == 0:
+                rs = res[0, t] + res[1, t] * u
+                zs = z[0, t] + z[1, t] * u
+                rr = r[0, t] + r[1, t] * u
+            else:
+                rs = res[1, t]
+                zs = z[1, t]
+                rr = r[1, t]
+            num = max(num, abs(rs))
+            zn = max(zn, abs(zs))
+            rn = max(rn, abs(rr))
         den = scn * zn + rn
         if den > 0 and num / den > worst:
             worst = num / den
@@ -422,14 +436,14 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
         res = r - apply_K(Sc, cidx, cval, att, k, z)
         stv[S_ERR] = 0.0
         sti[I_NRES] += 1
-        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+        if backward_error(res, z, r, cst[C_SCN], u) > RES_TOL:
             # up to REFINE_STEPS steps (two O(n^2) passes each) before the O(n^3) rebuild
             ok = False
             mirror_upper(P0)  # refine takes the full P0 (BLAS dgemv)
             for _ in range(REFINE_STEPS):
                 refine(P0, Xs, gam, sti, z, res)
                 res = r - apply_K(Sc, cidx, cval, att, k, z)
-                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
+                if backward_error(res, z, r, cst[C_SCN], u) <= RES_TOL:
                     ok = True
                     break
             if not ok:
