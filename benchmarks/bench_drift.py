@@ -106,7 +106,7 @@ def final_checks(solver: str, p, st) -> dict:
 
         res = r - apply_K(Sc, cidx, cval, att, p.k, z)
     out = {"final_residual_pN": float(np.abs(res).max()),
-           "final_backward_error": float(backward_error(res, z, r, cst[L.C_SCN], u)),
+           "final_backward_error": float(backward_error(res, z, r, cst[L.C_SCN])),
            "final_terms_stored": int(sti[L.I_M])}
     if solver == "dense":  # the updated inverse against a fresh one (before refactor overwrites P0)
         P = P0.copy()

@@ -12,7 +12,7 @@ from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
 from frontpile.engine.blas import spd_inverse
 from frontpile.engine.geometry import affine
-from frontpile.engine.inverse import apply_P, apply_P2, fold, system_matrix
+from frontpile.engine.inverse import apply_P, apply_P2, fold, system_matrix, zero_where_unloaded
 from frontpile.naive import FullSolver
 from frontpile.operator import build_operator, load_operator
 from frontpile.simulate import LARGE_N, Record, default_check_every, simulate, simulate_batch, trajectory_seed
@@ -420,12 +420,13 @@ def test_online_peak_count_matches_find_peaks():
 def test_fold_is_the_signed_rank_k_update(n, m):
     """fold() (two BLAS dsyrk calls on the upper triangle) leaves in P0's upper triangle
     P0 - sum_s gam_s x_s x_s^T for mixed-sign gam; apply_P and apply_P2 (reading that triangle)
-    give the columns of the updated P, apply_P2 bit-identical to two apply_P calls."""
+    give the columns of the updated P, apply_P2 bit-identical to two apply_P calls, for 3 fresh
+    terms and for 13 (apply_P2's passes of eight, of four and of one term)."""
     rng = np.random.default_rng(n + m)
     A = rng.standard_normal((n, n))
     P0 = A @ A.T + n * np.eye(n)
-    Xs = rng.standard_normal((m + 3, n))  # extra rows beyond m must be ignored
-    gam = rng.standard_normal(m + 3)
+    Xs = rng.standard_normal((m + 13, n))  # extra rows beyond m must be ignored
+    gam = rng.standard_normal(m + 13)
     gam[0] = 0.0
     want = P0 - (Xs[:m].T * gam[:m]) @ Xs[:m]
     sti = np.zeros(16, np.int64)
@@ -446,15 +447,37 @@ def test_fold_is_the_signed_rank_k_update(n, m):
     c[n // 2] += 0.5
     d = np.zeros(n)
     d[n - 1] = 2.0
-    k = 3  # the extra rows as fresh terms on the folded P0
-    Pk = want - (Xs[m:m + k].T * gam[m:m + k]) @ Xs[m:m + k]
-    x1, x2, y1, y2 = (np.zeros(n) for _ in range(4))
-    apply_P(got, Xs[m:], gam[m:], k, ci, cv, x1)
-    apply_P(got, Xs[m:], gam[m:], k, di, dv, x2)
-    apply_P2(got, Xs[m:], gam[m:], k, ci, cv, di, dv, y1, y2)
-    assert np.abs(x1 - Pk @ c).max() <= 1e-12 * np.abs(Pk).max()
-    assert np.abs(x2 - Pk @ d).max() <= 1e-12 * np.abs(Pk).max()
-    assert np.array_equal(x1, y1) and np.array_equal(x2, y2)
+    for k in (3, 13):  # the extra rows as fresh terms on the folded P0
+        Pk = want - (Xs[m:m + k].T * gam[m:m + k]) @ Xs[m:m + k]
+        x1, x2, y1, y2 = (np.zeros(n) for _ in range(4))
+        apply_P(got, Xs[m:], gam[m:], k, ci, cv, x1)
+        apply_P(got, Xs[m:], gam[m:], k, di, dv, x2)
+        apply_P2(got, Xs[m:], gam[m:], k, ci, cv, di, dv, y1, y2, np.empty((2, k)))
+        assert np.abs(x1 - Pk @ c).max() <= 1e-12 * np.abs(Pk).max()
+        assert np.abs(x2 - Pk @ d).max() <= 1e-12 * np.abs(Pk).max()
+        assert np.array_equal(x1, y1) and np.array_equal(x2, y2)
+
+
+def test_zero_where_unloaded_sets_the_exact_solution_of_a_zero_row():
+    """zero_where_unloaded(): with r0 exactly zero and z0 round-off on the field at u, z0 becomes
+    exactly zero (K z0 = 0); with any r0 entry nonzero, or z0 above ZERO_ROW_TOL of the field (an
+    error of the updated inverse, not round-off), z is untouched."""
+    n = 40
+    rng = np.random.default_rng(1)
+    r = np.stack([np.zeros(n), rng.standard_normal(n)])
+    z = rng.standard_normal((2, n))
+    u = 100.0
+    z[0] *= 1e-12  # round-off left from offsets carried earlier
+    z1 = z[1].copy()
+    assert zero_where_unloaded(z, r, u)
+    assert not z[0].any() and np.array_equal(z[1], z1)
+    z[0] = 1e-8 * z[1]  # far above round-off on the field: an error to refine, not to erase
+    assert not zero_where_unloaded(z, r, u)
+    assert np.array_equal(z[0], 1e-8 * z[1])
+    r[0, 7] = 1e-30
+    z[0] = 1e-12
+    assert not zero_where_unloaded(z, r, u)
+    assert np.all(z[0] == 1e-12)
 
 
 @pytest.mark.parametrize("n", [1, 7, 300])

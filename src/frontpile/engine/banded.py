@@ -28,7 +28,8 @@ import numpy as np
 from numba import njit
 
 from .band_lapack import pbtrf
-from .inverse import ERR_REFACTOR, REFINE_STEPS, RES_TOL, add_spring_terms, backward_error, has_entries, sparse_dot
+from .inverse import (ERR_REFACTOR, REFINE_STEPS, RES_TOL, add_spring_terms, backward_error, has_entries, sparse_dot,
+                      zero_where_unloaded)
 from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 
@@ -281,12 +282,14 @@ def keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u):
     elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
         res = r - band_apply_K(band, cidx, cval, att, k, z)
         stv[S_ERR] = 0.0
-        if backward_error(res, z, r, cst[C_SCN], u) > RES_TOL:
+        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+            if zero_where_unloaded(z, r, u):  # as in keep_accurate: z0 = 0 is exact, refine row 1
+                res = r - band_apply_K(band, cidx, cval, att, k, z)
             ok = False
             for _ in range(REFINE_STEPS):
                 refine_band(Lf, Xs, gam, sti, z, res)
                 res = r - band_apply_K(band, cidx, cval, att, k, z)
-                if backward_error(res, z, r, cst[C_SCN], u) <= RES_TOL:
+                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
                     ok = True
                     break
             if not ok:

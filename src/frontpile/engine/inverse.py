@@ -27,14 +27,19 @@ from .blas import mirror_upper, spd_inverse, syrk_upper
 from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
                      WHY_ILLCOND)
 
-# an update's error bound eps / den^2 is accumulated; past this the solution is refined at once
-ERR_REFACTOR = 1e-11
+# an update's error bound eps / den^2 is accumulated; past this the solution is checked (and refined)
+# at once.  1e-11 let the force balance reach 1.3e-9 relative on a stress-grid trajectory with stiff
+# springs (k = 300 pN/nm, k_on0 = 1e4 /s: breaks with den ~ 1e-2 two events before the bound tripped);
+# at default stiffness the bound stays near 1e-13 between the periodic checks, so this rarely acts
+ERR_REFACTOR = 1e-12
 # every flg[F_CHECK] events (frontpile.simulate.default_check_every: fewer checks on large interfaces,
 # where each check's two passes over the dense Sc weigh more) the relative backward error of the
 # updated solution is measured; above RES_TOL the solution gets up to REFINE_STEPS steps of iterative
 # refinement, and if it is still above, the inverse is rebuilt
 RES_TOL = 1e-13
 REFINE_STEPS = 3
+# z0 below this fraction of the field z0 + z1 u, where r0 = 0, is round-off (zero_where_unloaded)
+ZERO_ROW_TOL = 1e-11
 
 
 @njit(cache=True)
@@ -295,35 +300,49 @@ def add_spring_terms(cidx, cval, att, k, Z, V):
 
 
 @njit(cache=True)
-def backward_error(res, z, r, scn, u):
-    """Relative backward error of the solution the state uses, the worse of two: the field
-    u_b(u) = z0 + z1 u at the current u (residual res0 + res1 u against |K_A| |u_b| + |r0 + r1 u|)
-    and its slope z1 (res1 against |K_A| |z1| + |r1|), the same two measures as the drift of
-    :func:`refactor`.  The constant row z0 is not measured on its own scale: while every attached
-    spring holds its own site r0 is zero, z0 is zero up to round-off, and its relative error is
-    round-off over nothing (at N = 1001 that alone failed a check every few thousand events and
-    forced an O(n^3) rebuild of a sound inverse)."""
+def backward_error(res, z, r, scn):
+    """Relative backward error max|res| / (|K_A| |z| + |r|), the worst of the rows."""
     worst = 0.0
-    for c in range(2):
+    for c in range(res.shape[0]):
         num = 0.0
         zn = 0.0
         rn = 0.0
         for t in range(res.shape[1]):
-            if c == 0:
-                rs = res[0, t] + res[1, t] * u
-                zs = z[0, t] + z[1, t] * u
-                rr = r[0, t] + r[1, t] * u
-            else:
-                rs = res[1, t]
-                zs = z[1, t]
-                rr = r[1, t]
-            num = max(num, abs(rs))
-            zn = max(zn, abs(zs))
-            rn = max(rn, abs(rr))
+            num = max(num, abs(res[c, t]))
+            zn = max(zn, abs(z[c, t]))
+            rn = max(rn, abs(r[c, t]))
         den = scn * zn + rn
         if den > 0 and num / den > worst:
             worst = num / den
     return worst
+
+
+@njit(cache=True)
+def zero_where_unloaded(z, r, u):
+    """Set z0 = 0, the exact solution of K_A z0 = 0, if r0 is exactly 0 and z0 is no more than
+    round-off on the field at u (max |z0| <= ZERO_ROW_TOL max |z0 + z1 u|); returns whether it did.
+
+    r0 collects the attached springs' offsets from their own sites; when the last spring off its own
+    site breaks, r0 is back to exactly zero (each entry is added and subtracted by the same spring),
+    but z0, updated term by term, keeps the round-off of the offsets it carried.  The residual check
+    measures row 0 relative to its own size, which is then round-off over nothing, and refinement
+    cannot bring that down: before this, such a check rebuilt a sound inverse, O(n^3), about once per
+    trajectory at N = 1001 thin (z0 there: 5e-13 of the field).  A larger z0 is not round-off but
+    the error of the updated inverse (stiff springs, tests/test_stability.py: 2e-8 to 1e-6 of the
+    field), and is left for refinement and, failing that, the rebuild."""
+    for t in range(r.shape[1]):
+        if r[0, t] != 0.0:
+            return False
+    g0 = 0.0
+    gf = 0.0
+    for t in range(z.shape[1]):
+        g0 = max(g0, abs(z[0, t]))
+        gf = max(gf, abs(z[0, t] + z[1, t] * u))
+    if g0 > ZERO_ROW_TOL * gf:
+        return False
+    for t in range(z.shape[1]):
+        z[0, t] = 0.0
+    return True
 
 
 @njit(cache=True)
@@ -436,14 +455,16 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
         res = r - apply_K(Sc, cidx, cval, att, k, z)
         stv[S_ERR] = 0.0
         sti[I_NRES] += 1
-        if backward_error(res, z, r, cst[C_SCN], u) > RES_TOL:
+        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+            if zero_where_unloaded(z, r, u):  # row 0's error was round-off over nothing; z0 = 0 is exact
+                res = r - apply_K(Sc, cidx, cval, att, k, z)
             # up to REFINE_STEPS steps (two O(n^2) passes each) before the O(n^3) rebuild
             ok = False
             mirror_upper(P0)  # refine takes the full P0 (BLAS dgemv)
             for _ in range(REFINE_STEPS):
                 refine(P0, Xs, gam, sti, z, res)
                 res = r - apply_K(Sc, cidx, cval, att, k, z)
-                if backward_error(res, z, r, cst[C_SCN], u) <= RES_TOL:
+                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
                     ok = True
                     break
             if not ok:
