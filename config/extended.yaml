@@ -16,7 +16,12 @@
 # (config/extended_2core.yaml's part already on disk, so mostly the ten 5000 d trajectories and the
 # fronts scenes) took 2 h 2 min on the two cores; from nothing, add about half an hour for the rest.
 # The workflow picks the store per point (`solver: auto`, frontpile.solver) and asks for the memory of
-# that store.
+# that store. Since session 10 (a residual check that rebuilt the dense inverse on round-off is fixed)
+# auto picks the dense store at 5000 d too: half the banded cost per event in the crossover table
+# (docs/benchmarks.md), but a 7.4 GB operator built once in about 10 min. That run is not timed here;
+# a results tree from session 9 built its 5000 d trajectories from the banded operator file; the plan
+# now asks for the dense one, so Snakemake runs them again (`solver: banded` in thin_L_extended would
+# keep them, and move its 1000-3000 d points to the banded store as well).
 scenes:
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"

@@ -69,13 +69,13 @@ def test_auto_refusal_is_not_an_error():
 # ------------------------------------------------------------------------------ the plan
 def test_plan_resolves_the_solver_per_point():
     cfg = config({"solver": "dense"},
-                 auto_L={"solver": "auto", "params": THIN, "grid": {"L": [1500, 50000]}},
+                 auto_L={"solver": "auto", "params": THIN, "grid": {"L": [1500, 80000]}},
                  forced={"solver": "banded", "params": THIN, "grid": {"L": [1500]}},
-                 inherit={"params": THIN, "grid": {"L": [1500, 50000]}})
+                 inherit={"params": THIN, "grid": {"L": [1500, 80000]}})
     plan = make_plan(cfg)
     got = {(p.scene, p.point): p.solver for p in plan.points.values()}
-    assert got == {("auto_L", "L~1500"): "dense", ("auto_L", "L~50000"): "banded",  # cost model: 5000 d banded
-                   ("forced", "L~1500"): "banded", ("inherit", "L~1500"): "dense", ("inherit", "L~50000"): "dense"}
+    assert got == {("auto_L", "L~1500"): "dense", ("auto_L", "L~80000"): "banded",  # cost model: 8000 d banded
+                   ("forced", "L~1500"): "banded", ("inherit", "L~1500"): "dense", ("inherit", "L~80000"): "dense"}
     # one operator file per (geometry, store): the banded id is the dense one plus _solver~banded
     dense_150 = plan.points[("inherit", "L~1500")].geometry
     assert plan.points[("auto_L", "L~1500")].geometry == dense_150
@@ -131,7 +131,7 @@ def test_memory_is_monotone_and_follows_the_path():
         thick, thin_ = (predicted_memory_mb(thin(1000, H=H), solver, "operator") for H in (1000, 100))
         assert thick >= thin_
     # auto resolves first; a bad stage is an error
-    assert predicted_memory_mb(thin(5000), "auto") == predicted_memory_mb(thin(5000), "banded")
+    assert predicted_memory_mb(thin(8000), "auto") == predicted_memory_mb(thin(8000), "banded")
     with pytest.raises(ValueError, match="stage"):
         predicted_memory_mb(thin(100), "dense", "aggregate")
 
