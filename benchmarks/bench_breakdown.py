@@ -121,7 +121,15 @@ def _import_engine():
     from frontpile.engine import inverse
 
     _fold = inverse.fold
-    if hasattr(inverse, "apply_P2"):
+    if hasattr(inverse, "sub_terms"):  # session 10: apply_P2 takes the scratch of its coefficients
+        ap2 = inverse.apply_P2
+
+        @njit
+        def with_scratch(P0, Xs, gam, m, ci, cv, di, dv, out, out2):
+            ap2(P0, Xs, gam, m, ci, cv, di, dv, out, out2, np.empty((2, m)))  # as change_spring calls it
+
+        _apply_P2 = with_scratch
+    elif hasattr(inverse, "apply_P2"):
         _apply_P2 = inverse.apply_P2
     else:  # the code before the fused pass: two columns by two calls
         ap = inverse.apply_P

@@ -38,21 +38,21 @@ STAGES = ("operator", "simulate")
 # average 1; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per event in
 # u = 1000..2000 nm.  Dense: 1.139, 1.671, 2.811 ms at L = 2500, 3000, 4000 d (n_b = 2 L/d), fitted by
 # DENSE_S_PER_NB2 n_b^2 + POOL_S_PER_NB n_b through the 4000 d value (1.185 and 1.650 ms predicted at
-# 2500 and 3000 d, within 4 %; 2.19 ms predicted at 3500 d against 2.64 measured at 3662554); the same
+# 2500 and 3000 d, within 4 %; 2.19 ms predicted at 3500 d against 2.33 measured at 8d820b3); the same
 # two terms give 17.5 us at 150 d and 0.25 ms at 1000 d, against the idle 17 us (bench_ab's thin default)
-# and 0.26-0.29 ms (bench_breakdown at N = 1001).  At 5000 d the dense store took 5.03 ms (3662554, no
+# and 0.26-0.29 ms (bench_breakdown at N = 1001).  At 5000 d the dense store took 4.63 ms (8d820b3, no
 # rebuild; the 800 MB inverse no longer fits any cache), so beyond DENSE_BIG_NB (4000 d) the cost grows
-# as n_b^DENSE_BIG_EXP from the 4000 d value.  (Before 3662554 both the 3500 d and the 5000 d cells held
+# as n_b^DENSE_BIG_EXP from the 4000 d value.  (Before 8d820b3 both the 3500 d and the 5000 d cells held
 # an O(n_b^3) rebuild that a residual check on round-off forced, 5.4 and 21.5 ms; that check is fixed,
 # see frontpile.engine.inverse.zero_where_unloaded.)  Between 4000 and 5000 d nothing is measured.
 # Banded: 2.34e-9 to 2.64e-9 s per n_f (w + 1) from 2500 to 5000 d (7.55 ms at 5000 d); the constant
-# rounds them up.  With n_f (w + 1) = 572 L/d (thin) auto keeps dense up to about 6200 d (where the
-# dense inverse, 11.8 GB, still fits a 24 GiB machine).
+# rounds them up.  With n_f (w + 1) = 572 L/d (thin) auto keeps dense up to about 7100 d (where the
+# dense inverse, 15.5 GB, still fits a 24 GiB machine).
 DENSE_S_PER_NB2 = 3.80e-11
 POOL_S_PER_NB = 4.7e-8
 DENSE_BIG_NB = 8000
 DENSE_BIG_S = 2.811e-3  # measured at n_b = DENSE_BIG_NB (4000 d)
-DENSE_BIG_EXP = 2.61  # log(5.034 / 2.811) / log(1.25): 4000 d to 5000 d
+DENSE_BIG_EXP = 2.24  # log(4.633 / 2.811) / log(1.25): 4000 d to 5000 d
 BAND_S_PER_NW = 2.5e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
