@@ -28,9 +28,11 @@ from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_N
                      WHY_ILLCOND)
 
 # an update's error bound eps / den^2 is accumulated; past this the solution is checked (and refined)
-# at once.  1e-11 let the force balance reach 1.3e-9 relative on a stress-grid trajectory with stiff
-# springs (k = 300 pN/nm, k_on0 = 1e4 /s: breaks with den ~ 1e-2 two events before the bound tripped);
-# at default stiffness the bound stays near 1e-13 between the periodic checks, so this rarely acts
+# at once.  With 1e-11 the force balance reached 1.3e-9 relative on a stress-grid trajectory with stiff
+# springs (k = 300 pN/nm, k_on0 = 1e4 /s, the one a first variant of zero_where_unloaded took, 3662554):
+# breaks with den ~ 1e-2 carried it there two events before the bound tripped.  The kept check's own
+# trajectory passes with either value; at default stiffness the bound stays near 1e-13 between the
+# periodic checks, so the tighter value rarely acts
 ERR_REFACTOR = 1e-12
 # every flg[F_CHECK] events (frontpile.simulate.default_check_every: fewer checks on large interfaces,
 # where each check's two passes over the dense Sc weigh more) the relative backward error of the
