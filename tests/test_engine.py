@@ -421,7 +421,7 @@ def test_fold_is_the_signed_rank_k_update(n, m):
     """fold() (two BLAS dsyrk calls on the upper triangle) leaves in P0's upper triangle
     P0 - sum_s gam_s x_s x_s^T for mixed-sign gam; apply_P and apply_P2 (reading that triangle)
     give the columns of the updated P, apply_P2 bit-identical to two apply_P calls, for 3 fresh
-    terms and for 13 (apply_P2's passes of eight, of four and of one term)."""
+    terms and for 13 (apply_P2's passes of eight and of one term)."""
     rng = np.random.default_rng(n + m)
     A = rng.standard_normal((n, n))
     P0 = A @ A.T + n * np.eye(n)

@@ -122,8 +122,9 @@ def apply_P2(P0, Xs, gam, m, ci, cv, di, dv, out, out2, cf):
 def sub_terms(Xs, cf, m, out, out2):
     """out -= sum_s cf[0, s] x_s and out2 -= sum_s cf[1, s] x_s, the terms subtracted one by one in
     the order s = 0, 1, ... at every entry (as apply_P's loop does; a zero coefficient subtracts a
-    zero), eight and then four terms per pass over out and out2: each pass loads and stores them
-    once instead of once per term, which is what the one-term loop is bound by."""
+    zero), eight terms per pass over out and out2, the last m mod 8 one by one: each pass loads and
+    stores them once instead of once per term, which is what the one-term loop is bound by (a pass of
+    four for the tail measured within the noise of the single ones: left out)."""
     n = out.shape[0]
     s = 0
     while s + 8 <= m:
@@ -155,24 +156,6 @@ def sub_terms(Xs, cf, m, out, out2):
             out[t] = o
             out2[t] = q
         s += 8
-    if s + 4 <= m:
-        a0, a1, a2, a3 = cf[0, s], cf[0, s + 1], cf[0, s + 2], cf[0, s + 3]
-        b0, b1, b2, b3 = cf[1, s], cf[1, s + 1], cf[1, s + 2], cf[1, s + 3]
-        x0, x1, x2, x3 = Xs[s], Xs[s + 1], Xs[s + 2], Xs[s + 3]
-        for t in range(n):
-            o = out[t]
-            q = out2[t]
-            o -= a0 * x0[t]
-            q -= b0 * x0[t]
-            o -= a1 * x1[t]
-            q -= b1 * x1[t]
-            o -= a2 * x2[t]
-            q -= b2 * x2[t]
-            o -= a3 * x3[t]
-            q -= b3 * x3[t]
-            out[t] = o
-            out2[t] = q
-        s += 4
     while s < m:
         a0 = cf[0, s]
         b0 = cf[1, s]
