@@ -89,10 +89,10 @@ def _make_repeaters():
         return s
 
     @njit
-    def rep_th(reps, u, u_h, np_, tot, law, rho2, X, spr, aff, cst, pf, pi):
+    def rep_th(reps, u, u_h, np_, tot, law, rho2, X, spr, aff, cst, flg, pf, pi):
         s = 0
         for _ in range(reps):
-            s += th_(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, pf, pi)[0]
+            s += th_(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, flg, pf, pi)[0]
         return s
 
     @njit
@@ -293,7 +293,7 @@ def measure(N: int, H_d: float, law: str, engine: str, span_d: float | None) -> 
             t_bp = _per_call(R["bp"], (K, u, u_h, lawc, X, spr, aff, cst, pf, pi)) / K
             np_, tot = E.break_pool(u, u_h, max(np_, 0), tot, lawc, X, spr, aff, cst, pf, pi)
         rho2 = rho * rho * (1.0 - cst[L.C_TOL])
-        t_th = _per_call(R["th"], (K, u, u_h, np_, tot, lawc, rho2, X, spr, aff, cst, pf, pi)) / K
+        t_th = _per_call(R["th"], (K, u, u_h, np_, tot, lawc, rho2, X, spr, aff, cst, flg, pf, pi)) / K
         t_chk = _per_call(R["chk"], (4, opr[0], opr[3], opr[4], att, k, z, r, cst[L.C_SCN])) / 4
         t_bk = _per_call(R["bk"], (K, z, opr[1], opr[2], opr[3], opr[4], opr[5], X, att, site, wa, wb, d, k, u)) / K
         loop = E.run_exact if engine == "exact" else __import__("frontpile.engine.stepped", fromlist=["x"]).run_stepped

@@ -361,3 +361,162 @@ def test_each_breaking_choice_is_one_law_with_its_contract():
     assert kn.break_rate(bell, 2.0, 7.0, 10.0) == pytest.approx(2.0 * math.exp(0.7), rel=1e-15)
     assert kn.rate_horizon(thr, 5.0, 4.0) == math.inf and kn.rate_horizon(bell, 5.0, 4.0) == pytest.approx(1.25)
     assert kn.attach_rate(3.0, 4.14, 4.14) == pytest.approx(3.0 / math.e, rel=1e-15)
+
+
+# ----------------------------------------------------------------------------- 3. one window's draw
+# The exact engine pools one row per detached spring (its open sites in reach, one bound for all) and
+# leaves each pair's own rate to the draw (engine/exact.py).  On one fixed window with several
+# detached springs moving past open and occupied sites, the first event of the draw must follow the
+# exact law of the first event of the pairs' Poisson processes: pair (i, j) first, at rate
+# lambda_ij(s) / V per nm, with probability int lambda_ij exp(-int Lambda) ds, or none in the window.
+WINDOW_DRAWS = 40000
+
+
+def _window_state(kon):
+    from frontpile.engine.pack import pack, springs
+    from frontpile.simulate import default_n_updates, initial_inverse, snapshot_grid
+    from frontpile.operator import get_operator
+
+    p = make_params({"L": 80, "H": 20, "k_on0": kon})
+    op = get_operator(p)
+    spr = springs(p, 50.0)
+    st = pack(p, op, initial_inverse(op, p, spr.exists), spr, u_max=50.0, dt=None, prominence=1.0,
+              n_updates=default_n_updates(op.n_b), check_every=64, refactor_every=20000,
+              snap_u=snapshot_grid(p, Record(), 50.0)[0])
+    return p, st, np.random.default_rng(5)
+
+
+def _exact_first_event(p, st, u, u_h, nodes=4001):
+    """{(i, j): probability that pair (i, j) attaches first in [u, u_h)}, and P(none), from the pairs'
+    rates on a fine grid (trapezoid rule)."""
+    from frontpile.engine import layout as L
+    from frontpile.engine.exact import pair_energy
+    from frontpile.engine.kinetics import attach_gate2, attach_rate
+
+    cst, flg = st.cst, st.flg
+    k, d, kBT, kon, Ecut = cst[L.C_K], cst[L.C_D], cst[L.C_KBT], cst[L.C_KON], cst[L.C_ECUT]
+    off = int(flg[L.F_OFF])
+    rho2 = (cst[L.C_FB] / k) ** 2 * (1.0 - cst[L.C_TOL])
+    gate2 = attach_gate2(int(flg[L.F_LAW]), rho2)
+    s = np.linspace(0.0, u_h - u, nodes)
+    rates = {}
+    X, sp = st.opr[6], st.spr
+    for i in np.flatnonzero(sp.exists & ~sp.att):
+        x0 = X[i] + st.wa[i, 0] + st.wb[i, 0] * u
+        y0 = st.wa[i, 1] + st.wb[i, 1] * u
+        for j in range(-off, sp.occ.shape[0] - off):
+            if sp.occ[j + off] >= 0:
+                continue
+            qa, qb, qc, dmin = pair_energy(k, 0.0, k, x0, y0, st.wb[i, 0], st.wb[i, 1], j, d, u_h - u)
+            if dmin > Ecut:
+                continue
+            lam = np.array([attach_rate(kon, qa * t * t + qb * t + qc, kBT) for t in s]) / cst[L.C_V]
+            gx = x0 + st.wb[i, 0] * s - j * d
+            gy = y0 + st.wb[i, 1] * s
+            lam[gx * gx + gy * gy >= gate2] = 0.0
+            rates[(int(i), j)] = lam
+    Lam = np.sum(list(rates.values()), axis=0)
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (Lam[1:] + Lam[:-1]) * np.diff(s))])
+    surv = np.exp(-cum)
+    prob = {key: float(np.trapezoid(lam * surv, s)) for key, lam in rates.items()}
+    return prob, float(surv[-1])
+
+
+def test_window_draw_follows_the_pairs_exact_first_event_law():
+    """Detached springs drifting past a row of sites, some occupied: the draw's first event (pair,
+    or none) against the exact law by chi-square, and each row's bound above every rate it covers;
+    negative control: the same draws against a law with each spring's pairs equally likely (what a
+    draw that took the uniform site pick for the pair's law would give)."""
+    from numba import njit
+
+    from frontpile.engine import layout as L
+    from frontpile.engine.exact import attachment_pool, pair_energy, thinning
+    from frontpile.engine.kinetics import attach_rate
+    from frontpile.engine.stepped import seed_rng
+
+    p, st, rng = _window_state(kon=4.0)
+    sp, X = st.spr, st.opr[6]
+    N = sp.att.shape[0]
+    off = int(st.flg[L.F_OFF])
+    d = p.d
+    # springs 1, 3, 4, 6 detached, sites 2 and 5 occupied by springs 2 and 5 (the rest free)
+    sp.att[:] = False
+    sp.site[:] = L.DETACHED
+    sp.occ[:] = L.FREE
+    for i in (2, 5):
+        sp.att[i] = True
+        sp.site[i] = i
+        sp.occ[i + off] = i
+    sp.exists[:] = False
+    sp.exists[[1, 2, 3, 4, 5, 6]] = True
+    st.wa[:, 0] = rng.uniform(-4.0, 4.0, N)
+    st.wa[:, 1] = rng.uniform(-1.0, 1.0, N)
+    st.wb[:, 0] = rng.uniform(0.3, 1.0, N)  # drifting right at 0.3 to 1 nm per nm of u
+    st.wb[:, 1] = rng.uniform(-0.05, 0.05, N)
+    u, u_h = 0.0, 0.9 * d
+    opr, spr, inv, aff, cst, flg, stv, sti, rec, pool = st.args()
+    pool_f, pool_i = pool
+    rho2 = (cst[L.C_FB] / p.k) ** 2 * (1.0 - cst[L.C_TOL])
+    np_, tot = attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i)
+    assert np_ > 2 and tot > 0
+    # every pair a row covers has its rate below the row's bound over the whole window
+    k, kBT, kon = p.k, cst[L.C_KBT], cst[L.C_KON]
+    for r in range(np_):
+        i, j, nopen = pool_i[r, L.PI_SPRING], pool_i[r, L.PI_SITE], pool_i[r, L.PI_NOPEN]
+        x0 = X[i] + st.wa[i, 0]
+        seen = 0
+        while seen < nopen:
+            if sp.occ[j + off] < 0:
+                _, _, _, dmin = pair_energy(k, 0.0, k, x0, st.wa[i, 1], st.wb[i, 0], st.wb[i, 1], j, d, u_h - u)
+                assert attach_rate(kon, dmin, kBT) <= pool_f[r, L.PF_BOUND] * (1 + 1e-12)
+                seen += 1
+            j += 1
+
+    @njit
+    def draws(n, u, u_h, np_, tot, law, rho2, X, spr, aff, cst, flg, pool_f, pool_i):
+        out = np.empty((n, 2), np.int64)
+        for t in range(n):
+            kind, ie, je, uc = thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, flg, pool_f, pool_i)
+            out[t, 0] = ie if kind == L.EV_ATTACH else -1
+            out[t, 1] = je
+        return out
+
+    seed_rng(20261219)
+    got = draws(WINDOW_DRAWS, u, u_h, np_, tot, int(flg[L.F_LAW]), rho2, X, spr, aff, cst, flg, pool_f, pool_i)
+    prob, p_none = _exact_first_event(p, st, u, u_h)
+    keys = sorted(prob)
+    counts = {key: 0 for key in keys}
+    none = 0
+    for ie, je in got:
+        if ie < 0:
+            none += 1
+        else:
+            assert (int(ie), int(je)) in counts, f"pair ({ie}, {je}) drawn: outside the cut-off or occupied"
+            counts[(int(ie), int(je))] += 1
+    assert abs(sum(prob.values()) + p_none - 1.0) < 1e-4  # the quadrature
+
+    def chi2_p(model):
+        exp_ = np.array([model[key] for key in keys] + [p_none]) * WINDOW_DRAWS
+        obs = np.array([counts[key] for key in keys] + [none], float)
+        big = exp_ >= 5  # pool the rare pairs into one class
+        e = np.concatenate([exp_[big], [exp_[~big].sum()]])
+        o = np.concatenate([obs[big], [obs[~big].sum()]])
+        keep = e > 0
+        return stats.chisquare(o[keep], e[keep] * o[keep].sum() / e[keep].sum()).pvalue, int(big.sum())
+
+    pv, classes = chi2_p(prob)
+    print(f"window draw: {len(keys)} pairs ({classes} classes of >= 5 expected), P(none) = {p_none:.3f}, "
+          f"chi-square p = {pv:.3f}")
+    assert classes >= 6 and 0.05 < p_none < 0.95
+    assert pv > P_OK
+    # negative control: each spring's pairs equally likely (the site pick without the acceptance at
+    # the pair's own rate) must be rejected
+    flat = {}
+    for i in {key[0] for key in keys}:
+        mine = [key for key in keys if key[0] == i]
+        tot_i = sum(prob[key] for key in mine)
+        for key in mine:
+            flat[key] = tot_i / len(mine)
+    pw, _ = chi2_p(flat)
+    print(f"  negative control (each spring's pairs equally likely): p = {pw:.2e}")
+    assert pw < P_WRONG

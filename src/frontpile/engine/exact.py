@@ -32,7 +32,7 @@ from .kinetics import (at_threshold, attach_gate2, attach_rate, break_rate, brea
                        pending_avalanche, rate_horizon)
 from .layout import (C_D, C_ECUT, C_FB, C_K, C_KBT, C_KOFF, C_KON, C_TOL, C_V, EV_ATTACH, EV_BREAK,
                      EV_ROOM_EXTRA, EV_ROOM_PER_SPRING, F_DUMODE, F_LAW, F_MAXPEAKS, F_OFF, I_M, I_NEV, I_NWIN, I_PEAKS,
-                     PF_BOUND, PF_CUM, PF_QA, PF_QB, PF_QC, PI_KIND, PI_SITE, PI_SPRING, S_U, ST_DONE, ST_FULL,
+                     PF_BOUND, PF_CUM, PF_Q00, PF_Q01, PF_Q11, PI_KIND, PI_NOPEN, PI_SITE, PI_SPRING, S_U, ST_DONE, ST_FULL,
                      ST_PEAKS, ST_POOL, ST_SINGULAR)
 from .records import snapshots
 
@@ -79,15 +79,37 @@ def horizon(law, u, u_brk, u_stop, d, kon, sig0, vmax, rho, emax):
 
 @njit(cache=True, inline="always")
 def reach(q00, q01, q11, Ecut):
-    """The largest |g| with 1/2 g^T Q g <= E_cut: sqrt(2 E_cut / lambda_min(Q))."""
-    lmin = 0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2)
-    return math.sqrt(2.0 * Ecut / max(lmin, 1e-300))
+    """lambda_min(Q) and the largest |g| with 1/2 g^T Q g <= E_cut, sqrt(2 E_cut / lambda_min)."""
+    lmin = max(0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2), 1e-300)
+    return lmin, math.sqrt(2.0 * Ecut / lmin)
+
+
+@njit(cache=True, inline="always")
+def pair_energy(q00, q01, q11, x0, y0, gbx, gby, j, d, Dh):
+    """dU(s) = qa s^2 + qb s + qc of a detached spring at (x0, y0) + (gbx, gby) s and site j over
+    s in [0, Dh], and its smallest value there: (qa, qb, qc, dU_min)."""
+    gx = x0 - j * d
+    qa = 0.5 * (q00 * gbx * gbx + 2 * q01 * gbx * gby + q11 * gby * gby)
+    qb = q00 * gx * gbx + q01 * (gx * gby + y0 * gbx) + q11 * y0 * gby
+    qc = 0.5 * (q00 * gx * gx + 2 * q01 * gx * y0 + q11 * y0 * y0)
+    s = 0.0
+    if qa > 0:
+        s = min(max(-qb / (2 * qa), 0.0), Dh)
+    elif qb < 0:
+        s = Dh
+    return qa, qb, qc, qa * s * s + qb * s + qc
 
 
 @njit(cache=True)
 def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
-    """Pool every open pair within the cut-off with its rate bound over [u, u_h).  Returns
-    (pool size, total bound), size -1 if the pool is full."""
+    """Pool every detached spring with an open site in reach, one row each: the open sites in reach
+    and one rate bound for any of them over [u, u_h), from a lower bound of dU (1/2 lambda_min |g|^2
+    with |g| no shorter than the nearest open site's distance from the spring's path).  Returns (pool
+    size, total bound), size -1 if the pool is full.
+
+    Which open sites are within the energy cut-off, and each pair's own dU, are left to the draw
+    (:func:`thinning`), which evaluates only the pair it picks: a row per spring instead of a row
+    (and an exponential) per pair, at the price of a looser bound (more candidates rejected)."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     exists, att, site, occ, orig, broken = spr
     P0, Xs, gam, z, r, xbuf = inv
@@ -105,51 +127,54 @@ def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
     m = sti[I_M]
     # Q and the search radius R: the same for every spring under dU = spring (Q = k I), worked out once
     q00, q01, q11 = energy_matrix(0, 0, k, cidx, cval, P0, Xs, gam, m)
-    R = reach(q00, q01, q11, Ecut)
+    lmin, R = reach(q00, q01, q11, Ecut)
     for i in range(att.shape[0]):
         if att[i] or not exists[i]:
             continue
         if mode != 0:
             q00, q01, q11 = energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m)
-            R = reach(q00, q01, q11, Ecut)
+            lmin, R = reach(q00, q01, q11, Ecut)
         x0 = X[i] + wa[i, 0] + wb[i, 0] * u
         x1 = X[i] + wa[i, 0] + wb[i, 0] * u_h
         y0 = wa[i, 1] + wb[i, 1] * u
-        lo = min(x0, x1) - R
-        hi = max(x0, x1) + R
-        j0 = int(math.ceil(lo / d))
-        j1 = int(math.floor(hi / d))
-        gbx = wb[i, 0]
-        gby = wb[i, 1]
-        Dh = u_h - u
+        y1 = wa[i, 1] + wb[i, 1] * u_h
+        xlo = min(x0, x1)
+        xhi = max(x0, x1)
+        j0 = max(int(math.ceil((xlo - R) / d)), -off)
+        j1 = min(int(math.floor((xhi + R) / d)), nsites - 1 - off)
+        nopen = 0
+        jf = 0
+        g2 = np.inf  # squared distance of the nearest open site from [xlo, xhi]
         for j in range(j0, j1 + 1):
-            if j + off < 0 or j + off >= nsites or occ[j + off] >= 0:
+            if occ[j + off] >= 0:
                 continue
-            gx = x0 - j * d
-            qa = 0.5 * (q00 * gbx * gbx + 2 * q01 * gbx * gby + q11 * gby * gby)
-            qb = q00 * gx * gbx + q01 * (gx * gby + y0 * gbx) + q11 * y0 * gby
-            qc = 0.5 * (q00 * gx * gx + 2 * q01 * gx * y0 + q11 * y0 * y0)
-            s = 0.0
-            if qa > 0:
-                s = min(max(-qb / (2 * qa), 0.0), Dh)
-            elif qb < 0:
-                s = Dh
-            dU = qa * s * s + qb * s + qc
-            if dU > Ecut:
-                continue
-            if np_ >= pool_i.shape[0]:
-                return -1, tot
-            bound = attach_rate(kon, dU, kBT)
-            tot += bound
-            pool_f[np_, PF_CUM] = tot
-            pool_f[np_, PF_BOUND] = bound
-            pool_f[np_, PF_QA] = qa
-            pool_f[np_, PF_QB] = qb
-            pool_f[np_, PF_QC] = qc
-            pool_i[np_, PI_KIND] = EV_ATTACH
-            pool_i[np_, PI_SPRING] = i
-            pool_i[np_, PI_SITE] = j
-            np_ += 1
+            if nopen == 0:
+                jf = j
+            nopen += 1
+            sj = j * d
+            gx = max(xlo - sj, sj - xhi, 0.0)
+            g2 = min(g2, gx * gx)
+        if nopen == 0:
+            continue
+        if y0 * y1 > 0:  # y keeps its sign over the window
+            g2 += min(y0 * y0, y1 * y1)
+        dU_lo = 0.5 * lmin * g2 * (1.0 - 1e-9)  # (a margin for the round-off of dU's evaluation)
+        if dU_lo > Ecut:  # no pair of this spring comes within the cut-off
+            continue
+        if np_ >= pool_i.shape[0]:
+            return -1, tot
+        bound = attach_rate(kon, dU_lo, kBT)  # the bound of every pair of this spring
+        tot += nopen * bound
+        pool_f[np_, PF_CUM] = tot
+        pool_f[np_, PF_BOUND] = bound
+        pool_f[np_, PF_Q00] = q00
+        pool_f[np_, PF_Q01] = q01
+        pool_f[np_, PF_Q11] = q11
+        pool_i[np_, PI_KIND] = EV_ATTACH
+        pool_i[np_, PI_SPRING] = i
+        pool_i[np_, PI_SITE] = jf
+        pool_i[np_, PI_NOPEN] = nopen
+        np_ += 1
     return np_, tot
 
 
@@ -175,13 +200,18 @@ def break_pool(u, u_h, np_, tot, law, X, spr, aff, cst, pool_f, pool_i):
             pool_i[np_, PI_KIND] = EV_BREAK
             pool_i[np_, PI_SPRING] = i
             pool_i[np_, PI_SITE] = 0
+            pool_i[np_, PI_NOPEN] = 1
             np_ += 1
     return np_, tot
 
 
 @njit(cache=True)
-def thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, pool_f, pool_i):
-    """Draw the next event of the pool over [u, u_h): (kind or 0 if none, spring, site, u reached)."""
+def thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, flg, pool_f, pool_i):
+    """Draw the next event of the pool over [u, u_h): (kind or 0 if none, spring, site, u reached).
+
+    A candidate is a row, drawn by its share of the total bound, and for an attachment one of its
+    open sites, uniformly (the same bound holds for each); it is accepted at its true rate at that u
+    (zero for a pair whose dU stays above the cut-off over the whole window)."""
     exists, att, site, occ, orig, broken = spr
     wa, wb = aff
     k = cst[C_K]
@@ -189,6 +219,8 @@ def thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, pool_f, pool_i):
     kBT = cst[C_KBT]
     kon = cst[C_KON]
     koff = cst[C_KOFF]
+    Ecut = cst[C_ECUT]
+    off = flg[F_OFF]
     gate2 = attach_gate2(law, rho2)
     kind = 0
     ie = -1
@@ -211,21 +243,38 @@ def thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, pool_f, pool_i):
                     lo_ = mid + 1
             p = lo_
             s = uc - u
+            ia = pool_i[p, PI_SPRING]
+            ja = pool_i[p, PI_SITE]
             if pool_i[p, PI_KIND] == EV_ATTACH:
-                rate = attach_rate(kon, pool_f[p, PF_QA] * s * s + pool_f[p, PF_QB] * s + pool_f[p, PF_QC], kBT)
+                # the site: uniform among the row's open sites, from where x fell in the row's share
+                c0 = pool_f[p - 1, PF_CUM] if p > 0 else 0.0
+                nopen = pool_i[p, PI_NOPEN]
+                q = min(max(int((x - c0) / (pool_f[p, PF_CUM] - c0) * nopen), 0), nopen - 1)
+                while True:
+                    if occ[ja + off] < 0:
+                        if q == 0:
+                            break
+                        q -= 1
+                    ja += 1
+                x0 = X[ia] + wa[ia, 0] + wb[ia, 0] * u
+                y0 = wa[ia, 1] + wb[ia, 1] * u
+                qa, qb, qc, dUmin = pair_energy(pool_f[p, PF_Q00], pool_f[p, PF_Q01], pool_f[p, PF_Q11], x0, y0,
+                                                wb[ia, 0], wb[ia, 1], ja, d, u_h - u)
+                rate = 0.0
+                if not dUmin > Ecut:  # pairs beyond the cut-off over the whole window never attach
+                    rate = attach_rate(kon, qa * s * s + qb * s + qc, kBT)
                 if gate2 < np.inf:  # no attachment to a site beyond the breaking extension
-                    ia = pool_i[p, PI_SPRING]
-                    gx = X[ia] + wa[ia, 0] + wb[ia, 0] * uc - pool_i[p, PI_SITE] * d
+                    gx = X[ia] + wa[ia, 0] + wb[ia, 0] * uc - ja * d
                     gy = wa[ia, 1] + wb[ia, 1] * uc
                     if gx * gx + gy * gy >= gate2:
                         rate = 0.0
             else:
-                f = k * math.sqrt(ext2(pool_i[p, PI_SPRING], att, site, X, wa, wb, d, uc))
+                f = k * math.sqrt(ext2(ia, att, site, X, wa, wb, d, uc))
                 rate = break_rate(law, koff, f, cst[C_FB])
             if np.random.random() * pool_f[p, PF_BOUND] < rate:
                 kind = pool_i[p, PI_KIND]
-                ie = pool_i[p, PI_SPRING]
-                je = pool_i[p, PI_SITE]
+                ie = ia
+                je = ja
                 break
     return kind, ie, je, uc
 
@@ -282,7 +331,7 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
         if np_ < 0:
             stv[S_U] = u
             return ST_POOL
-        kind, ie, je, uc = thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, pool_f, pool_i)
+        kind, ie, je, uc = thinning(u, u_h, np_, tot, law, rho2, X, spr, aff, cst, flg, pool_f, pool_i)
         if kind == 0:
             if u_h == u_brk and i_brk >= 0:
                 kind = EV_BREAK

@@ -119,16 +119,20 @@ EI_NATT = 3  # springs attached after
 N_EVI = 4
 
 # ----------------------------------------------------------------------------- candidate pool
-PF_CUM = 0  # cumulative bound (the draw searches it)
-PF_BOUND = 1  # this candidate's rate bound over the window, 1/s
-PF_QA = 2  # dU(s) = qa s^2 + qb s + qc on the window (attachments)
-PF_QB = 3
-PF_QC = 4
+# a row is a break of one attached spring, or the attachment of one detached spring to any of the
+# PI_NOPEN open sites in its reach (each bounded by the same PF_BOUND: the row's total is PI_NOPEN x
+# PF_BOUND, and the draw picks the site uniformly among them; exact.thinning)
+PF_CUM = 0  # cumulative total bound (the draw searches it)
+PF_BOUND = 1  # the rate bound of one candidate event of this row over the window, 1/s
+PF_Q00 = 2  # attachments: the spring's energy matrix Q (dU = 1/2 g^T Q g), entries 00, 01, 11
+PF_Q01 = 3
+PF_Q11 = 4
 N_PF = 5
 PI_KIND = 0  # EV_BREAK or EV_ATTACH
 PI_SPRING = 1
-PI_SITE = 2
-N_PI = 3
+PI_SITE = 2  # attachments: the first site in reach (index j, site x = j d)
+PI_NOPEN = 3  # attachments: open sites in reach; breaks: 1
+N_PI = 4
 
 # ----------------------------------------------------------------------------- snapshots
 SN_FX = 0  # force of the spring on the body, x, pN
