@@ -127,49 +127,86 @@ def _machine_line(m: dict, elapsed, meta) -> str:
             f"{float(elapsed):.0f} s.")
 
 
-def report(files: dict) -> dict:
-    """Markdown blocks (README tags -> text) and the whole report under key 'all'."""
-    acc, ma = _read(files["accuracy"])
-    fams, _ = _read(files["accuracy_families"])
-    dts, md_ = _read(files["dt_summary"])
-    dfit, _ = _read(files["dt_fits"])
-    es, me = _read(files["engines_summary"])
-    nb, _ = _read(files["numba"])
-    sc, ms = _read(files["scaling"])
-    scf, _ = _read(files["scaling_fits"])
-    blocks = {
-        "bench:accuracy": _machine_line(ma["machine"], ma["elapsed_s"], ma) + " k_on0 = 0, threshold breaking, "
-        "exact engine, plane stress; cost = CPU time of one core for the operator build (no cache) + trajectory.\n\n"
-        + bench_accuracy.markdown_accuracy(acc, fams, ma["config"]),
-        "bench:dt": _machine_line(md_["machine"], md_["elapsed_s"], md_) + "\n\n"
-        + bench_dt.markdown_dt(dts, dfit, md_["config"], md_["point"]),
-        "bench:engines": _machine_line(me["machine"], me["elapsed_s"], me) + "\n\n"
-        + bench_engines.markdown_engines(es, me["point"], nb if len(nb) else None) + "\n"
-        + _machine_line(ms["machine"], ms["elapsed_s"], ms) + "\n\n" + bench_engines.markdown_scaling(sc, scf),
-    }
-    total = sum(float(x["elapsed_s"]) for x in (ma, md_, me, ms))
-    titles = {"bench:accuracy": "Deterministic accuracy (F_0 against mesh resolution)",
-              "bench:dt": "Time-step accuracy in distribution (stepped against exact)",
-              "bench:engines": "Engines side by side, cost against interface size"}
+TITLES = {"bench:accuracy": "Deterministic accuracy (F_0 against mesh resolution)",
+          "bench:dt": "Time-step accuracy in distribution (stepped against exact)",
+          "bench:engines": "Engines side by side, cost against interface size"}
+#: block -> the parts whose tables it reads
+BLOCK_PARTS = {"bench:accuracy": ("accuracy",), "bench:dt": ("dt",), "bench:engines": ("engines", "scaling")}
+
+
+def report(files: dict, tags=tuple(TITLES)) -> dict:
+    """Markdown blocks (README tags -> text) of the blocks ``tags``, and the whole report of them under
+    key 'all'."""
+    blocks, metas = {}, []
+    if "bench:accuracy" in tags:
+        acc, ma = _read(files["accuracy"])
+        fams, _ = _read(files["accuracy_families"])
+        metas.append(ma)
+        blocks["bench:accuracy"] = (_machine_line(ma["machine"], ma["elapsed_s"], ma) + " k_on0 = 0, threshold "
+                                    "breaking, exact engine, plane stress; cost = CPU time of one core for the "
+                                    "operator build (no cache) + trajectory.\n\n"
+                                    + bench_accuracy.markdown_accuracy(acc, fams, ma["config"]))
+    if "bench:dt" in tags:
+        dts, md_ = _read(files["dt_summary"])
+        dfit, _ = _read(files["dt_fits"])
+        metas.append(md_)
+        blocks["bench:dt"] = (_machine_line(md_["machine"], md_["elapsed_s"], md_) + "\n\n"
+                              + bench_dt.markdown_dt(dts, dfit, md_["config"], md_["point"]))
+    if "bench:engines" in tags:
+        es, me = _read(files["engines_summary"])
+        nb, _ = _read(files["numba"])
+        sc, ms = _read(files["scaling"])
+        scf, _ = _read(files["scaling_fits"])
+        metas += [me, ms]
+        blocks["bench:engines"] = (_machine_line(me["machine"], me["elapsed_s"], me) + "\n\n"
+                                   + bench_engines.markdown_engines(es, me["point"], nb if len(nb) else None) + "\n"
+                                   + _machine_line(ms["machine"], ms["elapsed_s"], ms) + "\n\n"
+                                   + bench_engines.markdown_scaling(sc, scf))
+    total = sum(float(x["elapsed_s"]) for x in metas)
     text = [f"# Speed against error (frontpile bench)\n\nSum of the parts' measuring time: {total / 60:.1f} min.\n"]
     for tag, md in blocks.items():
-        text += [f"## {titles[tag]}\n", md]
+        text += [f"## {TITLES[tag]}\n", md]
     blocks["all"] = "\n".join(text)
     return blocks
+
+
+def replace_sections(text: str, blocks: dict) -> str:
+    """``text`` (benchmarks/bench_results.md) with the body of each ``## TITLES[tag]`` section replaced
+    by ``blocks[tag]`` (appended if missing); every other section is kept as it was."""
+    lines = text.rstrip("\n").split("\n")
+    for tag, md in blocks.items():
+        head = f"## {TITLES[tag]}"
+        body = ["", md.rstrip("\n"), ""]
+        if head in lines:
+            i = lines.index(head)
+            j = next((t for t in range(i + 1, len(lines)) if lines[t].startswith("## ")), len(lines))
+            lines[i + 1:j] = body
+        else:
+            lines += ["", head] + body
+    return "\n".join(lines).rstrip("\n") + "\n"
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description="write the bench report to benchmarks/bench_results.md (then: make docs)")
     ap.add_argument("command", choices=["readme"])
     ap.add_argument("dir", nargs="?", default=str(ROOT / "results" / "bench"))
+    ap.add_argument("--part", action="append", choices=sorted({p for ps in BLOCK_PARTS.values() for p in ps}),
+                    help="only the blocks of this part (engines: also needs scaling); default: every block")
     a = ap.parse_args(argv)
     d = Path(a.dir)
     files = {stem: d / f"{stem}.parquet" for stems in PARTS.values() for stem in stems}
-    blocks = report(files)
+    tags = [t for t, ps in BLOCK_PARTS.items() if not a.part or set(ps) & set(a.part)]
+    missing = sorted({str(files[stem]) for t in tags for part in BLOCK_PARTS[t] for stem in PARTS[part]
+                      if not files[stem].exists()})
+    if missing:
+        raise SystemExit(f"bench.py readme: missing bench table(s) {', '.join(missing)} (run that part first)")
+    blocks = report(files, tags)
     out = ROOT / "benchmarks" / "bench_results.md"
-    write_text_atomic(blocks["all"], out)
+    old = out.read_text(encoding="utf-8") if out.exists() else blocks["all"]
+    # only this report's sections change: bench_ab.py, bench_stats.py ... keep theirs
+    write_text_atomic(replace_sections(old, {t: blocks[t] for t in tags}), out)
     print(blocks["all"])
-    log(f"wrote {out.relative_to(ROOT)}; `make docs` copies its tables into docs/benchmarks.md")
+    log(f"wrote {', '.join(tags)} into {out.relative_to(ROOT)}; `make docs` copies them into docs/benchmarks.md")
 
 
 if __name__ == "__main__":

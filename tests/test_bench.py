@@ -59,6 +59,20 @@ def test_events_per_net_change_counts_only_net_changes():
     assert events_per_net_change([0, 1, 2, 2, 2], 2) == 1.0
 
 
+def test_bench_readme_replaces_only_its_own_sections():
+    """`bench.py readme` rewrites the sections of its blocks in bench_results.md and keeps every other
+    section (bench_ab.py's, bench_stats.py's ...) as it was; a missing section is appended."""
+    import bench
+
+    text = ("# head\n\n## " + bench.TITLES["bench:engines"] + "\n\nold engines\n\n"
+            "## Engine A/B, interleaved (bench_ab.py)\n\n<!-- bench:ab -->\nab table\n<!-- /bench:ab -->\n")
+    new = bench.replace_sections(text, {"bench:engines": "new engines", "bench:dt": "new dt"})
+    assert "old engines" not in new and "new engines" in new
+    assert "<!-- bench:ab -->\nab table\n<!-- /bench:ab -->" in new and new.startswith("# head\n")
+    assert new.index("new engines") < new.index("## Engine A/B") < new.index("## " + bench.TITLES["bench:dt"])
+    assert bench.replace_sections(new, {"bench:engines": "new engines", "bench:dt": "new dt"}) == new
+
+
 def test_ks_distance_known_cases():
     rng = np.random.default_rng(1)
     x = rng.normal(size=50)
