@@ -170,10 +170,16 @@ def report(files: dict, tags=tuple(TITLES)) -> dict:
     return blocks
 
 
+HEAD = ("# Speed against error (frontpile bench)\n\nEach section comes from its own run, named in it (machine, "
+        "date, load, duration).\n")
+
+
 def replace_sections(text: str, blocks: dict) -> str:
     """``text`` (benchmarks/bench_results.md) with the body of each ``## TITLES[tag]`` section replaced
     by ``blocks[tag]`` (appended if missing); every other section is kept as it was."""
     lines = text.rstrip("\n").split("\n")
+    first = next((t for t, line in enumerate(lines) if line.startswith("## ")), len(lines))
+    lines[:first] = HEAD.split("\n")  # the sections come from different runs: no sum of their times
     for tag, md in blocks.items():
         head = f"## {TITLES[tag]}"
         body = ["", md.rstrip("\n"), ""]

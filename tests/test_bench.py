@@ -68,7 +68,7 @@ def test_bench_readme_replaces_only_its_own_sections():
             "## Engine A/B, interleaved (bench_ab.py)\n\n<!-- bench:ab -->\nab table\n<!-- /bench:ab -->\n")
     new = bench.replace_sections(text, {"bench:engines": "new engines", "bench:dt": "new dt"})
     assert "old engines" not in new and "new engines" in new
-    assert "<!-- bench:ab -->\nab table\n<!-- /bench:ab -->" in new and new.startswith("# head\n")
+    assert "<!-- bench:ab -->\nab table\n<!-- /bench:ab -->" in new and new.startswith(bench.HEAD)
     assert new.index("new engines") < new.index("## Engine A/B") < new.index("## " + bench.TITLES["bench:dt"])
     assert bench.replace_sections(new, {"bench:engines": "new engines", "bench:dt": "new dt"}) == new
 
