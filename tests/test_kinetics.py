@@ -383,7 +383,7 @@ def _window_state(kon):
     st = pack(p, op, initial_inverse(op, p, spr.exists), spr, u_max=50.0, dt=None, prominence=1.0,
               n_updates=default_n_updates(op.n_b), check_every=64, refactor_every=20000,
               snap_u=snapshot_grid(p, Record(), 50.0)[0])
-    return p, st, np.random.default_rng(5)
+    return p, st
 
 
 def _exact_first_event(p, st, u, u_h, nodes=4001):
@@ -434,7 +434,8 @@ def test_window_draw_follows_the_pairs_exact_first_event_law():
     from frontpile.engine.kinetics import attach_rate
     from frontpile.engine.stepped import seed_rng
 
-    p, st, rng = _window_state(kon=4.0)
+    p, st = _window_state(kon=4.0)
+    rng = np.random.default_rng(5)
     sp, X = st.spr, st.opr[6]
     N = sp.att.shape[0]
     off = int(st.flg[L.F_OFF])
@@ -463,11 +464,12 @@ def test_window_draw_follows_the_pairs_exact_first_event_law():
     k, kBT, kon = p.k, cst[L.C_KBT], cst[L.C_KON]
     for r in range(np_):
         i, j, nopen = pool_i[r, L.PI_SPRING], pool_i[r, L.PI_SITE], pool_i[r, L.PI_NOPEN]
-        x0 = X[i] + st.wa[i, 0]
+        x0 = X[i] + st.wa[i, 0] + st.wb[i, 0] * u
+        y0 = st.wa[i, 1] + st.wb[i, 1] * u
         seen = 0
         while seen < nopen:
             if sp.occ[j + off] < 0:
-                _, _, _, dmin = pair_energy(k, 0.0, k, x0, st.wa[i, 1], st.wb[i, 0], st.wb[i, 1], j, d, u_h - u)
+                _, _, _, dmin = pair_energy(k, 0.0, k, x0, y0, st.wb[i, 0], st.wb[i, 1], j, d, u_h - u)
                 assert attach_rate(kon, dmin, kBT) <= pool_f[r, L.PF_BOUND] * (1 + 1e-12)
                 seen += 1
             j += 1
