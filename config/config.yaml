@@ -156,7 +156,7 @@ scenes:
     params: {L: 1500, H: 100, k_on0: 3}
     grid: {V: [10, 25, 50, 100, 250]}        # k_on0 d/V = 3, 1.2, 0.6, 0.3, 0.12
     trajectories: 100
-    batch_size: 20
+    batch_size: 50        # ~0.1 s a trajectory: a job's start-up (~2 s) stays the smaller part
     record: {curves: true, curve_points: 600}
   # ----------------------------------------------------------------- Bell (random) breaking
   bell_E:
@@ -164,7 +164,7 @@ scenes:
     params: {L: 1500, H: 100, breaking: bell}
     grid: {E: [1, 5, 25], k_on0: [0.3, 3], k_off0: [0.1, 1]}
     trajectories: 10
-    batch_size: 10
+    batch_size: 50        # as velocity; config/faithful.yaml's 100 then runs 0-49 and 50-99 (0-9 again)
     record: {curves: true, curve_points: 600}
   bell_L:
     description: "Fig. 5c: Bell breaking, F_S against L, k_on0 = 3 /s, k_off0 = 1 /s"

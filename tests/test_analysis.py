@@ -228,6 +228,49 @@ def test_find_peaks_small_slips_are_not_peaks():
         find_peaks_F([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], prominence=0.0)
 
 
+def _scipy_peaks(x, prominence):
+    from scipy import signal
+
+    _, props = signal.find_peaks(x, prominence=prominence, plateau_size=1)
+    return props["left_edges"], props["prominences"]
+
+
+@pytest.mark.parametrize("levels", [3, 6, 1000])
+def test_prominent_peaks_equal_scipy_find_peaks(levels):
+    """Our peak finder against scipy.signal.find_peaks: few levels make ties, plateaus at the ends,
+    peaks of equal height on both sides and zero-prominence candidates common."""
+    from frontpile.analysis.prominence import prominent_peaks
+
+    rng = np.random.default_rng(levels)
+    n_peaks = 0
+    for _ in range(400):
+        x = rng.integers(0, levels, size=int(rng.integers(0, 40))).astype(float)
+        for threshold in (0.5, 1.0, 2.0, levels / 2):
+            left, prom = prominent_peaks(x, threshold)
+            ref_left, ref_prom = _scipy_peaks(x, threshold)
+            np.testing.assert_array_equal(left, ref_left)
+            np.testing.assert_array_equal(prom, ref_prom)
+            n_peaks += left.size
+    assert n_peaks > 1000  # the cases do have peaks
+
+
+def test_prominent_peaks_equal_scipy_on_a_trajectory():
+    from frontpile import make_params
+    from frontpile.analysis.prominence import prominent_peaks
+    from frontpile.simulate import simulate
+
+    p = make_params({"k_on0": 3.0})
+    u, F, _ = simulate(p, seed=2, u_max=1.4 * p.L).polyline()
+    for threshold in (0.01 * p.F0T, 0.1 * p.F0T):
+        left, prom = prominent_peaks(F, threshold)
+        ref_left, ref_prom = _scipy_peaks(F, threshold)
+        assert left.size > 5
+        np.testing.assert_array_equal(left, ref_left)
+        np.testing.assert_array_equal(prom, ref_prom)
+    with pytest.raises(ValueError, match="one-dimensional"):
+        prominent_peaks(np.zeros((3, 3)), 1.0)
+
+
 def test_default_prominence():
     assert default_prominence(130.0) == pytest.approx(13.0)
 

@@ -549,3 +549,38 @@ def test_interpreted_kernel_takes_the_same_events_as_the_compiled_one():
     assert len(want.ev_kind) > 20  # breaks and attachments, several folds of 4 terms
     assert got["kind"] == want.ev_kind.tolist() and got["spring"] == want.ev_spring.tolist()
     assert np.allclose(got["F"], want.ev_F_after, rtol=1e-9, atol=1e-9)
+
+
+_ONE_SIGNATURE_SCRIPT = """
+import importlib, json, pkgutil
+import frontpile.engine as engine
+from frontpile import make_params
+from frontpile.simulate import Record, simulate
+
+p = make_params({"L": 600, "k_on0": 3.0, "breaking": "bell"})
+rec = Record(profiles_at=(0.5, 1.0))
+for kw in ({}, {"solver": "banded"}, {"engine": "stepped", "dt": 0.01}):
+    simulate(p, seed=1, u_max=p.L, record=rec, refactor_every=300, **kw)
+p = make_params({"L": 600})
+simulate(p, seed=0, u_max=p.L, record=rec, refactor_every=300)
+many = {}
+for info in pkgutil.iter_modules(engine.__path__):
+    mod = importlib.import_module("frontpile.engine." + info.name)
+    for name, obj in vars(mod).items():
+        if getattr(obj, "__module__", None) == mod.__name__ and hasattr(obj, "signatures"):
+            if len(obj.signatures) > 1:
+                many[mod.__name__ + "." + name] = [str(s) for s in obj.signatures]
+print(json.dumps(many))
+"""
+
+
+def test_every_compiled_function_has_one_signature():
+    """A literal or omitted argument makes numba compile a function again (frontpile.engine's
+    docstring): run the exact engine (dense and banded, threshold and Bell) and the stepped one in a
+    fresh process and ask every compiled function of the engine how many signatures it holds."""
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", _ONE_SIGNATURE_SCRIPT], capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout.strip().splitlines()[-1]) == {}

@@ -37,7 +37,6 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 import pandas as pd
-from scipy import stats as sps
 
 from . import analysis
 
@@ -280,7 +279,7 @@ def exceeds_kendall(c: Context):
 def saturation(c: Context):
     s = c.scene().query("k_on0 > 0").sort_values("k_on0")
     y, lo, hi = s["F_s_mean"].to_numpy(), s["F_s_lo"].to_numpy(), s["F_s_hi"].to_numpy()
-    rho = sps.spearmanr(s["k_on0"], y).statistic
+    rho = _spearman(s["k_on0"], y)
     grows = lo[-1] > hi[0]
     frac = (y[-1] - y[-2]) / (y[-1] - y[0])
     vals = ", ".join(f"{k:g}: {v / f:.2f}" for k, v, f in zip(s["k_on0"] * s["d"] / s["V"], y, s["F0T_pN"]))
@@ -355,10 +354,17 @@ def front_size(c: Context):
                 f"{lam / d:.1f} d{_closed_form_note(z, lam, paper)}"))
 
 
+def _spearman(x, y) -> float:
+    """Spearman's rank correlation (scipy.stats, imported here: the plan imports this module)."""
+    from scipy import stats
+
+    return float(stats.spearmanr(x, y).statistic)
+
+
 @register("velocity", _need(2, "V"))
 def velocity(c: Context):
     s = c.scene().sort_values("V")
-    rho = sps.spearmanr(s["V"], s["F_S"]).statistic
+    rho = _spearman(s["V"], s["F_S"])
     sep = s["F_S_lo"].iloc[0] > s["F_S_hi"].iloc[-1]
     c.add("F_S against V: Spearman rank correlation", rho,
           rule="rho < 0 and CI of F_S at the smallest V above that at the largest", holds=bool(rho < -c.tol and sep),

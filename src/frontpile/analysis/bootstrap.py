@@ -21,7 +21,6 @@ import json
 import warnings
 
 import numpy as np
-from scipy import stats
 
 __all__ = ["METHOD", "bootstrap_ci", "mean_ci", "normal_interval", "z_value", "point_seed"]
 
@@ -62,6 +61,8 @@ def bootstrap_ci(data: tuple, statistic, estimate: float, constant: bool, confid
         return float("nan"), float("nan")
     if constant:
         return estimate, estimate
+    from scipy import stats  # here, not at import: scipy.stats costs a simulate job ~0.8 s of start-up
+
     kwargs = dict(paired=len(data) > 1, vectorized=True, confidence_level=confidence_level,
                   n_resamples=n_resamples, rng=rng)
     with warnings.catch_warnings():
@@ -104,6 +105,8 @@ def z_value(confidence_level: float) -> float:
     """
     if not 0 < confidence_level < 1:
         raise ValueError(f"confidence_level must be in (0, 1), got {confidence_level}")
+    from scipy import stats
+
     return float(stats.norm.ppf(0.5 + confidence_level / 2))
 
 

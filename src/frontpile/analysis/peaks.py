@@ -3,7 +3,8 @@
 Stick-slip peaks, :func:`find_peaks_F`
     1. Consecutive samples that are exact duplicates (same ``u`` and same ``F``, e.g. an event that
        did not change the force) are merged into one.
-    2. ``scipy.signal.find_peaks(F, prominence=prominence)`` runs on the *samples* (never on a
+    2. ``scipy.signal.find_peaks(F, prominence=prominence)`` (its rules, in
+       :mod:`frontpile.analysis.prominence`) runs on the *samples* (never on a
        resampled grid, which would clip the vertical jumps).  Because both sides of every jump are
        samples, a maximum at the upper sample of a jump (the top of a stick before a vertical slip,
        or the top of an upward jump) is an ordinary local maximum of the sample sequence and its
@@ -55,7 +56,6 @@ from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
-from scipy import signal
 
 from .bootstrap import bootstrap_ci
 from .phase4 import _curve, mean_over_u
@@ -121,7 +121,7 @@ def find_peaks_F(u, F, prominence, u_phase4=np.nan) -> pd.DataFrame:
     pandas.DataFrame
         One row per counted peak, in order of ``u``, with columns :data:`PEAK_COLUMNS`:
         ``u_peak``, ``F_peak``, ``drop``, ``stick_length``, ``recurrence``, ``phase4`` and the
-        ``prominence`` given by ``scipy.signal.find_peaks``.  The rules are in the module docstring.
+        ``prominence`` as ``scipy.signal.find_peaks`` defines it.  The rules are in the module docstring.
 
     Examples
     --------
@@ -137,9 +137,9 @@ def find_peaks_F(u, F, prominence, u_phase4=np.nan) -> pd.DataFrame:
     keep[1:] = (np.diff(u) != 0) | (np.diff(F) != 0)
     u, F = u[keep], F[keep]
 
-    idx, props = signal.find_peaks(F, prominence=prominence, plateau_size=1)
-    idx = props["left_edges"].astype(int)  # plateau -> first u where the maximum is reached
-    prom = props["prominences"]
+    from .prominence import prominent_peaks  # numba; loaded when a curve is first analysed
+
+    idx, prom = prominent_peaks(F, prominence)  # a plateau's left edge: the first u at its maximum
     while idx.size:
         ok = _drops(F, idx) >= prominence
         if ok.all():

@@ -9,7 +9,6 @@ Linear size effect, :func:`fit_shear_off_vs_L`
 from __future__ import annotations
 
 import numpy as np
-from scipy import stats
 
 __all__ = ["SPLIT", "SLOPE_STATISTICS", "SLOPE_COLUMNS", "fit_shear_off_vs_L", "series_groups", "slope_table"]
 
@@ -48,6 +47,8 @@ def fit_shear_off_vs_L(L, F_S, F0T, d) -> dict:
     xs, ys = xs[ok], ys[ok]
     if np.unique(xs).size < 2:
         raise ValueError("need at least two distinct finite L values to fit")
+    from scipy import stats  # here, not at import (start-up of every simulate job)
+
     res = stats.linregress(xs, ys)
     return {
         "slope": float(res.slope),

@@ -17,4 +17,9 @@ Module map (each module one idea; nothing here is imported by this ``__init__``,
 Units: nm, pN, s.  Rates are per second; hazards in u are rates / V.  Only ``np.random.random()`` is
 drawn (numba's generator is numpy's legacy MT19937, so the pure-Python ``naive`` engine with
 ``RandomState(seed)`` sees the same stream as ``stepped``).
+
+A constant argument of a call between compiled functions is written ``np.int64(0)`` or
+``np.bool_(False)``, never ``0`` or ``False``, and no argument is left to its default: numba compiles
+a function once more for every literal or omitted argument, which made the first compilation of a
+clean clone half as long again (tests/test_engine.py checks each function has one signature).
 """

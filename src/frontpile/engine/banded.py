@@ -151,7 +151,7 @@ def refine_band(Lf, Xs, gam, sti, z, res):
     """One step of iterative refinement of both rows of z given the residual res = r - K_A z."""
     m = sti[I_M]
     dz = res.copy()
-    band_solve(Lf, dz, 0)
+    band_solve(Lf, dz, np.int64(0))
     for c in range(2):
         for s in range(m):
             coef = gam[s] * np.dot(Xs[s], res[c])
@@ -172,7 +172,7 @@ def refactor_band(opr, att, k, inv, stv, sti, u, measure=True):
     Lf[:, :] = A
     sti[I_M] = 0
     zn = r.copy()
-    band_solve(Lf, zn, 0)
+    band_solve(Lf, zn, np.int64(0))
     refine_band(Lf, Xs, gam, sti, zn, r - band_apply_K(band, cidx, cval, att, k, zn))
     e0 = 0.0
     s0 = 0.0
@@ -203,7 +203,7 @@ def change_spring_band(i, sigma, Dx, att, opr, inv, stv, sti):
     Lf, Xs, gam, z, r, xbuf = inv
     if sti[I_M] + 2 > Xs.shape[0]:
         since = sti[I_SINCE]  # a rebuild for room (the dense store folds): not a drift checkpoint
-        if not refactor_band(opr, att, abs(sigma), inv, stv, sti, 0.0, False):
+        if not refactor_band(opr, att, abs(sigma), inv, stv, sti, 0.0, np.bool_(False)):
             return False
         sti[I_NREF] -= 1
         sti[I_SINCE] = since
@@ -278,7 +278,7 @@ def keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u):
     band, rb, tu, cidx, cval, cp, X = opr
     Lf, Xs, gam, z, r, xbuf = inv
     if sti[I_SINCE] >= flg[F_REFACT]:
-        refactor_band(opr, att, k, inv, stv, sti, u)
+        refactor_band(opr, att, k, inv, stv, sti, u, np.bool_(True))
     elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
         res = r - band_apply_K(band, cidx, cval, att, k, z)
         stv[S_ERR] = 0.0
@@ -293,4 +293,4 @@ def keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u):
                     ok = True
                     break
             if not ok:
-                refactor_band(opr, att, k, inv, stv, sti, u, False)
+                refactor_band(opr, att, k, inv, stv, sti, u, np.bool_(False))

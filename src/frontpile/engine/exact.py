@@ -126,7 +126,7 @@ def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
     tot = 0.0
     m = sti[I_M]
     # Q and the search radius R: the same for every spring under dU = spring (Q = k I), worked out once
-    q00, q01, q11 = energy_matrix(0, 0, k, cidx, cval, P0, Xs, gam, m)
+    q00, q01, q11 = energy_matrix(np.int64(0), np.int64(0), k, cidx, cval, P0, Xs, gam, m)
     lmin, R = reach(q00, q01, q11, Ecut)
     for i in range(att.shape[0]):
         if att[i] or not exists[i]:
@@ -311,12 +311,12 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
         if thr and not settled:
             q = pending_avalanche(att, site, X, wa, wb, d, u, rho2)
             if q >= 0:  # an avalanche interrupted by a full buffer
-                if not apply_event(EV_BREAK, q, 0, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
+                if not apply_event(np.int64(EV_BREAK), q, np.int64(0), u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
                     stv[S_U] = u
                     return ST_SINGULAR
                 continue
         if u >= u_stop:
-            snapshots(u_stop, snap_u, snap, sti, att, site, X, wa, wb, d, k, True)
+            snapshots(u_stop, snap_u, snap, sti, att, site, X, wa, wb, d, k, np.bool_(True))
             stv[S_U] = u_stop
             return ST_DONE
         u_brk, i_brk, vmax, emax = next_break(law, u, rho, att, exists, site, X, wa, wb, d)
@@ -341,7 +341,7 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
                 u = u_h
                 settled = False
                 continue
-        snapshots(uc, snap_u, snap, sti, att, site, X, wa, wb, d, k, False)
+        snapshots(uc, snap_u, snap, sti, att, site, X, wa, wb, d, k, np.bool_(False))
         u = uc
         if not apply_event(kind, ie, je, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
             stv[S_U] = u

@@ -180,7 +180,7 @@ def fold(P0, Xs, gam, sti):
     n = P0.shape[0]
     W = np.empty((m, n))
     for sign in (1.0, -1.0):
-        q = 0
+        q = np.int64(0)
         for s in range(m):
             g = gam[s] * sign
             if g > 0.0:
@@ -431,7 +431,7 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
     Sc, rb, tu, cidx, cval, cp, X = opr
     P0, Xs, gam, z, r, xbuf = inv
     if sti[I_SINCE] >= flg[F_REFACT]:
-        refactor(opr, att, k, inv, stv, sti, u)
+        refactor(opr, att, k, inv, stv, sti, u, np.bool_(True))
     elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
         # iterative refinement keeps the updated solution at round-off (O(n^2)): the residual
         # of both rows costs one pass over Sc; only if it is above RES_TOL is z refined, and
@@ -453,4 +453,4 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
                     ok = True
                     break
             if not ok:
-                refactor(opr, att, k, inv, stv, sti, u, False)
+                refactor(opr, att, k, inv, stv, sti, u, np.bool_(False))

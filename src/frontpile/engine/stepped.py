@@ -107,13 +107,13 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
         if flg[F_MAXPEAKS] > 0 and sti[I_PEAKS] >= flg[F_MAXPEAKS]:
             return ST_PEAKS
         if u >= u_stop * (1 - 1e-15):
-            snapshots(u_stop, snap_u, snap, sti, att, site, X, wa, wb, d, k, True)
+            snapshots(u_stop, snap_u, snap, sti, att, site, X, wa, wb, d, k, np.bool_(True))
             stv[S_U] = u_stop
             return ST_DONE
         # one step: nstep counts steps so that u = nstep * du exactly (no drift of u)
         nstep = int(round(u / du)) + 1
         un = min(nstep * du, u_stop)
-        snapshots(un, snap_u, snap, sti, att, site, X, wa, wb, d, k, False)
+        snapshots(un, snap_u, snap, sti, att, site, X, wa, wb, d, k, np.bool_(False))
         u = un
         stv[S_U] = u
         # 1. breaking at the new u
@@ -126,12 +126,12 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
                         plan_i[nb] = i
                         nb += 1
             for b in range(nb):
-                if not apply_event(EV_BREAK, plan_i[b], 0, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
+                if not apply_event(np.int64(EV_BREAK), plan_i[b], np.int64(0), u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
                     return ST_SINGULAR
         if thr:
             q = pending_avalanche(att, site, X, wa, wb, d, u, rho2)
             if q >= 0:
-                if not apply_event(EV_BREAK, q, 0, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
+                if not apply_event(np.int64(EV_BREAK), q, np.int64(0), u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
                     return ST_SINGULAR
         # 2. re-attachment: every detached spring, in random order, at the rates of this state
         if kon > 0:
@@ -156,6 +156,6 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
             for b in range(na):
                 if occ[plan_j[b] + off] >= 0:
                     continue  # the site was taken earlier in this step
-                if not apply_event(EV_ATTACH, plan_i[b], plan_j[b], u, opr, spr, inv, aff, cst, flg, stv, sti, evf,
+                if not apply_event(np.int64(EV_ATTACH), plan_i[b], plan_j[b], u, opr, spr, inv, aff, cst, flg, stv, sti, evf,
                                    evi):
                     return ST_SINGULAR
