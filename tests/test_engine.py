@@ -495,6 +495,23 @@ def test_spd_inverse_is_the_inverse_and_refuses_an_indefinite_matrix(n):
     assert not spd_inverse(B.copy())
 
 
+@pytest.mark.parametrize("n, k", [(1, 1), (7, 2), (300, 2), (301, 3)])
+def test_symm_upper_reads_only_the_upper_triangle(n, k):
+    """symm_upper(P, B, out) (BLAS dsymm) is B P for the symmetric P whose upper triangle it is given,
+    whatever the strict lower triangle holds (the folds leave it stale)."""
+    from frontpile.engine.blas import symm_upper
+
+    rng = np.random.default_rng(n)
+    A = rng.standard_normal((n, n))
+    P = A + A.T
+    B = rng.standard_normal((k, n))
+    stale = P.copy()
+    stale[np.tril_indices(n, -1)] = 1e6 * rng.standard_normal(n * (n - 1) // 2)
+    out = np.full((k, n), np.nan)
+    symm_upper(stale, B, out)
+    np.testing.assert_allclose(out, B @ P, rtol=1e-13, atol=1e-12 * np.abs(B @ P).max())
+
+
 def test_event_storm_refused_up_front():
     """k_on0 = 1e4 /s with kBT 1000x the default and V / 1000: every attachment is soon broken again
     (~1e6 events per nm); refused before any work, naming k_on0, instead of running for days."""

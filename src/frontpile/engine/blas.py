@@ -1,4 +1,4 @@
-"""BLAS / LAPACK glue: dsyrk, dpotrf, dpotri from scipy's bundled libraries, callable from numba.
+"""BLAS / LAPACK glue: dsyrk, dsymv, dpotrf, dpotri from scipy's bundled libraries, callable from numba.
 
 numba exposes no syrk and no Cholesky inverse, so the symbols are registered with LLVM under fixed
 names and called as external functions; the compiled code refers to them by those names, so numba's
@@ -6,6 +6,10 @@ on-disk cache stays valid across processes.
 
 * dsyrk (symmetric rank-k update) does half the flops of a general product and runs about 3x faster
   than numba's np.dot for the folds of the inverse store.
+* dsymv (symmetric matrix times a vector) reads one triangle: half the memory of a dgemv, which is
+  what a product with a large dense matrix costs (2.3x faster than two dgemv at n = 2000, where dsymm
+  on two rows is slower than both: it packs the matrix first).  The refinement applies the inverse,
+  of which the folds keep only the upper triangle current, and the residual the stiffness Sc with it.
 * dpotrf + dpotri (Cholesky factorisation and the inverse from it, n^3 flops in all, about 2.5x faster
   than inv() at n = 2002) make the initial inverse and the rebuilds (``inverse.refactor``, which falls
   back to LU-based inv() only if K_A is not positive definite).  A rebuild refines the solution twice
@@ -28,6 +32,8 @@ from numba.extending import get_cython_function_address
 _llvm.add_symbol("frontpile_dsyrk", get_cython_function_address("scipy.linalg.cython_blas", "dsyrk"))
 _vp = types.voidptr
 _dsyrk = types.ExternalFunction("frontpile_dsyrk", types.void(_vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp))
+_llvm.add_symbol("frontpile_dsymv", get_cython_function_address("scipy.linalg.cython_blas", "dsymv"))
+_dsymv = types.ExternalFunction("frontpile_dsymv", types.void(_vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp))
 _llvm.add_symbol("frontpile_dpotrf", get_cython_function_address("scipy.linalg.cython_lapack", "dpotrf"))
 _llvm.add_symbol("frontpile_dpotri", get_cython_function_address("scipy.linalg.cython_lapack", "dpotri"))
 _dpotrf = types.ExternalFunction("frontpile_dpotrf", types.void(_vp, _vp, _vp, _vp, _vp))
@@ -51,6 +57,25 @@ def syrk_upper(P, W, m, alpha):
     dv[1] = 1.0
     _dsyrk(ch[0:].ctypes, ch[1:].ctypes, iv[0:].ctypes, iv[1:].ctypes, dv[0:].ctypes, W.ctypes,
            iv[2:].ctypes, dv[1:].ctypes, P.ctypes, iv[3:].ctypes)
+
+
+@njit(cache=True)
+def symm_upper(P, B, out):
+    """out[c] = P B[c] for each C-ordered row of B, P C-ordered and symmetric, of which only the
+    upper triangle is read (BLAS dsymv per row; P's strict lower triangle may be stale)."""
+    ch = np.empty(1, np.uint8)
+    ch[0] = 76  # 'L': the Fortran view (P^T) has P's upper triangle as its lower one
+    iv = np.empty(2, np.int32)
+    iv[0] = P.shape[0]
+    iv[1] = 1
+    dv = np.empty(2, np.float64)
+    dv[0] = 1.0
+    dv[1] = 0.0
+    for c in range(B.shape[0]):
+        b = B[c]
+        o = out[c]
+        _dsymv(ch.ctypes, iv[0:].ctypes, dv[0:].ctypes, P.ctypes, iv[0:].ctypes, b.ctypes, iv[1:].ctypes,
+               dv[1:].ctypes, o.ctypes, iv[1:].ctypes)
 
 
 @njit(cache=True)
@@ -93,6 +118,9 @@ if _nb_config.DISABLE_JIT:
     def syrk_upper(P, W, m, alpha):  # noqa: F811
         iu = np.triu_indices(P.shape[0])
         P[iu] += alpha * (W[:m].T @ W[:m])[iu]
+
+    def symm_upper(P, B, out):  # noqa: F811
+        out[:, :] = B @ (np.triu(P) + np.triu(P, 1).T)
 
     def spd_inverse(A):  # noqa: F811
         c, info = _lapack.dpotrf(A, lower=False)

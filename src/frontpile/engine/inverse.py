@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .blas import mirror_upper, spd_inverse, syrk_upper
+from .blas import spd_inverse, symm_upper, syrk_upper
 from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
                      WHY_ILLCOND)
 
@@ -259,11 +259,11 @@ def refactor(opr, att, k, inv, stv, sti, u, measure=True):
 
 @njit(cache=True)
 def apply_K(Sc, cidx, cval, att, k, Z):
-    """K_A z for each row z of Z, K_A = Sc + k sum_A C_i^T C_i (one BLAS dgemv per row: faster than a
-    two-row dgemm, which first copies Sc into its packed layout)."""
+    """K_A z for each row z of Z, K_A = Sc + k sum_A C_i^T C_i (one BLAS dsymv per row over the upper
+    triangle of the symmetric Sc: half the memory of a dgemv, and a two-row dgemm or dsymm first
+    copies Sc into its packed layout)."""
     V = np.empty_like(Z)
-    for c in range(Z.shape[0]):
-        V[c] = np.dot(Sc, Z[c])
+    symm_upper(Sc, Z, V)
     add_spring_terms(cidx, cval, att, k, Z, V)
     return V
 
@@ -335,8 +335,10 @@ def refine(P0, Xs, gam, sti, z, res):
     """One step of iterative refinement of z with the current (updated) inverse, given the residual
     res = r - K_A z of both rows."""
     m = sti[I_M]
+    dzs = np.empty_like(res)
+    symm_upper(P0, res, dzs)  # the folded inverse times both rows, from its upper triangle
     for c in range(2):
-        dz = np.dot(P0, res[c])
+        dz = dzs[c]
         for s in range(m):
             coef = gam[s] * np.dot(Xs[s], res[c])
             dz -= coef * Xs[s]
@@ -443,9 +445,9 @@ def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
         if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
             if zero_where_unloaded(z, r, u):  # row 0's error was round-off over nothing; z0 = 0 is exact
                 res = r - apply_K(Sc, cidx, cval, att, k, z)
-            # up to REFINE_STEPS steps (two O(n^2) passes each) before the O(n^3) rebuild
+            # up to REFINE_STEPS steps (each one pass over the upper triangle of P0, two over Sc) before
+            # the O(n^3) rebuild
             ok = False
-            mirror_upper(P0)  # refine takes the full P0 (BLAS dgemv)
             for _ in range(REFINE_STEPS):
                 refine(P0, Xs, gam, sti, z, res)
                 res = r - apply_K(Sc, cidx, cval, att, k, z)
