@@ -163,8 +163,8 @@ scenes:
     description: "Fig. 5b: Bell breaking, soft vs stiff solids, thin, L = 150 d"
     params: {L: 1500, H: 100, breaking: bell}
     grid: {E: [1, 5, 25], k_on0: [0.3, 3], k_off0: [0.1, 1]}
-    trajectories: 10
-    batch_size: 50        # as velocity; config/faithful.yaml's 100 then runs 0-49 and 50-99 (0-9 again)
+    trajectories: 50
+    batch_size: 50        # as velocity (a job's start-up was most of the cost of 10); faithful adds 50-99
     record: {curves: true, curve_points: 600}
   bell_L:
     description: "Fig. 5c: Bell breaking, F_S against L, k_on0 = 3 /s, k_off0 = 1 /s"

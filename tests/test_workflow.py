@@ -108,7 +108,7 @@ def test_L_sweeps_reach_1000_d_and_F_points_use_100_trajectories(full):
 
 def test_faithful_overlay_gives_every_stochastic_F_point_100_trajectories_and_keeps_the_batches(full):
     """config/faithful.yaml: the paper's 100 trajectories at every F_s / F_S point (the default run
-    samples L = 1000 d with 30 and the Bell scenes with 10); the default run's batches are a subset
+    samples L = 1000 d with 30 and the Bell scenes with 10 and 50); the default run's batches are a subset
     of its batches, so after `make paper` it only adds batches."""
     cfg, plan = full
     fcfg = validated(merged(load(), load("faithful.yaml")))
