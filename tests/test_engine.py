@@ -496,10 +496,10 @@ def test_spd_inverse_is_the_inverse_and_refuses_an_indefinite_matrix(n):
 
 
 @pytest.mark.parametrize("n, k", [(1, 1), (7, 2), (300, 2), (301, 3)])
-def test_symm_upper_reads_only_the_upper_triangle(n, k):
-    """symm_upper(P, B, out) (BLAS dsymm) is B P for the symmetric P whose upper triangle it is given,
+def test_symv_upper_reads_only_the_upper_triangle(n, k):
+    """symv_upper(P, B, out) (BLAS dsymv) is B P for the symmetric P whose upper triangle it is given,
     whatever the strict lower triangle holds (the folds leave it stale)."""
-    from frontpile.engine.blas import symm_upper
+    from frontpile.engine.blas import symv_upper
 
     rng = np.random.default_rng(n)
     A = rng.standard_normal((n, n))
@@ -508,7 +508,7 @@ def test_symm_upper_reads_only_the_upper_triangle(n, k):
     stale = P.copy()
     stale[np.tril_indices(n, -1)] = 1e6 * rng.standard_normal(n * (n - 1) // 2)
     out = np.full((k, n), np.nan)
-    symm_upper(stale, B, out)
+    symv_upper(stale, B, out)
     np.testing.assert_allclose(out, B @ P, rtol=1e-13, atol=1e-12 * np.abs(B @ P).max())
 
 

@@ -10,7 +10,7 @@ every local maximum whose prominence is at least ``p``, by the same rules:
   between the peak and the nearest strictly higher sample on that side (or that end of the record).
 
 It is written here, in numba, because importing ``scipy.signal`` imports ``scipy.stats`` as well,
-which cost every ``simulate`` job most of a second of start-up.  ``tests/test_peaks.py`` checks it
+which cost every ``simulate`` job most of a second of start-up.  ``tests/test_analysis.py`` checks it
 against scipy on random sequences full of ties and plateaus.
 """
 

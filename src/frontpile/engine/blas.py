@@ -60,7 +60,7 @@ def syrk_upper(P, W, m, alpha):
 
 
 @njit(cache=True)
-def symm_upper(P, B, out):
+def symv_upper(P, B, out):
     """out[c] = P B[c] for each C-ordered row of B, P C-ordered and symmetric, of which only the
     upper triangle is read (BLAS dsymv per row; P's strict lower triangle may be stale)."""
     ch = np.empty(1, np.uint8)
@@ -119,7 +119,7 @@ if _nb_config.DISABLE_JIT:
         iu = np.triu_indices(P.shape[0])
         P[iu] += alpha * (W[:m].T @ W[:m])[iu]
 
-    def symm_upper(P, B, out):  # noqa: F811
+    def symv_upper(P, B, out):  # noqa: F811
         out[:, :] = B @ (np.triu(P) + np.triu(P, 1).T)
 
     def spd_inverse(A):  # noqa: F811

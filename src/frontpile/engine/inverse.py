@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .blas import spd_inverse, symm_upper, syrk_upper
+from .blas import spd_inverse, symv_upper, syrk_upper
 from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
                      WHY_ILLCOND)
 
@@ -263,7 +263,7 @@ def apply_K(Sc, cidx, cval, att, k, Z):
     triangle of the symmetric Sc: half the memory of a dgemv, and a two-row dgemm or dsymm first
     copies Sc into its packed layout)."""
     V = np.empty_like(Z)
-    symm_upper(Sc, Z, V)
+    symv_upper(Sc, Z, V)
     add_spring_terms(cidx, cval, att, k, Z, V)
     return V
 
@@ -336,7 +336,7 @@ def refine(P0, Xs, gam, sti, z, res):
     res = r - K_A z of both rows."""
     m = sti[I_M]
     dzs = np.empty_like(res)
-    symm_upper(P0, res, dzs)  # the folded inverse times both rows, from its upper triangle
+    symv_upper(P0, res, dzs)  # the folded inverse times both rows, from its upper triangle
     for c in range(2):
         dz = dzs[c]
         for s in range(m):
