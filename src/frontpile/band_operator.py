@@ -24,11 +24,15 @@ import dataclasses
 import math
 import time
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import scipy.sparse as sp
 
 from .operator import Operator, build_mesh, coupling_rows, prescribed_dofs
 from .params import Params, geometry_key
+
+if TYPE_CHECKING:  # scipy.sparse is imported where a band operator is built, not by every job that loads one
+    import scipy.sparse as sp
 
 __all__ = ["BandOperator", "build_band_operator", "load_band_operator", "band_width", "band_from_sparse",
            "band_dense"]
@@ -111,6 +115,8 @@ def band_width(K: sp.spmatrix, cidx: np.ndarray) -> int:
 
 def band_from_sparse(K: sp.spmatrix, w: int) -> np.ndarray:
     """Lower band storage (n, w + 1) of the symmetric K (its lower triangle is read)."""
+    import scipy.sparse as sp
+
     C = sp.tril(K).tocoo()
     band = np.zeros((K.shape[0], w + 1))
     off = C.row - C.col

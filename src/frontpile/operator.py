@@ -36,11 +36,14 @@ import os
 import time
 from pathlib import Path
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from .params import Params, geometry_key
+
+if TYPE_CHECKING:  # scipy.sparse is imported where an operator is built, not by every job that loads one
+    import scipy.sparse as sp
 
 __all__ = ["Operator", "build_operator", "load_operator", "get_operator", "coupling_rows", "dof_partition",
            "translation_consistent"]
@@ -211,6 +214,8 @@ def schur_complement(K: sp.csr_matrix, b, i, p, g, block: int = 256):
     The direct route (sparse LU of the interior, one solve per interface DOF): the reference that
     the layered condensation used by :func:`build_operator` is tested against.
     """
+    import scipy.sparse.linalg as spla
+
     K = K.tocsc()
     Kbb = K[b][:, b].toarray()
     Kbi = K[b][:, i]
