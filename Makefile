@@ -1,6 +1,6 @@
 # frontpile: `make test` runs the test suite, `make demo` simulates one trajectory.
 # Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11).
-# The venv holds the exact versions of requirements/lock.txt (`make lock` re-resolves it).
+# The venv holds the exact versions of requirements/lock.txt (`make lock` re-resolves it), installed by uv.
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   ?= .venv
@@ -9,7 +9,7 @@ STAMP  := $(VENV)/.frontpile-installed
 LOCK   := requirements/lock.txt
 DEMO   := results/demo
 
-.PHONY: help venv lock test demo docs readme clean
+.PHONY: help venv lock uv-lock test demo docs readme clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -17,14 +17,35 @@ help:  ## list the targets
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 
+# uv installs (about a minute less than pip on a fresh machine: parallel downloads, the bytecode
+# compiled on every core) and re-resolves the lock. It is itself pinned, with the sha256 of every
+# wheel, in requirements/uv.txt, and installed by pip into build/uv-venv/ on first use.
+UV_PIN := requirements/uv.txt
+UV_BIN := build/uv-venv/bin/uv
+
+$(UV_BIN): $(UV_PIN)
+	$(PYTHON) -m venv build/uv-venv
+	build/uv-venv/bin/python -m pip install --quiet --require-hashes -r $(UV_PIN)
+	@touch $@
+
 # Every package from the lock (hash-checked), then frontpile itself without dependencies, built by
 # the locked setuptools. The stamp holds the lock's sha256 (tests/test_lock.py compares it); it is
 # remade, and the venv re-installed, whenever the lock or pyproject.toml changes. A package the new
-# lock no longer has stays installed (pip does not remove it): `rm -rf .venv` for a clean one.
-$(STAMP): $(LOCK) pyproject.toml | $(PY)
+# lock no longer has stays installed (neither installer removes it): `rm -rf .venv` for a clean one.
+# `make venv PIP=1` installs with the venv's own pip instead of uv (the same hash-checked lock; for a
+# machine that reaches a package index only through pip's configuration).
+ifdef PIP
+INSTALL := $(PY) -m pip install --quiet
+INSTALLER :=
+else
+INSTALL := $(UV_BIN) pip install --quiet --python $(PY) --compile-bytecode
+INSTALLER := $(UV_BIN)
+endif
+
+$(STAMP): $(LOCK) pyproject.toml | $(PY) $(INSTALLER)
 	@rm -f $@
-	$(PY) -m pip install --quiet --require-hashes -r $(LOCK)
-	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	$(INSTALL) --require-hashes -r $(LOCK)
+	$(INSTALL) --no-deps --no-build-isolation -e .
 	@$(PY) -c "import hashlib, sys; print(hashlib.sha256(open(sys.argv[1], 'rb').read()).hexdigest(), sys.argv[1])" $(LOCK) > $@
 
 venv: $(STAMP)  ## create .venv with the exact versions of requirements/lock.txt, frontpile editable
@@ -32,19 +53,19 @@ venv: $(STAMP)  ## create .venv with the exact versions of requirements/lock.txt
 # `make lock` re-resolves the lock from pyproject.toml (dependencies + test and workflow extras) and
 # requirements/lock.in (the SLURM plugin, the build backend) for Python 3.11 on Linux x86-64, with
 # the sha256 of every file, and keeps each pin that still fits; `make lock UPGRADE=1` moves every
-# package to its newest fitting version. uv is needed here only (`make venv` uses pip alone): the
-# uv on PATH, else a pinned one installed into build/uv-venv/.
-UV_VERSION := 0.13.15
-UV ?= $(or $(shell command -v uv),build/uv-venv/bin/uv)
-
-build/uv-venv/bin/uv:
-	$(PYTHON) -m venv build/uv-venv
-	build/uv-venv/bin/python -m pip install --quiet uv==$(UV_VERSION)
+# package to its newest fitting version. `make uv-lock UV_VERSION=x.y.z` re-pins uv itself.
+UV ?= $(UV_BIN)
 
 lock: | $(UV)  ## re-resolve requirements/lock.txt with uv (keeps pins; UPGRADE=1 upgrades every package)
 	$(UV) pip compile pyproject.toml requirements/lock.in --extra test --extra workflow \
 		--generate-hashes --python-version 3.11 --python-platform x86_64-manylinux_2_28 \
 		--custom-compile-command "make lock" $(if $(UPGRADE),--upgrade) --quiet -o $(LOCK)
+
+uv-lock: | $(UV)  ## re-pin requirements/uv.txt to UV_VERSION (with the hash of every wheel)
+	@test -n "$(UV_VERSION)" || { echo "make uv-lock: give the version, e.g. make uv-lock UV_VERSION=0.13.15" >&2; exit 1; }
+	printf '# the uv that `make venv` installs with and `make lock` locks with (hash-checked by pip)\nuv==%s\n' "$(UV_VERSION)" \
+		| $(UV) pip compile - --generate-hashes --python-version 3.11 --python-platform x86_64-manylinux_2_28 \
+		--custom-compile-command "make uv-lock" --quiet -o $(UV_PIN)
 
 test: $(STAMP)  ## run the test suite (fails if no test ran)
 	$(PY) -m pytest -q

@@ -22,6 +22,7 @@ from packaging.version import Version
 ROOT = Path(__file__).resolve().parents[1]
 LOCK = ROOT / "requirements" / "lock.txt"
 LOCK_IN = ROOT / "requirements" / "lock.in"
+UV_PIN = ROOT / "requirements" / "uv.txt"
 STAMP = Path(sys.prefix) / ".frontpile-installed"
 PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;\\]+)")
 
@@ -104,6 +105,12 @@ def test_lock_pins_every_top_requirement_in_range():
 def test_every_pin_has_hashes():
     bare = [name for name, (_, n) in PINS.items() if n == 0]
     assert not bare, f"pins without --hash (pip --require-hashes refuses them): {bare}"
+
+
+def test_the_installer_is_pinned_with_hashes():
+    """``make venv`` installs uv from requirements/uv.txt with pip --require-hashes, then the lock with it."""
+    pins = parse_lock(UV_PIN.read_text())
+    assert list(pins) == ["uv"] and pins["uv"][1] > 0, f"{UV_PIN.name} must pin uv alone, with hashes: {pins}"
 
 
 def test_slurm_plugin_pin_matches_install_script():
