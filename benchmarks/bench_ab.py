@@ -25,6 +25,8 @@ CASES = {
     "thin": ({"L": 1500.0, "H": 100.0}, {}),
     "N501_thin": ({"L": 5000.0, "H": 100.0}, {"u_max": 2500.0}),  # N = 501, past the first breaks
     "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 2500.0}),
+    # N = 501 with Bell breaking (bell_L's largest point: most of a clean clone's make faithful)
+    "N501_bell": ({"L": 5000.0, "H": 100.0, "breaking": "bell", "k_on0": 3.0, "k_off0": 1.0}, {"u_max": 1500.0}),
     "N1001_thin": ({"L": 10000.0, "H": 100.0}, {"u_max": 3000.0}),  # N = 1001: the fold's sizes
     "N1001_thick": ({"L": 10000.0, "H": 1000.0}, {"u_max": 3000.0}),
     "N2001_thin": ({"L": 20000.0, "H": 100.0}, {"u_max": 1500.0, "solver": "dense"}),  # n = 4000

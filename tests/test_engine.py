@@ -601,3 +601,27 @@ def test_every_compiled_function_has_one_signature():
 
     out = subprocess.run([sys.executable, "-c", _ONE_SIGNATURE_SCRIPT], capture_output=True, text=True, check=True)
     assert json.loads(out.stdout.strip().splitlines()[-1]) == {}
+
+
+_OPT_SCRIPT = """
+import json
+from numba.core import config
+from frontpile.engine import jit
+from frontpile.engine.exact import run_exact  # noqa: F401  (a compiled module, imported as simulate does)
+print(json.dumps([int(config.OPT), jit.OPT_LEVEL]))
+"""
+
+
+@pytest.mark.parametrize("env, level", [(None, 2), ("3", 3), ("1", 1)])
+def test_the_engine_compiles_at_its_optimisation_level_unless_numba_opt_is_set(env, level):
+    """frontpile.engine.jit sets numba's level once for every compiled module; NUMBA_OPT wins."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    environ = {k: v for k, v in os.environ.items() if k != "NUMBA_OPT"}
+    if env is not None:
+        environ["NUMBA_OPT"] = env
+    out = subprocess.run([sys.executable, "-c", _OPT_SCRIPT], capture_output=True, text=True, check=True, env=environ)
+    assert json.loads(out.stdout.strip().splitlines()[-1]) == [level, 2]

@@ -4,6 +4,7 @@ Module map (each module one idea; nothing here is imported by this ``__init__``,
 ``frontpile.engine.layout`` can be read without compiling anything):
 
 ``layout``    names of every slot, record / pool / snapshot column, marker and size (pure Python)
+``jit``       ``njit`` for every compiled module, and numba's optimisation level, set once (-O2)
 ``pack``      the one set-up of the state arrays, shared by exact, stepped and naive
 ``blas``      BLAS / LAPACK symbols callable from numba (dsyrk, Cholesky inverse), interpreted stand-ins
 ``inverse``   the inverse store: Sherman-Morrison terms, fold, rebuild, refinement, residual check

@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from .jit import njit
 
 from .band_lapack import pbtrf
 from .inverse import (ERR_REFACTOR, REFINE_STEPS, RES_TOL, add_spring_terms, backward_error, has_entries, sparse_dot,

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from .jit import njit
 
 from .geometry import affine, friction, most_loaded, reaction
 from .banded import change_spring_band, keep_accurate_band

@@ -9,7 +9,7 @@ local compliance that sets the attachment energy dU of a detached spring.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from .jit import njit
 
 from .inverse import sparse_dot
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from .jit import njit
 
 from .blas import spd_inverse, symv_upper, syrk_upper
 from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
