@@ -17,8 +17,8 @@ help:  ## list the targets
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 
-# uv installs (about a minute less than pip on a fresh machine: parallel downloads, the bytecode
-# compiled on every core) and re-resolves the lock. It is itself pinned, with the sha256 of every
+# uv installs (faster than pip on a fresh machine: parallel downloads, the bytecode compiled on
+# every core) and re-resolves the lock. It is itself pinned, with the sha256 of every
 # wheel, in requirements/uv.txt, and installed by pip into build/uv-venv/ on first use.
 UV_PIN := requirements/uv.txt
 UV_BIN := build/uv-venv/bin/uv
@@ -63,8 +63,7 @@ lock: | $(UV)  ## re-resolve requirements/lock.txt with uv (keeps pins; UPGRADE=
 
 uv-lock: | $(UV)  ## re-pin requirements/uv.txt to UV_VERSION (with the hash of every wheel)
 	@test -n "$(UV_VERSION)" || { echo "make uv-lock: give the version, e.g. make uv-lock UV_VERSION=0.13.15" >&2; exit 1; }
-	printf '# the uv that `make venv` installs with and `make lock` locks with (hash-checked by pip)\nuv==%s\n' "$(UV_VERSION)" \
-		| $(UV) pip compile - --generate-hashes --python-version 3.11 --python-platform x86_64-manylinux_2_28 \
+	echo "uv==$(UV_VERSION)" | $(UV) pip compile - --generate-hashes --python-version 3.11 --python-platform x86_64-manylinux_2_28 \
 		--custom-compile-command "make uv-lock" --quiet -o $(UV_PIN)
 
 test: $(STAMP)  ## run the test suite (fails if no test ran)

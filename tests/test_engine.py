@@ -625,3 +625,16 @@ def test_the_engine_compiles_at_its_optimisation_level_unless_numba_opt_is_set(e
         environ["NUMBA_OPT"] = env
     out = subprocess.run([sys.executable, "-c", _OPT_SCRIPT], capture_output=True, text=True, check=True, env=environ)
     assert json.loads(out.stdout.strip().splitlines()[-1]) == [level, 2]
+
+
+def test_every_compiled_module_takes_njit_from_engine_jit():
+    """The optimisation level is set in frontpile.engine.jit, so a module that decorates with numba's
+    own njit (imported before jit ever is) could compile at another level: only jit.py imports it."""
+    import re
+    from pathlib import Path
+
+    src = Path(__file__).resolve().parents[1] / "src" / "frontpile"
+    direct = re.compile(r"^\s*from numba import .*\bnjit\b|\bnumba\.njit\b|^\s*from numba import .*\bjit\b", re.M)
+    bad = [str(p.relative_to(src)) for p in sorted(src.rglob("*.py"))
+           if p.name != "jit.py" and direct.search(p.read_text(encoding="utf-8"))]
+    assert bad == [], f"these modules take njit from numba, not frontpile.engine.jit: {bad}"
