@@ -57,6 +57,31 @@ def test_condensed_equals_full_solve(over):
         assert np.abs(wb_c - wb_f).max() <= 1e-9 * scale
 
 
+@pytest.mark.parametrize("coupling", ["node", "patch"])
+def test_affine_sums_the_coupling_entries_in_order_bit_for_bit(coupling):
+    """Node coupling (one entry per component) runs its own loop in `affine`; both loops give the
+    bits of the sums taken in the entries' order, starting from 0.0."""
+    p = make_params({**SMALL, "coupling": coupling})
+    op = build_operator(p)
+    N, _, S = op.cidx.shape
+    assert (S == 1) == (coupling == "node")
+    z = np.random.default_rng(3).standard_normal((2, op.Sc.shape[0]))
+    z[:, ::7] = -0.0  # signed zeros: 0.0 + (-0.0) is +0.0, as the sums give
+    wa = np.full((N, 2), np.nan)
+    wb = np.full((N, 2), np.nan)
+    affine(z, op.cidx, op.cval, op.cp, wa, wb)
+    for i in range(N):
+        for c in range(2):
+            s0 = s1 = 0.0
+            for a in range(S):
+                j = op.cidx[i, c, a]
+                if j >= 0:
+                    s0 += op.cval[i, c, a] * z[0, j]
+                    s1 += op.cval[i, c, a] * z[1, j]
+            assert wa[i, c] == s0 and math.copysign(1.0, wa[i, c]) == math.copysign(1.0, s0)
+            assert wb[i, c] == s1 + op.cp[i, c]
+
+
 def test_operator_save_load_roundtrip(tmp_path):
     p = make_params(SMALL)
     op = build_operator(p)

@@ -16,10 +16,27 @@ from .inverse import sparse_dot
 
 @njit(cache=True)
 def affine(z, cidx, cval, cp, wa, wb):
-    """Spring-point displacements w_i(u) = wa_i + wb_i u for every spring."""
+    """Spring-point displacements w_i(u) = wa_i + wb_i u for every spring.
+
+    Node coupling has one entry per component (S = 1): that case has its own loop, without the loop
+    over the entries, which ran about three times slower for the same sums (the same operations in
+    the same order, so the same bits)."""
     N, _, S = cidx.shape
     z0 = z[0]
     z1 = z[1]
+    if S == 1:
+        for i in range(N):
+            for c in range(2):
+                j = cidx[i, c, 0]
+                s0 = 0.0
+                s1 = 0.0
+                if j >= 0:
+                    v = cval[i, c, 0]
+                    s0 += v * z0[j]
+                    s1 += v * z1[j]
+                wa[i, c] = s0
+                wb[i, c] = s1 + cp[i, c]
+        return
     for i in range(N):  # each sum in sparse_dot's order, both rows in one pass over the entries
         for c in range(2):
             s0 = 0.0
