@@ -23,6 +23,7 @@ import numpy as np
 #: name -> (parameter overrides, simulate keyword arguments)
 CASES = {
     "thin": ({"L": 1500.0, "H": 100.0}, {}),
+    "N301_thin": ({"L": 3000.0, "H": 100.0}, {}),  # n = 600: the dgemm-strip fold's range (GEMM_FOLD_MAX_N)
     "N501_thin": ({"L": 5000.0, "H": 100.0}, {"u_max": 2500.0}),  # N = 501, past the first breaks
     "N501_thick": ({"L": 5000.0, "H": 1000.0}, {"u_max": 2500.0}),
     # N = 501 with Bell breaking (bell_L's largest point: most of a clean clone's make faithful)

@@ -12,7 +12,7 @@ from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
 from frontpile.engine.blas import spd_inverse
 from frontpile.engine.geometry import affine
-from frontpile.engine.inverse import apply_P, apply_P2, fold, system_matrix, zero_where_unloaded
+from frontpile.engine.inverse import GEMM_FOLD_MAX_N, apply_P, apply_P2, fold, system_matrix, zero_where_unloaded
 from frontpile.naive import FullSolver
 from frontpile.operator import build_operator, load_operator
 from frontpile.simulate import LARGE_N, Record, default_check_every, simulate, simulate_batch, trajectory_seed
@@ -441,9 +441,10 @@ def test_online_peak_count_matches_find_peaks():
     assert 5 <= n4 <= 7, n4
 
 
-@pytest.mark.parametrize("n, m", [(7, 1), (64, 48), (130, 17)])
+@pytest.mark.parametrize("n, m", [(7, 1), (64, 48), (130, 17), (GEMM_FOLD_MAX_N, 30), (GEMM_FOLD_MAX_N + 1, 30)])
 def test_fold_is_the_signed_rank_k_update(n, m):
-    """fold() (two BLAS dsyrk calls on the upper triangle) leaves in P0's upper triangle
+    """fold() (dgemm strips up to GEMM_FOLD_MAX_N rows, the last strip short at n = 7 and 130; two
+    BLAS dsyrk calls above) leaves in P0's upper triangle
     P0 - sum_s gam_s x_s x_s^T for mixed-sign gam; apply_P and apply_P2 (reading that triangle)
     give the columns of the updated P, apply_P2 bit-identical to two apply_P calls, for 3 fresh
     terms and for 13 (apply_P2's passes of eight and of one term)."""

@@ -1,4 +1,4 @@
-"""BLAS / LAPACK glue: dsyrk, dsymv, dpotrf, dpotri from scipy's bundled libraries, callable from numba.
+"""BLAS / LAPACK glue: dsyrk, dgemm, dsymv, dpotrf, dpotri from scipy's bundled libraries, callable from numba.
 
 numba exposes no syrk and no Cholesky inverse, so the symbols are registered with LLVM under fixed
 names and called as external functions; the compiled code refers to them by those names, so numba's
@@ -6,6 +6,9 @@ on-disk cache stays valid across processes.
 
 * dsyrk (symmetric rank-k update) does half the flops of a general product and runs about 3x faster
   than numba's np.dot for the folds of the inverse store.
+* dgemm in strips of the upper triangle folds terms of both signs in one product per strip, with
+  all m terms as the inner dimension where dsyrk needs one call per sign with about m / 2 each: the
+  faster of the two for small inverses (``inverse.GEMM_FOLD_MAX_N``), the slower for large ones.
 * dsymv (symmetric matrix times a vector) reads one triangle: half the memory of a dgemv, which is
   what a product with a large dense matrix costs (2.3x faster than two dgemv at n = 2000, where dsymm
   on two rows is slower than both: it packs the matrix first).  The refinement applies the inverse,
@@ -34,6 +37,8 @@ from .jit import njit
 _llvm.add_symbol("frontpile_dsyrk", get_cython_function_address("scipy.linalg.cython_blas", "dsyrk"))
 _vp = types.voidptr
 _dsyrk = types.ExternalFunction("frontpile_dsyrk", types.void(_vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp))
+_llvm.add_symbol("frontpile_dgemm", get_cython_function_address("scipy.linalg.cython_blas", "dgemm"))
+_dgemm = types.ExternalFunction("frontpile_dgemm", types.void(*([_vp] * 13)))
 _llvm.add_symbol("frontpile_dsymv", get_cython_function_address("scipy.linalg.cython_blas", "dsymv"))
 _dsymv = types.ExternalFunction("frontpile_dsymv", types.void(_vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp, _vp))
 _llvm.add_symbol("frontpile_dpotrf", get_cython_function_address("scipy.linalg.cython_lapack", "dpotrf"))
@@ -59,6 +64,37 @@ def syrk_upper(P, W, m, alpha):
     dv[1] = 1.0
     _dsyrk(ch[0:].ctypes, ch[1:].ctypes, iv[0:].ctypes, iv[1:].ctypes, dv[0:].ctypes, W.ctypes,
            iv[2:].ctypes, dv[1:].ctypes, P.ctypes, iv[3:].ctypes)
+
+
+@njit(cache=True)
+def gemm_strips_upper(P, X, Y, m, b):
+    """P -= X[:m]^T Y[:m] on the upper triangle of the C-ordered square P (BLAS dgemm, one per strip
+    of b rows of P, each from its diagonal to the end of the row).  The product must be symmetric
+    (Y = G X for a diagonal G); the strict lower triangle of each b x b diagonal block is written
+    too, the rest of the strict lower triangle is left as it was."""
+    n = P.shape[0]
+    ch = np.empty(2, np.uint8)
+    ch[0] = 78  # 'N': X^T as Fortran (n x m), ld = row length of X
+    ch[1] = 84  # 'T': Y[:, J]^T transposed
+    iv = np.empty(6, np.int32)
+    iv[2] = m
+    iv[3] = X.shape[1]
+    iv[4] = n
+    iv[5] = Y.shape[1]
+    dv = np.empty(2, np.float64)
+    dv[0] = -1.0
+    dv[1] = 1.0
+    xf = X.ravel()
+    yf = Y.ravel()
+    pf = P.ravel()
+    for j0 in range(0, n, b):
+        # BLAS sees the Fortran P^T: its columns j0 .. j0 + b, rows j0 .. n, are P's rows j0 .. j0 + b
+        # from column j0 on
+        iv[0] = n - j0
+        iv[1] = min(b, n - j0)
+        _dgemm(ch[0:].ctypes, ch[1:].ctypes, iv[0:].ctypes, iv[1:].ctypes, iv[2:].ctypes, dv[0:].ctypes,
+               xf[j0:].ctypes, iv[3:].ctypes, yf[j0:].ctypes, iv[5:].ctypes, dv[1:].ctypes,
+               pf[j0 * n + j0:].ctypes, iv[4:].ctypes)
 
 
 @njit(cache=True)
@@ -120,6 +156,10 @@ if _nb_config.DISABLE_JIT:
     def syrk_upper(P, W, m, alpha):  # noqa: F811
         iu = np.triu_indices(P.shape[0])
         P[iu] += alpha * (W[:m].T @ W[:m])[iu]
+
+    def gemm_strips_upper(P, X, Y, m, b):  # noqa: F811
+        iu = np.triu_indices(P.shape[0])
+        P[iu] -= (X[:m].T @ Y[:m])[iu]
 
     def symv_upper(P, B, out):  # noqa: F811
         out[:, :] = B @ (np.triu(P) + np.triu(P, 1).T)

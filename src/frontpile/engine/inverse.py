@@ -23,7 +23,7 @@ import math
 import numpy as np
 from .jit import njit
 
-from .blas import spd_inverse, symv_upper, syrk_upper
+from .blas import gemm_strips_upper, spd_inverse, symv_upper, syrk_upper
 from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
                      WHY_ILLCOND)
 
@@ -42,6 +42,13 @@ RES_TOL = 1e-13
 REFINE_STEPS = 3
 # z0 below this fraction of the field z0 + z1 u, where r0 = 0, is round-off (zero_where_unloaded)
 ZERO_ROW_TOL = 1e-11
+# an inverse of at most GEMM_FOLD_MAX_N rows is folded by dgemm in strips of GEMM_FOLD_STRIP rows,
+# both signs in one product per strip; a larger one by one dsyrk per sign.  Timed alone on 48 random
+# terms, one thread (this project's 2-core AMD EPYC host, 2026-12-20): the strips took 0.84 of the
+# two dsyrk at n = 300, 0.85 at 400, 0.87 at 600, 0.93 at 800 and 1.06 at 998 (strips of 32 or 48
+# rows were no faster than 24)
+GEMM_FOLD_MAX_N = 800
+GEMM_FOLD_STRIP = 24
 
 
 @njit(cache=True)
@@ -168,17 +175,29 @@ def sub_terms(Xs, cf, m, out, out2):
 
 @njit(cache=True)
 def fold(P0, Xs, gam, sti):
-    """Fold the stored rank-1 terms into P0: P0 -= sum_s gam_s x_s x_s^T, as two symmetric rank-k
-    updates (terms with gam > 0 and with gam < 0, each scaled by sqrt|gam|) of P0's upper triangle.
+    """Fold the stored rank-1 terms into P0: P0 -= sum_s gam_s x_s x_s^T on P0's upper triangle: up to
+    GEMM_FOLD_MAX_N rows as dgemm strips of X^T (G X), both signs at once; above, as two symmetric
+    rank-k updates (terms with gam > 0 and with gam < 0, each scaled by sqrt|gam|).
 
     The strict lower triangle is not mirrored (that copy cost as much as the two updates at n = 2000):
     after a fold only the upper triangle of P0 is current, and every reader takes P0 from it
-    (:func:`add_P0_row`; :func:`keep_accurate` mirrors before a refinement, which needs the full P0)."""
+    (:func:`add_P0_row`, :func:`refine` by dsymv, :func:`frontpile.engine.geometry.compliance_block`)."""
     m = sti[I_M]
     if m == 0:
         return
     n = P0.shape[0]
     W = np.empty((m, n))
+    if n <= GEMM_FOLD_MAX_N:  # both signs at once: P0 -= X^T (G X), in strips
+        for s in range(m):
+            g = gam[s]
+            xs = Xs[s]
+            w = W[s]
+            for t in range(n):
+                w[t] = g * xs[t]
+        gemm_strips_upper(P0, Xs, W, m, GEMM_FOLD_STRIP)
+        sti[I_M] = 0
+        sti[I_NFOLD] += 1
+        return
     for sign in (1.0, -1.0):
         q = np.int64(0)
         for s in range(m):
