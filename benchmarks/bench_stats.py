@@ -263,11 +263,19 @@ def divergence_line(r: dict) -> str:
 def markdown(out: list, a: str, b: str, elapsed: float) -> str:
     ms = [r["machine"] for r in out]
     m = ms[0]
+    # cases merged from runs of different commits (--out, one case at a time) name each its own
+    per_case = {r["case"]: (r["machine"]["git_commit"], r.get("b", b)) for r in out}
+    if len(set(per_case.values())) == 1:
+        (commit, bdir), = set(per_case.values())
+        code = f"commit {commit}, numba {m['numba']}; the runs took {elapsed:.0f} s. A = `{a}` (dense store), B = `{bdir}`"
+    else:
+        code = (f"numba {m['numba']}; the runs took {elapsed:.0f} s. A = `{a}` (dense store); B and the commit per case: "
+                + "; ".join(f"{c}: commit {cm}, B = `{bd}` ({min(r['machine']['date'] for r in out if r['case'] == c)})"
+                            for c, (cm, bd) in per_case.items()))
     lines = [f"Measured {min(x['date'] for x in ms)} to {max(x['date'] for x in ms)} on {m['cpu']} ({m['cores']} "
              f"cores, shared: load average {min(x['load_avg_at_start'] for x in ms):.1f}-"
-             f"{max(x['load_avg_at_start'] for x in ms):.1f} at the cases' starts), commit {m['git_commit']}, numba "
-             f"{m['numba']}; the runs took {elapsed:.0f} s. A = `{a}` (dense store), B = `{b}`; every sample in a worker process of its "
-             "tree, the statistics by this tree's analysis. Comparisons on the same seeds: A against B dense, "
+             f"{max(x['load_avg_at_start'] for x in ms):.1f} at the cases' starts), {code}; every sample in a worker "
+             "process of its tree, the statistics by this tree's analysis. Comparisons on the same seeds: A against B dense, "
              "B dense against B banded. Paired z = mean of the per-seed differences / its standard error "
              "('identical': every difference exactly 0, z = 0); unpaired z = (m_A - m_B) / sqrt(s_A^2 / n + "
              "s_B^2 / n); pass: |z| < 3. Statistics: F_max the record's largest force; Phase-4 peaks by "
@@ -297,8 +305,9 @@ def save(path: str, rows: list, a: str, b: str, elapsed: float) -> dict:
     p = Path(path)
     old = json.loads(p.read_text()) if p.exists() else {"rows": [], "elapsed_s": 0.0}
     cases = {r["case"] for r in rows}
+    kept = [{**r, "b": r.get("b", old.get("b", b))} for r in old["rows"] if r["case"] not in cases]
     data = {"a": a, "b": b, "elapsed_s": float(old.get("elapsed_s", 0.0)) + elapsed,
-            "rows": [r for r in old["rows"] if r["case"] not in cases] + rows}
+            "rows": kept + [{**r, "b": b} for r in rows]}
     tmp = p.with_suffix(".tmp")
     tmp.write_text(json.dumps(data, indent=1) + "\n")
     tmp.replace(p)
@@ -332,7 +341,7 @@ def main(argv=None):
                 rows = measure(args.a, args.b, c, args.seeds or CASES[c][2], scratch, args.banded_seeds)
                 el = time.perf_counter() - t0
                 data = save(args.out, rows, args.a, args.b, el) if args.out else {
-                    **data, "elapsed_s": data["elapsed_s"] + el, "rows": data["rows"] + rows}
+                    **data, "elapsed_s": data["elapsed_s"] + el, "rows": data["rows"] + [{**r, "b": args.b} for r in rows]}
     order = {c: i for i, c in enumerate(CASES)}
     rows = sorted(data["rows"], key=lambda r: (order[r["case"]], r["comparison"]))
     md = markdown(rows, data["a"], data["b"], data["elapsed_s"])
