@@ -59,6 +59,32 @@ def test_events_per_net_change_counts_only_net_changes():
     assert events_per_net_change([0, 1, 2, 2, 2], 2) == 1.0
 
 
+def test_immediate_reattachments_count_only_the_spring_just_broken():
+    from bench_ideas import immediate_reattachments
+
+    from frontpile.engine.layout import EV_ATTACH as A
+    from frontpile.engine.layout import EV_BREAK as B
+
+    kind = np.array([B, A, B, A, B, B, A, A])
+    spring = np.array([3, 3, 4, 5, 6, 7, 7, 6])
+    # 3 breaks and re-attaches next (yes); 4 breaks, 5 attaches (no); 7 breaks, re-attaches next
+    # (yes); 6 re-attaches after another event (no)
+    assert immediate_reattachments(kind, spring) == 2
+    assert immediate_reattachments(kind[:1], spring[:1]) == 0
+
+
+def test_row_reach_is_the_span_above_the_threshold_of_each_row():
+    from bench_ideas import row_reach
+
+    n = 9
+    # entries decaying by 1e-3 per index from the diagonal: above 1e-16 of the peak within 5 of it
+    P = np.array([[10.0 ** (-3 * abs(i - j)) for j in range(n)] for i in range(n)])
+    reach = row_reach(P, tau=1e-16)
+    # row 0 reaches 0..5, row 4 the whole row (0..8, |i - j| <= 4), row 8 3..8
+    assert reach.tolist()[0] == 6 and reach[4] == 9 and reach[8] == 6
+    assert (row_reach(np.ones((4, 4))) == 4).all()
+
+
 def test_bench_readme_replaces_only_its_own_sections():
     """`bench.py readme` rewrites the sections of its blocks in bench_results.md and keeps every other
     section (bench_ab.py's, bench_stats.py's ...) as it was; a missing section is appended."""

@@ -1,0 +1,148 @@
+"""The measurements behind two ideas for the dense store that were weighed and dropped (session 14).
+
+1. **Immediate re-attachment.** A spring that breaks and re-attaches as the very next event leaves
+   K_A as it was before the break. Its two stored terms could then be dropped from the store, which
+   would put P back exactly as it was before the break, instead of storing two more terms. The
+   share of events that are such a re-attachment bounds what this saves, in fold and columns alike.
+2. **The reach of a term.** Along a strip, the response to one spring decays with distance. A term
+   that is negligible far from its spring could be folded only where it is not. This measures the
+   initial inverse's rows: the span of the entries above ``TAU`` of the row's peak, as a share of n.
+   The square of that share is the part of the fold's flops that such a term would still need.
+
+Both quantities are properties of the trajectories and of the operator, not timings, so the host
+does not move them.
+
+    python benchmarks/bench_ideas.py [--seeds 2] [--md]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+#: an entry below this fraction of its row's peak counts as outside the term's reach
+TAU = 1e-16
+#: bench_ab.py cases whose event logs are counted
+EVENT_CASES = ("thin", "N501_bell", "N1001_thin", "N1001_thick")
+#: (label, parameter overrides) of the geometries whose initial inverse is measured
+REACH_CASES = (("thin default, N = 151", {"L": 1500.0, "H": 100.0}),
+               ("thin, N = 501", {"L": 5000.0, "H": 100.0}),
+               ("thin, N = 1001", {"L": 10000.0, "H": 100.0}),
+               ("thick, N = 1001", {"L": 10000.0, "H": 1000.0}))
+
+
+def immediate_reattachments(kind: np.ndarray, spring: np.ndarray) -> int:
+    """Events that attach the spring whose break was the event just before."""
+    from frontpile.engine.layout import EV_ATTACH, EV_BREAK
+
+    return int(np.sum((kind[1:] == EV_ATTACH) & (kind[:-1] == EV_BREAK) & (spring[1:] == spring[:-1])))
+
+
+def row_reach(P: np.ndarray, tau: float = TAU) -> np.ndarray:
+    """Per row of the symmetric P: the span (last - first + 1) of the entries above tau times the
+    row's largest magnitude."""
+    A = np.abs(P)
+    big = A > tau * A.max(axis=1, keepdims=True)
+    n = P.shape[1]
+    first = np.argmax(big, axis=1)
+    last = n - 1 - np.argmax(big[:, ::-1], axis=1)
+    return last - first + 1
+
+
+def measure_events(seeds: int) -> list[dict]:
+    """Events and immediate re-attachments of each EVENT_CASES case over ``seeds`` seeds."""
+    from bench_ab import CASES
+    from benchlib import log
+
+    from frontpile import make_params
+    from frontpile.operator import get_operator
+    from frontpile.simulate import simulate
+
+    rows = []
+    for case in EVENT_CASES:
+        over, kw = CASES[case]
+        p = make_params(over)
+        op = get_operator(p)
+        events = imm = 0
+        for seed in range(seeds):
+            t = simulate(p, seed=seed, operator=op, **kw)
+            events += len(t.ev_u)
+            imm += immediate_reattachments(t.ev_kind, t.ev_spring)
+        log(f"{case}: {events} events, {imm} immediate re-attachments")
+        rows.append({"case": case, "N": int(op.cidx.shape[0]), "u_max": kw.get("u_max", "1.4 L"), "seeds": seeds,
+                     "events": events, "immediate": imm, "share": imm / events})
+    return rows
+
+
+def measure_reach() -> list[dict]:
+    """The reach of the initial inverse's rows for each REACH_CASES geometry."""
+    from benchlib import log
+    from threadpoolctl import threadpool_limits
+
+    from frontpile import make_params
+    from frontpile import simulate as S
+    from frontpile.engine.pack import springs
+    from frontpile.operator import get_operator
+
+    rows = []
+    for label, over in REACH_CASES:
+        p = make_params(over)
+        op = get_operator(p)
+        with threadpool_limits(1):
+            P0 = S.initial_inverse(op, p, springs(p, 1.4 * p.L).exists)
+        P = np.triu(P0) + np.triu(P0, 1).T  # the store keeps the upper triangle
+        n = P.shape[0]
+        share = row_reach(P) / n
+        log(f"{label}: n = {n}, reach share min {share.min():.3f}, mean {share.mean():.3f}")
+        rows.append({"case": label, "n": n, "H_d": p.H / p.d, "min": float(share.min()),
+                     "end": float(share[0]), "middle": float(share[n // 2]), "fold": float(np.mean(share**2))})
+    return rows
+
+
+def markdown(ev: list[dict], reach: list[dict], m: dict) -> str:
+    """Block ``bench:ideas``."""
+    lines = [f"Measured {m['date']} on {m['cpu']}, commit {m['git_commit']} (counts and spans: the host does not "
+             "move them).", "",
+             "**Immediate re-attachments** (the spring whose break was the event before re-attaches; bench_ab.py's "
+             "cases, seeds 0 on):", "",
+             "| case | N | u_max | seeds | events | immediate re-attachments | share of events |",
+             "|---|---|---|---|---|---|---|"]
+    for r in ev:
+        lines.append(f"| {r['case']} | {r['N']} | {r['u_max']} | {r['seeds']} | {r['events']} | {r['immediate']} "
+                     f"| {r['share']:.4f} |")
+    lines += ["", f"**Reach of the initial inverse's rows** (span of the entries above {TAU:g} of the row's peak, "
+              "as a share of the n interface DOFs; fold share: the mean over rows of the span's share squared, "
+              "the part of the fold a term truncated to that span would keep):", "",
+              "| geometry | H / d | n | smallest span | span of the end row | span of the middle row | fold share |",
+              "|---|---|---|---|---|---|---|"]
+    for r in reach:
+        lines.append(f"| {r['case']} | {r['H_d']:g} | {r['n']} | {r['min']:.3f} | {r['end']:.3f} | {r['middle']:.3f} "
+                     f"| {r['fold']:.3f} |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> str:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=2, help="trajectories per case for the event counts")
+    ap.add_argument("--md", action="store_true", help="write block bench:ideas of benchmarks/bench_results.md")
+    args = ap.parse_args(argv)
+    if args.seeds < 1:
+        ap.error(f"--seeds: expected at least 1, got {args.seeds}")
+    from benchlib import machine, write_block
+
+    m = machine()
+    md = markdown(measure_events(args.seeds), measure_reach(), m)
+    print(md)
+    if args.md:
+        write_block(md, "bench:ideas", "Two ideas measured and dropped (bench_ideas.py)")
+    return md
+
+
+if __name__ == "__main__":
+    main()
