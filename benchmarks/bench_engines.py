@@ -250,8 +250,9 @@ def markdown_scaling(df: pd.DataFrame, fits: pd.DataFrame) -> str:
                  f"{t['exponent']:.2f} |")
     L += ["", "(*) over the measured window only (it ends before Phase 4 for the largest thin strips), so not "
           "the steady-sliding event rate.",
-          "Fold: the CPU cost per event of folding the stored rank-1 terms into the dense inverse (BLAS dsyrk + "
-          "mirror), timed alone on random data of the same size; it is O(n^2) per event by construction, the floor "
+          "Fold: the CPU cost per event of folding the stored rank-1 terms into the dense inverse (the engine's "
+          "`fold`: BLAS dgemm strips up to `GEMM_FOLD_MAX_N` rows, two dsyrk above), timed alone on random data of "
+          "the same size; it is O(n^2) per event by construction, the floor "
           "of a dense-inverse engine.",
           "(**) The largest |F - F_reaction| / max(|F|, f_b) after any event of the size's trajectories: the spring "
           "sum against the grip reaction of the condensed system (the force-balance invariant; bound 1e-9)."]

@@ -6,8 +6,9 @@
    share of events that are such a re-attachment bounds what this saves, in fold and columns alike.
 2. **The reach of a term.** Along a strip, the response to one spring decays with distance. A term
    that is negligible far from its spring could be folded only where it is not. This measures the
-   initial inverse's rows: the span of the entries above ``TAU`` of the row's peak, as a share of n.
-   The square of that share is the part of the fold's flops that such a term would still need.
+   span of the entries above ``TAU`` of the peak, as a share of n: of the initial inverse's rows, and
+   of the terms stored at several points u of a trajectory (those the next fold would take). The
+   square of that share is the part of the fold's flops that such a term would still need.
 
 Both quantities are properties of the trajectories and of the operator, not timings, so the host
 does not move them.
@@ -35,6 +36,12 @@ REACH_CASES = (("thin default, N = 151", {"L": 1500.0, "H": 100.0}),
                ("thin, N = 501", {"L": 5000.0, "H": 100.0}),
                ("thin, N = 1001", {"L": 10000.0, "H": 100.0}),
                ("thick, N = 1001", {"L": 10000.0, "H": 1000.0}))
+
+
+#: (label, parameter overrides) of the trajectories whose stored terms are measured, and the points
+#: u / L at which (seed 0; each point a trajectory of its own from u = 0)
+TERM_CASES = (("thin, N = 1001", {"L": 10000.0, "H": 100.0}), ("thick, N = 1001", {"L": 10000.0, "H": 1000.0}))
+TERM_U_L = (0.15, 0.3, 0.7, 1.4)
 
 
 def immediate_reattachments(kind: np.ndarray, spring: np.ndarray) -> int:
@@ -105,7 +112,43 @@ def measure_reach() -> list[dict]:
     return rows
 
 
-def markdown(ev: list[dict], reach: list[dict], m: dict) -> str:
+def measure_terms() -> list[dict]:
+    """The span of the terms stored at each TERM_U_L point of each TERM_CASES trajectory (seed 0), the
+    state the exact engine leaves at that u (as simulate runs it, the final fold not yet done)."""
+    from benchlib import log
+    from threadpoolctl import threadpool_limits
+
+    from frontpile import make_params
+    from frontpile import simulate as S
+    from frontpile.engine import layout as L
+    from frontpile.engine.pack import pack, springs
+    from frontpile.engine.stepped import seed_rng
+    from frontpile.operator import get_operator
+
+    rows = []
+    for label, over in TERM_CASES:
+        p = make_params(over)
+        op = get_operator(p)
+        for f in TERM_U_L:
+            u_max = f * p.L
+            spr = springs(p, 1.4 * p.L)
+            P0 = S.initial_inverse(op, p, spr.exists)
+            snap_u, _ = S.snapshot_grid(p, S.Record(), u_max)
+            st = pack(p, op, P0, spr, u_max=u_max, dt=None, prominence=0.1 * p.F0T,
+                      n_updates=S.default_n_updates(op.n_b), check_every=S.default_check_every(op.n_b),
+                      refactor_every=20000, snap_u=snap_u)
+            seed_rng(S.trajectory_seed(p, 0))
+            with threadpool_limits(1):
+                S._drive(S.run_exact, p, u_max, None, st)
+            m = int(st.sti[L.I_M])
+            share = row_reach(st.Xs[:m]) / op.n_b if m else np.array([np.nan])
+            log(f"{label}, u = {f:g} L: {m} stored terms, span share mean {share.mean():.3f}")
+            rows.append({"case": label, "u_L": f, "events": int(st.sti[L.I_NEV]), "terms": m,
+                         "mean": float(share.mean()), "min": float(share.min()), "fold": float(np.mean(share**2))})
+    return rows
+
+
+def markdown(ev: list[dict], reach: list[dict], terms: list[dict], m: dict) -> str:
     """Block ``bench:ideas``."""
     lines = [f"Measured {m['date']} on {m['cpu']}, commit {m['git_commit']} (counts and spans: the host does not "
              "move them).", "",
@@ -124,6 +167,13 @@ def markdown(ev: list[dict], reach: list[dict], m: dict) -> str:
     for r in reach:
         lines.append(f"| {r['case']} | {r['H_d']:g} | {r['n']} | {r['min']:.3f} | {r['end']:.3f} | {r['middle']:.3f} "
                      f"| {r['fold']:.3f} |")
+    lines += ["", "**Reach of the stored terms along a trajectory** (seed 0, run from u = 0 to each u; the terms the "
+              "next fold would take, their span as above):", "",
+              "| trajectory | u / L | events | stored terms | mean span | smallest span | fold share |",
+              "|---|---|---|---|---|---|---|"]
+    for r in terms:
+        lines.append(f"| {r['case']} | {r['u_L']:g} | {r['events']} | {r['terms']} | {r['mean']:.3f} | {r['min']:.3f} "
+                     f"| {r['fold']:.3f} |")
     return "\n".join(lines) + "\n"
 
 
@@ -137,7 +187,7 @@ def main(argv=None) -> str:
     from benchlib import machine, write_block
 
     m = machine()
-    md = markdown(measure_events(args.seeds), measure_reach(), m)
+    md = markdown(measure_events(args.seeds), measure_reach(), measure_terms(), m)
     print(md)
     if args.md:
         write_block(md, "bench:ideas", "Two ideas measured and dropped (bench_ideas.py)")

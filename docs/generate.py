@@ -62,6 +62,7 @@ BENCH_SECTIONS = {
     "bench:crossover": "Dense against banded store",
     "bench:stats": "Engines and stores in distribution",
     "bench:drift": "Drift over 10^6 events",
+    "bench:ideas": "Two ideas measured and dropped",
 }
 BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
