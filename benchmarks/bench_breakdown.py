@@ -184,7 +184,7 @@ def _per_call(fn, args, target_s=0.05):
     return _best(lambda: [fn(*args) for _ in range(n)]) / n
 
 
-def _trajectory(p, engine, u_max):
+def trajectory_state(p, engine, u_max):
     """Run one trajectory the way simulate does, keep its state: (state, CPU s, chunks called)."""
     from threadpoolctl import threadpool_limits
 
@@ -243,10 +243,10 @@ def measure(N: int, H_d: float, law: str, engine: str, span_d: float | None) -> 
         kw.update(breaking="bell", k_off0=1.0)
     p = make_params(kw)
     u_max = 1.4 * p.L if span_d is None else min(1.4 * p.L, span_d * p.d)
-    _trajectory(p, engine, min(u_max, 3 * p.d))  # compile
-    op, st, cpu, chunks = _trajectory(p, engine, u_max)
+    trajectory_state(p, engine, min(u_max, 3 * p.d))  # compile
+    op, st, cpu, chunks = trajectory_state(p, engine, u_max)
     if N <= 501:  # cheap: the better of two runs (the machine is shared)
-        op, st, cpu2, chunks = _trajectory(p, engine, u_max)
+        op, st, cpu2, chunks = trajectory_state(p, engine, u_max)
         cpu = min(cpu, cpu2)
     sti = st.sti
     nev = max(int(sti[L.I_NEV]), 1)

@@ -114,32 +114,19 @@ def measure_reach() -> list[dict]:
 
 def measure_terms() -> list[dict]:
     """The span of the terms stored at each TERM_U_L point of each TERM_CASES trajectory (seed 0), the
-    state the exact engine leaves at that u (as simulate runs it, the final fold not yet done)."""
+    state the exact engine leaves at that u (run as simulate runs it, by bench_breakdown's
+    :func:`trajectory_state`; the final fold not yet done)."""
+    from bench_breakdown import trajectory_state
     from benchlib import log
-    from threadpoolctl import threadpool_limits
 
     from frontpile import make_params
-    from frontpile import simulate as S
     from frontpile.engine import layout as L
-    from frontpile.engine.pack import pack, springs
-    from frontpile.engine.stepped import seed_rng
-    from frontpile.operator import get_operator
 
     rows = []
     for label, over in TERM_CASES:
         p = make_params(over)
-        op = get_operator(p)
         for f in TERM_U_L:
-            u_max = f * p.L
-            spr = springs(p, 1.4 * p.L)
-            P0 = S.initial_inverse(op, p, spr.exists)
-            snap_u, _ = S.snapshot_grid(p, S.Record(), u_max)
-            st = pack(p, op, P0, spr, u_max=u_max, dt=None, prominence=0.1 * p.F0T,
-                      n_updates=S.default_n_updates(op.n_b), check_every=S.default_check_every(op.n_b),
-                      refactor_every=20000, snap_u=snap_u)
-            seed_rng(S.trajectory_seed(p, 0))
-            with threadpool_limits(1):
-                S._drive(S.run_exact, p, u_max, None, st)
+            op, st, _, _ = trajectory_state(p, "exact", f * p.L)
             m = int(st.sti[L.I_M])
             share = row_reach(st.Xs[:m]) / op.n_b if m else np.array([np.nan])
             log(f"{label}, u = {f:g} L: {m} stored terms, span share mean {share.mean():.3f}")

@@ -74,8 +74,8 @@ def gemm_strips_upper(P, X, Y, m, b):
     too, the rest of the strict lower triangle is left as it was."""
     n = P.shape[0]
     ch = np.empty(2, np.uint8)
-    ch[0] = 78  # 'N': X^T as Fortran (n x m), ld = row length of X
-    ch[1] = 84  # 'T': Y[:, J]^T transposed
+    ch[0] = 78  # 'N': A = X^T as Fortran (n x m), ld = row length of X
+    ch[1] = 84  # 'T': B = the strip's columns of Y^T (Fortran b x m), transposed to m x b
     iv = np.empty(6, np.int32)
     iv[2] = m
     iv[3] = X.shape[1]

@@ -19,8 +19,8 @@ def affine(z, cidx, cval, cp, wa, wb):
     """Spring-point displacements w_i(u) = wa_i + wb_i u for every spring.
 
     Node coupling has one entry per component (S = 1): that case has its own loop, without the loop
-    over the entries, which ran about three times slower for the same sums (the same operations in
-    the same order, so the same bits)."""
+    over the entries, which ran several times slower for the same sums (the same operations in the
+    same order, so the same bits)."""
     N, _, S = cidx.shape
     z0 = z[0]
     z1 = z[1]

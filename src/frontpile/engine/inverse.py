@@ -195,22 +195,20 @@ def fold(P0, Xs, gam, sti):
             for t in range(n):
                 w[t] = g * xs[t]
         gemm_strips_upper(P0, Xs, W, m, GEMM_FOLD_STRIP)
-        sti[I_M] = 0
-        sti[I_NFOLD] += 1
-        return
-    for sign in (1.0, -1.0):
-        q = np.int64(0)
-        for s in range(m):
-            g = gam[s] * sign
-            if g > 0.0:
-                c = math.sqrt(g)
-                xs = Xs[s]
-                w = W[q]
-                for t in range(n):
-                    w[t] = c * xs[t]
-                q += 1
-        if q > 0:
-            syrk_upper(P0, W, q, -sign)
+    else:
+        for sign in (1.0, -1.0):
+            q = np.int64(0)
+            for s in range(m):
+                g = gam[s] * sign
+                if g > 0.0:
+                    c = math.sqrt(g)
+                    xs = Xs[s]
+                    w = W[q]
+                    for t in range(n):
+                        w[t] = c * xs[t]
+                    q += 1
+            if q > 0:
+                syrk_upper(P0, W, q, -sign)
     sti[I_M] = 0
     sti[I_NFOLD] += 1
 
