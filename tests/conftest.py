@@ -47,3 +47,13 @@ def quick_local_run(tmp_path_factory) -> QuickRun:
     print(f"[quick_local_run] local run of the quick set: {elapsed:.0f} s")
     assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]
     return QuickRun(work=work, elapsed=elapsed, result=res)
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    """Say which path the digests took on this machine (tests/test_digests.py)."""
+    from test_digests import DIGEST_PATH
+
+    text = config.stash.get(DIGEST_PATH, None)
+    if text:
+        terminalreporter.write_sep("-", "frontpile digests")
+        terminalreporter.write_line(text)

@@ -1,16 +1,41 @@
-"""Digests of a few fixed trajectories, so that a refactor can prove it changed no bit.
+"""Digests of a few fixed trajectories, so that a refactor can prove it changed no bit, on any machine.
 
 ``CASES`` names each trajectory by its parameters, engine and seed; :func:`digest` hashes every array
 and scalar a :class:`~frontpile.simulate.Trajectory` carries about the physics (event log, snapshots,
-initial state, end point, drift), never timings. ``tests/digests.json`` holds the digests recorded with
-the commit it names; ``python tests/digests.py`` re-records them (do that only in a commit that changes
-results on purpose, and say why there).
+initial state, end point, drift), never timings.
+
+The last bits of a trajectory depend on the numerical platform it ran on, not only on the code:
+OpenBLAS picks its kernels by CPU (``Haswell``, ``Sandybridge``, ...), numpy dispatches SIMD loops by
+CPU, glibc's libm picks FMA variants. So ``tests/digests.json`` records the digests *per platform*
+(:func:`platform`: the BLAS core, numpy's enabled SIMD targets, the libm-relevant CPU flags and the
+versions of the numerical stack), and :func:`plan` decides how a machine checks them:
+
+``bit-for-bit``
+    this process's platform is a recorded one: the digests must match exactly;
+``bit-for-bit (forced)``
+    a recorded platform can be reproduced here by forcing OpenBLAS's core (``OPENBLAS_CORETYPE``)
+    and switching numpy's extra SIMD targets off (``NPY_DISABLE_CPU_FEATURES``) in a subprocess,
+    whose own platform is verified before its digests are compared;
+``tolerance``
+    neither: the same trajectories are compared with ``tests/digests_reference.npz`` (the arrays of a
+    recorded run), integers and strings exactly, floats to :data:`RTOL` of each array's scale. Two BLAS
+    cores of one machine differ by about 1e-12 of the scale (measured when recording), so this still
+    fails on any real change of the physics.
+
+``FRONTPILE_DIGESTS=tolerance`` forces the last path (to exercise it). ``python tests/digests.py
+--record Haswell Sandybridge`` re-records: one platform per named OpenBLAS core (each in a subprocess),
+the reference arrays from the first. Re-record only in a commit that changes results on purpose, and
+say why there.
 """
 
 from __future__ import annotations
 
+import argparse
 import hashlib
+import io
 import json
+import os
+import platform as _platform
 import subprocess
 import sys
 from pathlib import Path
@@ -19,6 +44,10 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 STORE = HERE / "digests.json"
+REFERENCE = HERE / "digests_reference.npz"
+
+#: tolerance path: floats must agree to this fraction of the array's largest magnitude (at least 1)
+RTOL = 1e-9
 
 #: name -> (parameter overrides, simulate() keyword arguments)
 CASES: dict[str, tuple[dict, dict]] = {
@@ -41,7 +70,18 @@ FIELDS = ("u_end", "ev_u", "ev_kind", "ev_spring", "ev_site", "ev_F_before", "ev
           "ev_F_reaction", "ev_f_max", "ev_n_attached", "F0", "slope0", "n0", "u_phase4", "snap_u", "snap",
           "n_original", "drift", "n_refactor", "stop_reason")
 
+#: /proc/cpuinfo flags an OpenBLAS core's kernels need (a core not listed is never forced)
+CORE_NEEDS: dict[str, tuple[str, ...]] = {
+    "Prescott": ("sse3",), "Katmai": ("sse3",), "Core2": ("ssse3",), "Nehalem": ("ssse3", "sse4_2"),
+    "Sandybridge": ("avx",), "Haswell": ("avx2", "fma"), "Zen": ("avx2", "fma"),
+    "SkylakeX": ("avx512f", "avx512cd", "avx512bw", "avx512dq", "avx512vl"),
+    "Cooperlake": ("avx512f", "avx512cd", "avx512bw", "avx512dq", "avx512vl", "avx512_bf16"),
+}
+#: CPU flags that change which libm variant glibc picks (they are part of the platform, never forced)
+LIBM_FLAGS = ("fma", "avx2", "avx512f")
 
+
+# ---------------------------------------------------------------------------------------- running
 def run_case(name: str):
     from frontpile import make_params
     from frontpile.simulate import Record, simulate
@@ -68,13 +108,179 @@ def digest(traj) -> str:
     return h.hexdigest()
 
 
-def record() -> dict:
+def arrays(traj) -> dict[str, np.ndarray]:
+    """The trajectory's result fields as arrays (the tolerance path's reference)."""
+    return {f: np.asarray(getattr(traj, f)) for f in FIELDS}
+
+
+# --------------------------------------------------------------------------------------- platform
+def cpu_flags() -> set[str]:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
+def platform() -> dict:
+    """This process's numerical platform: everything besides the code that moves a trajectory's last bits."""
+    import numba
+    import scipy
+    import scipy.linalg  # noqa: F401  (loads scipy's own OpenBLAS, which the engine calls)
+    import threadpoolctl
+    from numpy._core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+
+    import frontpile.simulate  # noqa: F401  (every BLAS the engine uses is loaded)
+
+    blas = [i for i in threadpoolctl.threadpool_info() if i.get("user_api") == "blas"]
+    flags = cpu_flags()
+    return {
+        "machine": _platform.machine(),
+        "blas_core": sorted({str(i.get("architecture")) for i in blas}),
+        "blas": sorted({f"{i.get('internal_api')} {i.get('version')}" for i in blas}),
+        "numpy_simd": [f for f in __cpu_dispatch__ if __cpu_features__.get(f)],
+        "libm_flags": [f for f in LIBM_FLAGS if f in flags],
+        "versions": {"numpy": np.__version__, "scipy": scipy.__version__, "numba": numba.__version__},
+    }
+
+
+def recorded() -> list[dict]:
+    return json.loads(STORE.read_text())["platforms"]
+
+
+def forcing_env(target: dict, here: dict, flags: set[str]) -> dict | None:
+    """Environment variables under which this machine reproduces platform ``target``, or None."""
+    if len(target["blas_core"]) != 1:
+        return None
+    core = target["blas_core"][0]
+    same = ("machine", "blas", "libm_flags", "versions")
+    if any(target[k] != here[k] for k in same) or core not in CORE_NEEDS:
+        return None
+    if not set(CORE_NEEDS[core]) <= flags or not set(target["numpy_simd"]) <= set(here["numpy_simd"]):
+        return None
+    extra = [f for f in here["numpy_simd"] if f not in target["numpy_simd"]]
+    env = {"OPENBLAS_CORETYPE": core}
+    if extra:
+        env["NPY_DISABLE_CPU_FEATURES"] = " ".join(extra)
+    return env
+
+
+def plan() -> tuple[str, dict | None, dict | None]:
+    """How this machine checks the digests: (path, recorded platform entry, environment to force).
+
+    ``path`` is ``"bit-for-bit"``, ``"bit-for-bit (forced)"`` or ``"tolerance"`` (module docstring).
+    """
+    if os.environ.get("FRONTPILE_DIGESTS") == "tolerance":
+        return "tolerance", None, None
+    here, entries, flags = platform(), recorded(), cpu_flags()
+    for e in entries:
+        if e["platform"] == here:
+            return "bit-for-bit", e, None
+    for e in entries:
+        env = forcing_env(e["platform"], here, flags)
+        if env is not None:
+            return "bit-for-bit (forced)", e, env
+    return "tolerance", None, None
+
+
+def describe(path: str, entry: dict | None, env: dict | None) -> str:
+    if path == "bit-for-bit":
+        return f"bit-for-bit: this process's platform is the recorded one (OpenBLAS core {entry['platform']['blas_core'][0]})"
+    if path == "bit-for-bit (forced)":
+        forced = " ".join(f"{k}={v}" for k, v in env.items())
+        return f"bit-for-bit in a subprocess forced to a recorded platform ({forced})"
+    return (f"tolerance: no recorded platform can be reproduced here (this one: {platform()['blas_core']}); "
+            f"the trajectories are compared with {REFERENCE.name} to {RTOL:g} of each array's scale")
+
+
+def digests_in_subprocess(env: dict) -> tuple[dict, dict]:
+    """(platform, digests) computed by a fresh interpreter under ``env`` added to this one's."""
+    full = {**os.environ, **env}
+    full.pop("FRONTPILE_DIGESTS", None)
+    res = subprocess.run([sys.executable, str(Path(__file__)), "--compute"], env=full, capture_output=True,
+                         text=True, timeout=1800, cwd=HERE)
+    if res.returncode != 0:
+        raise RuntimeError(f"digest subprocess under {env} failed:\n{res.stderr[-3000:]}")
+    out = json.loads(res.stdout.strip().splitlines()[-1])
+    return out["platform"], out["digests"]
+
+
+# --------------------------------------------------------------------------------------- tolerance
+def load_reference() -> dict[str, dict[str, np.ndarray]]:
+    with np.load(REFERENCE, allow_pickle=False) as z:
+        ref: dict[str, dict[str, np.ndarray]] = {}
+        for key in z.files:
+            name, field = key.split("/", 1)
+            ref.setdefault(name, {})[field] = z[key]
+    return ref
+
+
+def differences(got: dict[str, np.ndarray], ref: dict[str, np.ndarray], rtol: float = RTOL) -> list[str]:
+    """Where trajectory arrays ``got`` leave the reference: shapes, integers and strings exactly; floats
+    to ``rtol`` of the reference array's largest magnitude (at least 1), NaN where the reference has NaN."""
+    bad = []
+    for f in FIELDS:
+        a, b = np.asarray(got[f]), np.asarray(ref[f])
+        if a.shape != b.shape:
+            bad.append(f"{f}: shape {a.shape} against {b.shape}")
+        elif b.dtype.kind == "f" or a.dtype.kind == "f":
+            a, b = a.astype(float), b.astype(float)
+            if not np.array_equal(np.isnan(a), np.isnan(b)):
+                bad.append(f"{f}: NaN at other places")
+                continue
+            ok = ~np.isnan(b)
+            if not ok.any():
+                continue
+            scale = max(1.0, float(np.max(np.abs(b[ok]))))
+            worst = float(np.max(np.abs(a[ok] - b[ok])))
+            if worst > rtol * scale:
+                bad.append(f"{f}: differs by {worst:.3g} (allowed {rtol * scale:.3g})")
+        elif not np.array_equal(a, b):
+            n = int(np.sum(a != b)) if a.shape else 1
+            bad.append(f"{f}: {n} entries differ")
+    return bad
+
+
+# ---------------------------------------------------------------------------------------- recording
+def compute() -> dict:
+    return {"platform": platform(), "digests": {name: digest(run_case(name)) for name in sorted(CASES)}}
+
+
+def record(cores: list[str]) -> dict:
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=HERE, capture_output=True, text=True).stdout.strip()
-    out = {"commit": commit, "digests": {name: digest(run_case(name)) for name in CASES}}
+    entries = []
+    for core in cores:
+        plat, dig = digests_in_subprocess({"OPENBLAS_CORETYPE": core})
+        if plat["blas_core"] != [core]:
+            raise SystemExit(f"OPENBLAS_CORETYPE={core} ran {plat['blas_core']}: not a core this machine runs")
+        entries.append({"platform": plat, "digests": dig})
+    env = {**os.environ, "OPENBLAS_CORETYPE": cores[0]}
+    subprocess.run([sys.executable, str(Path(__file__)), "--reference"], env=env, check=True, cwd=HERE)
+    out = {"commit": commit, "platforms": entries}
     STORE.write_text(json.dumps(out, indent=1) + "\n")
     return out
 
 
+def write_reference() -> None:
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **{f"{n}/{f}": v for n in sorted(CASES) for f, v in arrays(run_case(n)).items()})
+    tmp = REFERENCE.with_suffix(".tmp")
+    tmp.write_bytes(buf.getvalue())
+    tmp.replace(REFERENCE)
+
+
 if __name__ == "__main__":
-    print(json.dumps(record(), indent=1))
-    sys.exit(0)
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    g = ap.add_mutually_exclusive_group(required=True)
+    g.add_argument("--record", nargs="+", metavar="CORE", help="re-record under these OpenBLAS cores")
+    g.add_argument("--compute", action="store_true", help="print this process's platform and digests (JSON)")
+    g.add_argument("--reference", action="store_true", help="write the tolerance path's reference arrays")
+    a = ap.parse_args()
+    if a.compute:
+        print(json.dumps(compute()))
+    elif a.reference:
+        write_reference()
+    else:
+        print(json.dumps(record(a.record), indent=1))
