@@ -66,8 +66,12 @@ uv-lock: | $(UV)  ## re-pin requirements/uv.txt to UV_VERSION (with the hash of 
 	echo "uv==$(UV_VERSION)" | $(UV) pip compile - --generate-hashes --python-version 3.11 --python-platform x86_64-manylinux_2_28 \
 		--custom-compile-command "make uv-lock" --quiet -o $(UV_PIN)
 
-test: $(STAMP)  ## run the test suite (fails if no test ran)
-	$(PY) -m pytest -q
+# -rs lists every skipped test with its reason. The tests run in the files' order; SHUFFLE=1 runs them in
+# a random order (pytest-randomly prints its seed), SHUFFLE=<seed> repeats that order.
+SHUFFLE ?=
+SHUFFLE_ARGS := $(if $(SHUFFLE),$(if $(filter 1,$(SHUFFLE)),,--randomly-seed=$(SHUFFLE)),-p no:randomly)
+test: $(STAMP)  ## run the test suite (fails if no test ran; SHUFFLE=1: in a random order)
+	$(PY) -m pytest -q -rs $(SHUFFLE_ARGS)
 
 demo: $(STAMP)  ## one trajectory of the thin default (L = 150 d, H = 10 d) -> results/demo/
 	@mkdir -p $(DEMO)

@@ -10,6 +10,7 @@ Tests must not change anything under its results/.
 from __future__ import annotations
 
 import dataclasses
+import os
 import shutil
 import subprocess
 import sys
@@ -17,8 +18,26 @@ import time
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, settings
 
 ROOT = Path(__file__).resolve().parents[1]
+
+#: CI runs .ci/run with CI=true: there a missing component fails the run instead of skipping tests
+IN_CI = os.environ.get("CI", "").lower() in ("1", "true", "yes")
+
+# One Hypothesis profile for every property test, locally as in CI: derandomized (the same examples on
+# every run, so a failure anywhere can be reproduced), no example database, no deadline (numba compiles
+# on first use). A test's own @settings changes only what it names (e.g. max_examples).
+settings.register_profile("frontpile", derandomize=True, database=None, deadline=None, print_blob=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("frontpile")
+
+
+def unavailable(reason: str):
+    """Skip a test whose component is missing, except in CI, where the same gap fails the test."""
+    if IN_CI:
+        pytest.fail(f"cannot run in CI: {reason}")
+    pytest.skip(reason)
 QUICK_TIMEOUT_S = 1800  # a hung run must not block CI forever (the run takes 3-9 min here)
 
 
@@ -36,7 +55,6 @@ class QuickRun:
 
 @pytest.fixture(scope="session")
 def quick_local_run(tmp_path_factory) -> QuickRun:
-    pytest.importorskip("snakemake")
     work = tmp_path_factory.mktemp("quick")
     shutil.copytree(ROOT / "config", work / "config")
     cmd = [snakemake_exe(), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),

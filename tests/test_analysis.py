@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from frontpile.analysis import (
@@ -75,8 +75,7 @@ def step_curves(draw):
 @given(step_curves())
 def test_mean_over_u_exact_for_step_functions(curve):
     u, F, edges, levels, a, b = curve
-    if b - a < 1e-9:
-        return
+    assume(b - a >= 1e-9)
     overlap = np.clip(np.minimum(edges[1:], b) - np.maximum(edges[:-1], a), 0.0, None)
     expected = np.sum(levels * overlap) / (b - a)
     assert mean_over_u(u, F, a, b) == pytest.approx(expected, rel=1e-9, abs=1e-9)
@@ -92,11 +91,9 @@ def test_mean_over_u_exact_for_step_functions(curve):
 )
 def test_mean_over_u_exact_for_linear_function(alpha, beta, pts, ta, tb):
     u = np.sort(np.array(pts))
-    if u[-1] - u[0] < 1e-6:
-        return
+    assume(u[-1] - u[0] >= 1e-6)
     a, b = sorted((u[0] + ta * (u[-1] - u[0]), u[0] + tb * (u[-1] - u[0])))
-    if b - a < 1e-9:
-        return
+    assume(b - a >= 1e-9)
     F = alpha * u + beta
     assert mean_over_u(u, F, a, b) == pytest.approx(alpha * (a + b) / 2 + beta, rel=1e-9, abs=1e-8)
 
@@ -107,8 +104,7 @@ def test_mean_over_u_is_additive(curve, tc):
     u, F, _, _, a, b = curve
     F = F + np.linspace(0.0, 3.0, F.size)  # make it genuinely piecewise linear
     c = a + tc * (b - a)
-    if min(c - a, b - c) < 1e-9:
-        return
+    assume(min(c - a, b - c) >= 1e-9)
     whole = mean_over_u(u, F, a, b) * (b - a)
     parts = mean_over_u(u, F, a, c) * (c - a) + mean_over_u(u, F, c, b) * (b - c)
     assert whole == pytest.approx(parts, rel=1e-9, abs=1e-9)

@@ -96,7 +96,9 @@ def test_same_seed_same_event_sequence():
     assert len(a.ev_u) == len(b.ev_u) > 1000
     for col in ("ev_kind", "ev_spring", "ev_site"):
         assert np.array_equal(getattr(a, col), getattr(b, col)), col
-    assert np.abs(a.ev_F_after - b.ev_F_after).max() <= 1e-6 * p.f_b
+    # measured: up to 3.3e-9 f_b over these ~2000 events on three OpenBLAS cores (round-off accumulates
+    # between refactorisations); an error of the store's algebra would be orders of magnitude larger
+    assert np.abs(a.ev_F_after - b.ev_F_after).max() <= 1e-8 * p.f_b
 
 
 @pytest.fixture(scope="module")
@@ -131,7 +133,8 @@ def test_banded_variants_equal_dense(over):
         last_of_u = np.r_[a.ev_u[1:] != a.ev_u[:-1], True]
         assert np.all(a.ev_f_max[last_of_u] <= p.f_b * (1 + 1e-9))
     assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_kind, b.ev_kind)
-    assert np.abs(a.ev_F_after - b.ev_F_after).max() <= 1e-6 * p.f_b
+    # measured: at most 3e-11 f_b (Q9) on three OpenBLAS cores
+    assert np.abs(a.ev_F_after - b.ev_F_after).max() <= 1e-9 * p.f_b
 
 
 def test_banded_stops_after_peaks_like_dense():
@@ -156,6 +159,10 @@ def test_refusals_and_choice(monkeypatch):
     assert choose_solver(q, "exact", "auto") == "banded"
     tr = simulate(q, u_max=100)
     assert tr.summary()["n_events"] > 0
+    # the run took the banded store: its bits are the banded run's, not the dense one's (which differ)
+    banded, dense = simulate(q, solver="banded", u_max=100), simulate(q, solver="dense", u_max=100)
+    assert np.array_equal(tr.ev_F_after, banded.ev_F_after)
+    assert not np.array_equal(tr.ev_F_after, dense.ev_F_after)
     assert choose_solver(q, "exact", "dense") == "dense"
 
 

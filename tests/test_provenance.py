@@ -1,6 +1,7 @@
 """frontpile.provenance: the commit, the lock's hash and the version a result records."""
 
 import hashlib
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -11,7 +12,9 @@ import frontpile
 from frontpile.provenance import git_commit, lock_sha256, provenance, source_root
 
 ROOT = Path(__file__).resolve().parents[1]
-needs_git = pytest.mark.skipif(shutil.which("git") is None, reason="git is not installed")
+IN_CI = os.environ.get("CI", "").lower() in ("1", "true", "yes")
+# outside CI a machine without git skips these (said by -rs); in CI (.ci/run installs git) they run and fail
+needs_git = pytest.mark.skipif(shutil.which("git") is None and not IN_CI, reason="git is not installed")
 
 
 def _git(repo: Path, *args: str) -> str:
@@ -67,7 +70,7 @@ def test_lock_hash_length(tmp_path):
 
 
 @needs_git
-@pytest.mark.skipif(not (ROOT / ".git").exists(), reason="not run from a git checkout")
+@pytest.mark.skipif(not (ROOT / ".git").exists() and not IN_CI, reason="not run from a git checkout")
 def test_this_checkout():
     """Run from this source tree: its root, its HEAD and the sha256 of its lock."""
     assert source_root() == ROOT

@@ -17,7 +17,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
-snakemake_utils = pytest.importorskip("snakemake.utils")
+import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
 
 from frontpile.params import make_params  # noqa: E402
 from frontpile.solver import STAGES, predicted_memory_mb  # noqa: E402

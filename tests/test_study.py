@@ -179,7 +179,6 @@ def planned_jobs(res) -> list[tuple[str, dict]]:
 
 @pytest.fixture(scope="module")
 def work(tmp_path_factory):
-    pytest.importorskip("snakemake")
     work = tmp_path_factory.mktemp("study")
     shutil.copytree(ROOT / "config", work / "config")
     return work
@@ -200,7 +199,7 @@ def test_bad_study_starts_no_job(work):
 
 def test_slurm_profile_plans_the_study_alone(work):
     """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
-    pytest.importorskip("snakemake_executor_plugin_slurm")
+    import snakemake_executor_plugin_slurm  # noqa: F401  (locked: requirements/lock.in)
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
            str(work), "--profile", str(ROOT / "profiles" / "slurm"), "--workflow-profile", "none", "--dry-run",

@@ -18,7 +18,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
-snakemake_utils = pytest.importorskip("snakemake.utils")
+import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
 
 from frontpile.params import PARAMETERS  # noqa: E402
 from plan import ConfigError, batches, make_plan  # noqa: E402

@@ -24,10 +24,20 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
-pytest.importorskip("snakemake")
+import snakemake  # noqa: E402,F401  (a locked dependency: an import error fails, never skips)
 
-FIGURES = ["fig1", "fig2", "fig3", "fig4", "fig5", "ed_fig1", "ed_fig2", "ed_fig3", "ed_fig4", "ed_fig5", "ed_table1"]
 OUT = "results/quick"
+
+
+def registered_figures() -> list[str]:
+    """The figures the quick run draws: the registry of config/config.yaml with config/quick.yaml's on top."""
+    figs = {}
+    for name in ("config.yaml", "quick.yaml"):
+        figs.update(yaml.safe_load((ROOT / "config" / name).read_text()).get("figures") or {})
+    return sorted(figs)
+
+
+FIGURES = registered_figures()
 
 
 def snakemake(workdir, *args, timeout=900):
@@ -44,7 +54,8 @@ def overlay(workdir, name, data):
 
 
 def planned_jobs(res) -> list[tuple[str, dict]]:
-    """(rule, wildcards) of every job of a dry run's output."""
+    """(rule, wildcards) of every job of a dry run's output (a failed dry run plans nothing: it fails here)."""
+    assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
     jobs, rule = [], None
     for line in (res.stdout + res.stderr).splitlines():
         m = re.match(r"^(?:local)?rule (\S+):$", line.strip())
@@ -56,6 +67,14 @@ def planned_jobs(res) -> list[tuple[str, dict]]:
         if m and jobs and rule != "all":
             jobs[-1][1].update(dict(kv.split("=", 1) for kv in m.group(1).split(", ")))
     return [(r, w) for r, w in jobs if r != "all"]  # the target rule runs whenever anything does
+
+
+def copy_of_run(work: Path, tmp_path: Path) -> Path:
+    """A copy of the shared run's working directory (config, results, Snakemake's metadata, mtimes kept),
+    for a test that runs jobs into it."""
+    dst = tmp_path / "work"
+    shutil.copytree(work, dst, symlinks=True)
+    return dst
 
 
 @pytest.fixture(scope="module")
@@ -206,14 +225,14 @@ def test_stale_files_are_listed_and_moved_aside_not_deleted(run):
         shutil.rmtree(work / OUT / "stale", ignore_errors=True)
 
 
-def test_sensitivity_figure_fits_the_paper_checks_slopes(run):
+def test_sensitivity_figure_fits_the_paper_checks_slopes(run, tmp_path):
     """The slope-sensitivity figure (config/sensitivity.yaml's registry entry, here over the quick
     set's own L scenes) runs alone on existing tables, and its CSV repeats the paper check's fits:
     F_S slope = slope_thin / slope_thick, F_s slope = the context rows."""
     import matplotlib.image as mpimg
     import pandas as pd
 
-    work = run[0]
+    work = copy_of_run(run[0], tmp_path)  # the shared run's tree stays as it was
     spec = yaml.safe_load((ROOT / "config" / "sensitivity.yaml").read_text())["figures"]["sensitivity"]
     spec["scenes"] = ["thin_L", "thin_L_long", "thick_L", "thick_L_long"]
     spec["options"]["series"] = {"thin": ["thin_L", "thin_L_long"], "thick": ["thick_L", "thick_L_long"]}
