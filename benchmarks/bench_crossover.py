@@ -118,7 +118,7 @@ def render() -> str:
         def cells(r):
             if r is None:
                 return ["does not fit" if L_d >= 10000 else "-"] * 3
-            rebuilds = f"; {r['rebuilds']} rebuilds" if "rebuilds" in r else ""  # recorded since session 9
+            rebuilds = f"; {r['rebuilds']} rebuilds" if "rebuilds" in r else ""  # rows of older runs lack it
             return [f"{r['build_cpu_s']:.1f}", f"{r['peak_rss_mb']:.0f}",
                     f"{r['ms_per_event_cpu']:.3f} ({r['ms_per_event_wall']:.3f}{rebuilds})"]
 

@@ -1,4 +1,4 @@
-"""Drift of the exact engine's K_A^-1 stores over 10^6 events: dense against banded (issue 14, item 3).
+"""Drift of the exact engine's K_A^-1 stores over 10^6 events: dense against banded.
 
 One long trajectory of the thin default strip (L = 150 d, H = 10 d, k_on0 = 3 /s, seed 0): the grip
 slides far past L (the model allows any u: the substrate's sites run to u_max, and in Phase 4 events

@@ -1,4 +1,4 @@
-"""The measurements behind two ideas for the dense store that were weighed and dropped (session 14).
+"""The measurements behind two ideas for the dense store that were weighed and dropped (docs/design-notes.md).
 
 1. **Immediate re-attachment.** A spring that breaks and re-attaches as the very next event leaves
    K_A as it was before the break. Its two stored terms could then be dropped from the store, which

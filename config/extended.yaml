@@ -1,4 +1,4 @@
-# The size law F_S(L) beyond the paper's L = 1000 d (issue 14): thin strips, k_on0 d/V = 0.6, u up to
+# The size law F_S(L) beyond the paper's L = 1000 d: thin strips, k_on0 d/V = 0.6, u up to
 # L as in the thin_L scenes. An opt-in overlay, not part of `make paper`; after `make paper`, into the
 # same results/ tree:
 #   snakemake --profile profiles/default --configfile config/extended.yaml        (make extended)
@@ -8,20 +8,16 @@
 # results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
 # run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
 #
-# Run time. Measured on a 2-core machine (core-seconds per trajectory to u = L, the last column of the
-# size-law table in docs/findings.md): threshold 1000 d ~20,000 events, 6 s; 2000 d ~45,000 events,
-# 62 s; 3000 d ~70,000 events, 168 s (dense store: auto's choice there); 5000 d ~120,000 events
-# (117,721 to 127,372 in session 9's run), 1,300-1,630 s each (banded store, two at a time on the two
-# cores); Bell 1000 d ~316,000 events, 87 s. The whole overlay after `make paper` and `make faithful`
-# (config/extended_2core.yaml's part already on disk, so mostly the ten 5000 d trajectories and the
-# fronts scenes) took 2 h 2 min on the two cores; from nothing, add about half an hour for the rest.
+# Run time: the core-seconds per trajectory of each point are the last column of the size-law table
+# in docs/findings.md (generated from the run); the events and cost per event of each store at these
+# sizes are the crossover table of docs/benchmarks.md. The 5000 d points take most of the overlay;
+# config/extended_2core.yaml is the part a 2-core laptop affords.
 # The workflow picks the store per point (`solver: auto`, frontpile.solver) and asks for the memory of
-# that store. Since session 10 (a residual check that rebuilt the dense inverse on round-off is fixed)
-# auto picks the dense store at 5000 d too: half the banded cost per event in the crossover table
-# (docs/benchmarks.md), but a 7.4 GB operator built once in about 10 min. That run is not timed here;
-# a results tree from session 9 built its 5000 d trajectories from the banded operator file; the plan
-# now asks for the dense one, so Snakemake runs them again (`solver: banded` in thin_L_extended would
-# keep them, and move its 1000-3000 d points to the banded store as well).
+# that store: auto picks the dense store at 5000 d too (its lower cost per event in the crossover
+# table, and a large operator built once; the solver:model block of docs/benchmarks.md). A results
+# tree whose 5000 d trajectories were built from the banded operator file is run again on the dense
+# one (`solver: banded` in thin_L_extended would keep them, and move its 1000-3000 d points to the
+# banded store as well).
 scenes:
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"

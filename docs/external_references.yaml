@@ -1,6 +1,6 @@
 # Readings checked outside this project and quoted in docs/findings.md (block findings:external), labelled
 # as external references: they were not computed by frontpile and no test reproduces them. Source: the
-# project's issue 14 ("Long interfaces"), which reports both checks.
+# project's long-interface study, which reports both checks.
 - name: independent fixed-step simulator
   setup: "thin strip (H = 10 d), k_on0 d/V = 0.6, Phase-4 peaks up to u = L"
   quantity: "F_S (pN)"

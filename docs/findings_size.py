@@ -1,4 +1,4 @@
-"""The size-law blocks of docs/findings.md (issue 14), from a run's own tables (used by findings.py).
+"""The size-law blocks of docs/findings.md, from a run's own tables (used by findings.py).
 
 Sources, under the run's results/ directory, read by column name:
 

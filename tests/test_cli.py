@@ -1,4 +1,4 @@
-"""The ``frontpile`` command line (issue 2, item 9), atomic output and the progress bar.
+"""The ``frontpile`` command line, atomic output and the progress bar.
 
 Three layers:
 

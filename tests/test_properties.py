@@ -1,4 +1,4 @@
-"""Property-based tests (hypothesis) of the engines on random small problems (issue 4, Stability 4).
+"""Property-based tests (hypothesis) of the engines on random small problems (stability under random input).
 
 * ``exact`` against ``naive`` with k_on0 = 0 (a deterministic curve): the same springs break in the
   same order, and each break of ``naive`` (the paper's stepped scheme, full FE solve per state) comes

@@ -114,7 +114,7 @@ def test_memory_is_at_least_the_measured_peaks():
     for L_d, mb in measured_band.items():
         for stage in STAGES:
             assert predicted_memory_mb(thin(L_d), "banded", stage) >= mb, (L_d, stage)
-    assert predicted_memory_mb(thin(5000), "dense", "operator") >= 8 * 1024  # the 8 GB
+    assert predicted_memory_mb(thin(5000), "dense", "operator") >= 8 * 1024  # 8 GB at least: the dense operator of 5000 d
     band, dense = (predicted_memory_mb(thin(5000), s, "simulate") for s in ("banded", "dense"))
     assert band < dense / 5
 

@@ -1,4 +1,4 @@
-"""Numerical stability under stress (issue 4, "Stability").
+"""Numerical stability under stress.
 
 1. A stress grid over extreme parameters (k, E, f_b, V, kBT three decades either side of the default,
    each with k_on0 in {0, 3, 1e4}; k_on0 from 0 to 1e4; H/d from 1 to 1000; L/d from 2 to 3000; nu up

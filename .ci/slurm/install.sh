@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Idempotent install of a single-node SLURM for the cluster-submission test (issue 5):
+# Idempotent install of a single-node SLURM for the cluster-submission test:
 #   - Debian's slurm-wlm + munge (apt-get, non-interactive)
 #   - snakemake-executor-plugin-slurm into the active Python environment
 # Safe to call repeatedly: apt/pip steps are skipped when already satisfied.
-# Needs root (apt-get). Usage:  source /work/venv/bin/activate && bash .ci/slurm/install.sh
+# Needs root (apt-get). Usage, with the venv active:  source .venv/bin/activate && bash .ci/slurm/install.sh
 set -euo pipefail
 
 # Version pin of the Snakemake SLURM executor plugin (verified with snakemake 9.27.1, see NOTES.md).

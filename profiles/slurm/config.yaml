@@ -22,7 +22,7 @@ jobs: 50
 # CPUs of one group submission (see group-components), and the cap on any rule's threads.
 # Grouped jobs are sized as if they ran side by side up to this many cores, but the SLURM plugin
 # (2.8.0, with snakemake-executor-plugin-slurm-jobstep 0.6.1) runs the jobs of a group one after
-# another inside the allocation (plugin issue #469). With 1, a group asks for 1 CPU, the largest
+# another inside the allocation (github.com/snakemake/snakemake-executor-plugin-slurm/issues/469). With 1, a group asks for 1 CPU, the largest
 # memory of its jobs and the sum of their runtimes, which is what it uses. With 2 (measured on
 # the test cluster: a group of 4 jobs of runtime=2) it asks for 2 CPUs, twice the memory and
 # --time=4, runs exactly as long, and the second CPU idles; the --time then covers only half of

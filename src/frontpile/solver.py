@@ -2,8 +2,8 @@
 
 Both are exact to round-off and give the same trajectory (same seed stream, same events, the same
 record and table columns); they differ in cost.  ``auto`` (the default) picks the one with the lower
-predicted cost per event, from a cost model whose constants were measured on the development machine
-(``benchmarks/crossover.py`` measures them again and writes the crossover table):
+predicted cost per event, from a cost model whose constants are fitted to the crossover table
+(``benchmarks/bench_crossover.py`` measures it; docs/benchmarks.md shows it and what the model predicts):
 
 * dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
   into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
@@ -33,21 +33,14 @@ SOLVERS = ("auto", "dense", "banded")
 #: the workflow's jobs whose memory :func:`predicted_memory_mb` predicts
 STAGES = ("operator", "simulate")
 
-# fitted to the crossover bench (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
-# table in benchmarks/bench_results.md) on an idle machine (2026-12-18, Intel Xeon 2 cores, load
-# average 1; CPU ms of the worker): thin strips H = 10 d, k_on0 d/V = 0.6, node Q4, cost per event in
-# u = 1000..2000 nm.  Dense: 1.139, 1.671, 2.811 ms at L = 2500, 3000, 4000 d (n_b = 2 L/d), fitted by
-# DENSE_S_PER_NB2 n_b^2 + POOL_S_PER_NB n_b through the 4000 d value (1.185 and 1.650 ms predicted at
-# 2500 and 3000 d, within 4 %; 2.19 ms predicted at 3500 d against 2.33 measured at 8d820b3); the same
-# two terms give 17.5 us at 150 d and 0.25 ms at 1000 d, against the idle 17 us (bench_ab's thin default)
-# and 0.26-0.29 ms (bench_breakdown at N = 1001).  At 5000 d the dense store took 4.63 ms (8d820b3, no
-# rebuild; the 800 MB inverse no longer fits any cache), so beyond DENSE_BIG_NB (4000 d) the cost grows
-# as n_b^DENSE_BIG_EXP from the 4000 d value.  (Before 8d820b3 both the 3500 d and the 5000 d cells held
-# an O(n_b^3) rebuild that a residual check on round-off forced, 5.4 and 21.5 ms; that check is fixed,
-# see frontpile.engine.inverse.zero_where_unloaded.)  Between 4000 and 5000 d nothing is measured.
-# Banded: 2.34e-9 to 2.64e-9 s per n_f (w + 1) from 2500 to 5000 d (7.55 ms at 5000 d); the constant
-# rounds them up.  With n_f (w + 1) = 572 L/d (thin) auto keeps dense up to about 7100 d (where the
-# dense inverse, 15.5 GB, still fits a 24 GiB machine).
+# fitted to the crossover table (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
+# block bench:crossover of docs/benchmarks.md; CPU ms of the worker, thin strips H = 10 d,
+# k_on0 d/V = 0.6, node Q4, cost per event in u = 1000..2000 nm).  Dense: DENSE_S_PER_NB2 n_b^2 +
+# POOL_S_PER_NB n_b through the 4000 d cell, checked against the cells below it and against the thin
+# default of bench_ab and bench_breakdown; beyond DENSE_BIG_NB (4000 d: the inverse no longer fits any
+# cache) the cost grows as n_b^DENSE_BIG_EXP from the 4000 d cell to the 5000 d one.  Banded: the cost
+# per n_f (w + 1) of its cells, rounded up.  The block solver:model of docs/benchmarks.md gives what
+# these constants predict, and where auto switches to banded.
 DENSE_S_PER_NB2 = 3.80e-11
 POOL_S_PER_NB = 4.7e-8
 DENSE_BIG_NB = 8000
@@ -57,8 +50,8 @@ BAND_S_PER_NW = 2.5e-9
 #: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
 DENSE_BYTES_PER_NB2 = 77.0
 
-# Memory (peak resident set of one trajectory run from scratch, operator build included, measured
-# for project issue 14 on the development machine; thin strips H = 10 d, node Q4): a Python process with numpy,
+# Memory (peak resident set of one trajectory run from scratch, operator build included: the memory
+# columns of the crossover table; thin strips H = 10 d, node Q4): a Python process with numpy,
 # scipy, numba and the compiled engine loaded holds ~270 MB (MEM_BASE_MB).  Dense: 508 MB at
 # L = 1000 d, 1397 MB at 2000 d (n_b = 4000), 7499 MB at 5000 d (n_b = 10000), i.e. the base plus
 # DENSE_BYTES_PER_NB2 n_b^2 (77 bytes: Sc, the inverse, the system matrix and the rebuild copies;

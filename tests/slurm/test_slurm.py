@@ -1,4 +1,4 @@
-"""The quick scene set on a real single-node SLURM (issue 5).
+"""The quick scene set on a real single-node SLURM.
 
 Starts the cluster with .ci/slurm/start.sh unless one is already up, runs the repository's
 Snakefile on config/quick.yaml with `--executor slurm --profile profiles/slurm
