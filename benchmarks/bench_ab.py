@@ -8,7 +8,10 @@ set-up excluded; the trajectories of both trees must have the same event count (
 proves them bit-identical, this is a cheap cross-check).  Reported per case: the ratio B / A of the
 summed cost, the median of the per-pair ratios and its spread.
 
-    python benchmarks/bench_ab.py --a /work/base/src --b src --repeats 8 [--case thin ...]
+    python benchmarks/bench_ab.py --a ../main/src --b src --repeats 8 [--case thin ...] [--md]
+
+``--a`` and ``--b`` are the ``src`` folders of two checkouts (``git worktree add ../main main`` makes
+one of main beside this one); the table names each by its commit (:func:`benchlib.tree_label`).
 """
 
 from __future__ import annotations
@@ -93,10 +96,10 @@ def measure(a: str, b: str, case: str, repeats: int, seeds: int, u_max: float | 
 
 def write_markdown(out: list, a: str, b: str, m: dict) -> None:
     """The A/B table as block ``bench:ab`` of benchmarks/bench_results.md (appended if missing)."""
-    from benchlib import write_block
+    from benchlib import tree_label, write_block
 
     lines = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores, shared: load average "
-             f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = `{a}`, B = `{b}`; CPU time "
+             f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = {tree_label(a)}, B = {tree_label(b)}; CPU time "
              "of each worker per event, set-up excluded; A and B run the same seeds alternately (A B, then B A). "
              "Identical pairs: those whose A and B took the same trajectory (event count and last force equal); "
              "where round-off parted them (a changed summation order, a rebuild by another factorisation) the "
@@ -113,7 +116,7 @@ def write_markdown(out: list, a: str, b: str, m: dict) -> None:
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--a", required=True, help="source dir of A (the reference), e.g. /work/base/src")
+    ap.add_argument("--a", required=True, help="src folder of A (the reference), e.g. ../main/src")
     ap.add_argument("--b", required=True, help="source dir of B (the candidate)")
     ap.add_argument("--case", action="append", choices=sorted(CASES), help="default: all")
     ap.add_argument("--repeats", type=int, default=6)

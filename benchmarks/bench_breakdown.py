@@ -13,7 +13,10 @@ update, records, snapshots, cache effects).  The fold's rate is set against this
 (scipy.linalg.blas, Fortran-ordered, one thread) on the same sizes.
 
 ``python benchmarks/bench_breakdown.py [--quick]`` writes the table into
-``benchmarks/bench_results.md`` (block ``bench:breakdown``; appended if missing).
+``benchmarks/bench_results.md`` (block ``bench:breakdown``; appended if missing), replacing the one
+there: the section holds the current engine's table only.  The table of an engine that a design
+note compares (``--md-file benchmarks/design_measurements.md --tag notes:<name> --label ...``) goes
+to that file instead, which docs/generate.py copies into docs/design-notes.md.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ import numpy as np
 from numba import njit
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import ROOT, log, machine, write_block  # noqa: E402
+from benchlib import RESULTS_MD, ROOT, log, machine, write_block  # noqa: E402
 
 #: (N springs, H/d, law, engine); N = 2001 stepped is left out (the stepped loop's rates, not the
 #: inverse store, and about a minute a point on a shared core)
@@ -121,7 +124,7 @@ def _import_engine():
     from frontpile.engine import inverse
 
     _fold = inverse.fold
-    if hasattr(inverse, "sub_terms"):  # session 10: apply_P2 takes the scratch of its coefficients
+    if hasattr(inverse, "sub_terms"):  # an apply_P2 that takes the scratch of its coefficients
         ap2 = inverse.apply_P2
 
         @njit
@@ -146,8 +149,8 @@ def _import_engine():
 def events_per_net_change(springs, batch: int) -> float:
     """Events per net change of the attached set, in windows that close when ``batch`` springs have
     changed net (a spring that breaks and re-attaches within a window leaves K_A as it was: no net
-    change).  The gain a store of net changes could make over today's store of events (issue 13's
-    "net changes, not events"), at the same fold size (``batch`` = stored terms / 2); nan if no window
+    change).  The gain a store of net changes could make over today's store of events (the idea
+    "net changes, not events" of docs/design-notes.md), at the same fold size (``batch`` = stored terms / 2); nan if no window
     closed."""
     changed: set = set()
     events = windows = total = 0
@@ -373,11 +376,12 @@ def main(argv=None):
     ap.add_argument("--laws", nargs="*", default=["threshold", "bell"])
     ap.add_argument("--H", type=float, nargs="*", default=[10.0, 100.0], help="heights in d")
     ap.add_argument("--span", type=float, default=150.0, help="sliding span in d for N > 151 (default 150)")
-    ap.add_argument("--label", default="Breakdown.", help="first words of the block")
+    ap.add_argument("--label", default="The exact engine's cost per event by step.",
+                    help="first words of the block: what the table measures")
     ap.add_argument("--tag", default="bench:breakdown")
     ap.add_argument("--no-write", action="store_true")
-    ap.add_argument("--append", metavar="MD", help="write the block as the table in MD (an earlier run's "
-                    "output, e.g. the before table) followed by this run's")
+    ap.add_argument("--md-file", default=str(RESULTS_MD), help="the Markdown file of the block "
+                    "(default: benchmarks/bench_results.md)")
     a = ap.parse_args(argv)
     _import_engine()
     m = machine()
@@ -396,10 +400,8 @@ def main(argv=None):
     rates = blas_rates([(300, 48), (1000, 48), (2000, 128), (4000, 128)])
     md = markdown(rows, rates, m, time.perf_counter() - t0, a.label)
     print(md)
-    if a.append:
-        md = open(a.append, encoding="utf-8").read().rstrip("\n") + "\n\n" + md
     if not a.no_write:
-        write_block(md, a.tag, "Cost per event, step by step (bench_breakdown.py)")
+        write_block(md, a.tag, "Cost per event, step by step (bench_breakdown.py)", a.md_file)
 
 
 if __name__ == "__main__":

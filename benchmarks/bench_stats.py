@@ -1,8 +1,8 @@
-"""Statistical equality of engines and stores: z-tests over many seeds (issues 13 and 14, item 3).
+"""Statistical equality of engines and stores: z-tests over many seeds.
 
 Two comparisons, each on the same seeds:
 
-- ``A_vs_B``: the old engine A (a source tree such as ``/work/base/src``, commit 3a50b6e) against
+- ``A_vs_B``: an earlier engine A (the ``src`` folder of another checkout, e.g. ``../main/src``) against
   this tree's B, both with the dense store;
 - ``dense_vs_banded``: this tree's dense store against its banded store
   (``simulate(p, solver="dense" | "banded")``).
@@ -25,15 +25,18 @@ Pass: |z| < 3 for both.  Per comparison also: how many seeds took the identical 
 (kind, spring, site of every event, and the same count), and for the others the first event at
 which the sequences part and the largest |F| and |u| difference before it.
 
-    python benchmarks/bench_stats.py --a /work/base/src --b src [--case thin] [--seeds 100]
+    python benchmarks/bench_stats.py --a ../main/src --b src [--case thin] [--seeds 100]
         [--banded-seeds 10] [--out benchmarks/stats.json] [--md]
     python benchmarks/bench_stats.py --render benchmarks/stats.json --md   # table only, no run
 
 ``--out`` merges each case's rows (with every per-seed sample) into the JSON as soon as the case is
 done, so cases can be run one invocation at a time.
 
-``--md`` writes the table into block ``bench:stats`` of benchmarks/bench_results.md (appended with
-its section if missing); ``python docs/generate.py`` then copies it into docs/benchmarks.md.
+``--md`` writes the dense-against-banded table into block ``bench:stats`` of
+benchmarks/bench_results.md and the A-against-B table into block ``bench:stats_ab`` (each appended with
+its section if missing); ``python docs/generate.py`` then copies the first into docs/benchmarks.md and
+the second into docs/design-notes.md.  The trees are named by their commits
+(:func:`benchlib.tree_label`), in the tables and in the JSON.
 """
 
 from __future__ import annotations
@@ -55,6 +58,15 @@ CASES = {
     "thin": ({"L": 1500.0, "H": 100.0}, {}, 100),
     "N1001_thin": ({"L": 10000.0, "H": 100.0}, {"u_max": 3000.0}, 30),
 }
+
+#: block of benchmarks/bench_results.md -> (the comparison it holds, its section's title)
+BLOCKS = {
+    "bench:stats": ("dense_vs_banded", "Dense and banded store in distribution (bench_stats.py)"),
+    "bench:stats_ab": ("A_vs_B", "The engine against an earlier tree in distribution (bench_stats.py)"),
+}
+
+#: comparison -> how the table's first line names it
+COMPARED = {"A_vs_B": "A against B dense", "dense_vs_banded": "B dense against B banded"}
 
 #: statistic -> how it is printed
 STATS = {
@@ -267,16 +279,17 @@ def markdown(out: list, a: str, b: str, elapsed: float) -> str:
     per_case = {r["case"]: (r["machine"]["git_commit"], r.get("b", b)) for r in out}
     if len(set(per_case.values())) == 1:
         (commit, bdir), = set(per_case.values())
-        code = f"commit {commit}, numba {m['numba']}; the runs took {elapsed:.0f} s. A = `{a}` (dense store), B = `{bdir}`"
+        code = f"commit {commit}, numba {m['numba']}; the runs took {elapsed:.0f} s. A = {a} (dense store), B = {bdir}"
     else:
-        code = (f"numba {m['numba']}; the runs took {elapsed:.0f} s. A = `{a}` (dense store); B and the commit per case: "
-                + "; ".join(f"{c}: commit {cm}, B = `{bd}` ({min(r['machine']['date'] for r in out if r['case'] == c)})"
+        code = (f"numba {m['numba']}; the runs took {elapsed:.0f} s. A = {a} (dense store); B and the commit per case: "
+                + "; ".join(f"{c}: commit {cm}" + ("" if bd == f"commit {cm}" else f", B = {bd}")
+                            + f" ({min(r['machine']['date'] for r in out if r['case'] == c)})"
                             for c, (cm, bd) in per_case.items()))
     lines = [f"Measured {min(x['date'] for x in ms)} to {max(x['date'] for x in ms)} on {m['cpu']} ({m['cores']} "
              f"cores, shared: load average {min(x['load_avg_at_start'] for x in ms):.1f}-"
              f"{max(x['load_avg_at_start'] for x in ms):.1f} at the cases' starts), {code}; every sample in a worker "
-             "process of its tree, the statistics by this tree's analysis. Comparisons on the same seeds: A against B dense, "
-             "B dense against B banded. Paired z = mean of the per-seed differences / its standard error "
+             "process of its tree, the statistics by this tree's analysis. Compared on the same seeds: "
+             + ", ".join(dict.fromkeys(COMPARED[r["comparison"]] for r in out)) + ". Paired z = mean of the per-seed differences / its standard error "
              "('identical': every difference exactly 0, z = 0); unpaired z = (m_A - m_B) / sqrt(s_A^2 / n + "
              "s_B^2 / n); pass: |z| < 3. Statistics: F_max the record's largest force; Phase-4 peaks by "
              "`analysis.trajectory_stats` (prominence 0.1 F0T); F_mean, A_mean by `Trajectory.summary` "
@@ -318,7 +331,7 @@ def main(argv=None):
     import time
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--a", default="/work/base/src", help="source dir of A (the old engine)")
+    ap.add_argument("--a", help="src folder of A (the earlier engine), e.g. ../main/src; required unless --render")
     ap.add_argument("--b", default=str(HERE.parent / "src"), help="source dir of B (this tree's src)")
     ap.add_argument("--case", action="append", choices=sorted(CASES), help="default: all")
     ap.add_argument("--seeds", type=int, help="seeds 0..n-1 (default: the case's, 100 thin, 30 N = 1001)")
@@ -334,22 +347,31 @@ def main(argv=None):
             xa, xb = r["samples"].values()
             r["stats"] = {s: z_tests([x[s] for x in xa], [x[s] for x in xb]) for s in STATS}
     else:
-        data = {"a": args.a, "b": args.b, "elapsed_s": 0.0, "rows": []}
+        if not args.a:
+            ap.error("--a is required (the src folder of the earlier engine), unless --render")
+        from benchlib import tree_label
+
+        la, lb = tree_label(args.a), tree_label(args.b)
+        data = {"a": la, "b": lb, "elapsed_s": 0.0, "rows": []}
         with tempfile.TemporaryDirectory(prefix="bench_stats_") as scratch:
             for c in args.case or list(CASES):
                 t0 = time.perf_counter()
                 rows = measure(args.a, args.b, c, args.seeds or CASES[c][2], scratch, args.banded_seeds)
                 el = time.perf_counter() - t0
-                data = save(args.out, rows, args.a, args.b, el) if args.out else {
-                    **data, "elapsed_s": data["elapsed_s"] + el, "rows": data["rows"] + [{**r, "b": args.b} for r in rows]}
+                data = save(args.out, rows, la, lb, el) if args.out else {
+                    **data, "elapsed_s": data["elapsed_s"] + el, "rows": data["rows"] + [{**r, "b": lb} for r in rows]}
     order = {c: i for i, c in enumerate(CASES)}
     rows = sorted(data["rows"], key=lambda r: (order[r["case"]], r["comparison"]))
-    md = markdown(rows, data["a"], data["b"], data["elapsed_s"])
-    print(md)
-    if args.md:
-        from benchlib import write_block
+    for tag, (comparison, title) in BLOCKS.items():
+        part = [r for r in rows if r["comparison"] == comparison]
+        if not part:
+            continue
+        md = markdown(part, data["a"], data["b"], data["elapsed_s"])
+        print(md)
+        if args.md:
+            from benchlib import write_block
 
-        write_block(md, "bench:stats", "Engines and stores in distribution (bench_stats.py)")
+            write_block(md, tag, title)
     return rows
 
 

@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 __all__ = [
     "ROOT", "machine", "mean_se", "ks_distance", "ks_null_mean", "ks_critical", "bias_se", "noise",
-    "fit_power_law", "richardson", "write_table", "write_block", "log", "timed",
+    "fit_power_law", "richardson", "write_table", "write_block", "tree_label", "log", "timed",
 ]
 
 
@@ -228,6 +228,28 @@ def write_block(md: str, tag: str, title: str, path: Path = RESULTS_MD) -> None:
     tmp = path.with_suffix(".md.tmp")
     tmp.write_text(text, encoding="utf-8")
     os.replace(tmp, path)
+
+
+def tree_label(src) -> str:
+    """How a table names the source tree ``src``: ``commit <short hash>`` of the git checkout holding it
+    (``-dirty`` if its tracked files changed), else its path relative to the current directory, else
+    its last two path parts; never an absolute path, which would name one machine's folders."""
+    import subprocess
+
+    p = Path(src).resolve()
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=p, capture_output=True, text=True,
+                              timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=p,
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        head = dirty = ""
+    if head:
+        return f"commit {head}" + ("-dirty" if dirty else "")
+    try:
+        return str(p.relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return "/".join(p.parts[-2:])
 
 
 class TreeWorker:

@@ -18,6 +18,11 @@ parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``bench:engines``,        readme`` after ``make bench``; bench:ab,
 ``bench:stats``,          bench:stats, bench:drift ... by their own
 ``bench:drift``, ...      benchmarks/bench_*.py ``--md``)
+``bench:ideas``,          the same file, and the frozen tables of       docs/design-notes.md
+``bench:stats_ab``,       earlier engines in
+``notes:*``               benchmarks/design_measurements.md
+``setup:costs``           benchmarks/costs.json (written by             README.md
+                          ``python benchmarks/bench_costs.py -- CMD``)
 ``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
                           paper_check.csv, data/summary, figures/     README.md (tally)
 docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
@@ -48,7 +53,7 @@ sys.path.insert(0, str(HERE))
 import findings  # noqa: E402
 import findings_size  # noqa: E402
 
-__all__ = ["BENCH_SECTIONS", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
+__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "costs_block", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
            "expected", "regenerate", "copy_figure", "main"]
 
 #: bench block name -> the start of its section heading in benchmarks/bench_results.md
@@ -56,15 +61,28 @@ BENCH_SECTIONS = {
     "bench:accuracy": "Deterministic accuracy",
     "bench:dt": "Time-step accuracy",
     "bench:engines": "Engines side by side",
-    "bench:ab": "Engine A/B, interleaved",
     "bench:breakdown": "Cost per event, step by step (",
-    "bench:breakdown_before": "Cost per event, step by step, before",
     "bench:crossover": "Dense against banded store",
-    "bench:stats": "Engines and stores in distribution",
+}
+#: blocks of docs/design-notes.md from benchmarks/bench_results.md (current tables that measure a kept or
+#: dropped idea: the engine against an earlier tree, the stores' agreement, the counts behind two ideas)
+NOTES_SECTIONS = {
+    "bench:ab": "Engine A/B, interleaved",
+    "bench:stats": "Dense and banded store in distribution",
     "bench:drift": "Drift over 10^6 events",
     "bench:ideas": "Two ideas measured and dropped",
+    "bench:stats_ab": "The engine against an earlier tree",
+}
+#: blocks of docs/design-notes.md from benchmarks/design_measurements.md (tables of earlier engines, frozen)
+DESIGN_SECTIONS = {
+    "notes:breakdown_fixed_costs": "Cost per event, step by step, with the fixed costs per window cut",
+    "notes:breakdown_columns": "Cost per event, step by step, with columns eight terms per pass",
+    "notes:breakdown_pool": "Cost per event, step by step, with one pool row per detached spring",
+    "notes:breakdown_dsymv": "Cost per event, step by step, with the refinement by dsymv",
 }
 BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
+DESIGN_RESULTS = ROOT / "benchmarks" / "design_measurements.md"
+COSTS = ROOT / "benchmarks" / "costs.json"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
 FIGURE_WIDTH_PX = 900
 _BLOCK = re.compile(r"<!-- (?P<name>[a-z_]+:[a-z_0-9]+) -->\n(?P<body>.*?)<!-- /(?P=name) -->", re.S)
@@ -102,8 +120,9 @@ def parameter_block() -> str:
     return params_table(markdown=True)
 
 
-def bench_blocks(path: Path = BENCH_RESULTS) -> dict[str, str]:
-    """The bench blocks: the body of each ``## `` section of benchmarks/bench_results.md."""
+def bench_blocks(path: Path = BENCH_RESULTS, wanted: dict[str, str] | None = None) -> dict[str, str]:
+    """The bench blocks: the body of each ``## `` section of benchmarks/bench_results.md (``wanted``:
+    block name -> the start of its section's heading; default :data:`BENCH_SECTIONS`)."""
     text = Path(path).read_text(encoding="utf-8")
     sections = {}
     for part in re.split(r"^## ", text, flags=re.M)[1:]:
@@ -112,7 +131,7 @@ def bench_blocks(path: Path = BENCH_RESULTS) -> dict[str, str]:
         body = "\n".join(line for line in body.splitlines() if not re.fullmatch(r"<!-- /?[\w:-]+ -->", line))
         sections[title.strip()] = body.strip("\n")
     out = {}
-    for name, start in BENCH_SECTIONS.items():
+    for name, start in (BENCH_SECTIONS if wanted is None else wanted).items():
         hits = [body for title, body in sections.items() if title.startswith(start)]
         if len(hits) != 1:
             raise ValueError(f"{path}: needs one section '## {start}...' for block {name}, found {len(hits)}")
@@ -155,10 +174,37 @@ def solver_model_block() -> str:
     return "\n".join(lines)
 
 
+#: the commands whose cost "Before you start" states, in its order
+COST_COMMANDS = ("make venv", "make test", "make quick", "make paper", "make faithful", "make bench")
+
+
+def costs_block(path: Path = COSTS) -> str:
+    """README's table of what each command costs: wall time and disk added to the checkout, as
+    ``benchmarks/bench_costs.py`` measured them (a command not measured yet says how to measure it)."""
+    import json
+
+    data = json.loads(Path(path).read_text(encoding="utf-8")) if Path(path).exists() else {}
+    runs = data.get("runs", {})
+    lines = ["| command | wall time | disk added to the checkout | measured |", "|---|---|---|---|"]
+    for cmd in dict.fromkeys((*COST_COMMANDS, *runs)):
+        r = runs.get(cmd)
+        if r is None:
+            lines.append(f"| `{cmd}` | not measured yet | - | `python benchmarks/bench_costs.py -- {cmd}` |")
+            continue
+        m, s = divmod(round(r["wall_s"]), 60)
+        h, m = divmod(m, 60)
+        wall = f"{h} h {m:02d} min" if h else f"{m} min {s:02d} s" if m else f"{s} s"
+        lines.append(f"| `{cmd}` | {wall} | {r['disk_added_bytes'] / 1e6:,.0f} MB | {r['date']}, {r['cpu']} "
+                     f"({r['cores']} cores), commit {r['git_commit']}, {r['state']} |")
+    return "\n".join(lines)
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
-    pages = {ROOT / "README.md": {"parameters": parameter_block()},
-             HERE / "benchmarks.md": {**bench_blocks(), "solver:model": solver_model_block()}}
+    pages = {ROOT / "README.md": {"parameters": parameter_block(), "setup:costs": costs_block()},
+             HERE / "benchmarks.md": {**bench_blocks(), "solver:model": solver_model_block()},
+             HERE / "design-notes.md": {**bench_blocks(BENCH_RESULTS, NOTES_SECTIONS),
+                                        **bench_blocks(DESIGN_RESULTS, DESIGN_SECTIONS)}}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))
         pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}

@@ -7,7 +7,9 @@ from a run's results/, which is not committed, so their generator is tested on a
 
 from __future__ import annotations
 
+import json
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -25,6 +27,7 @@ import generate  # noqa: E402
 README = ROOT / "README.md"
 PAGES = [README, *sorted(DOCS.glob("*.md"))]
 README_LIMIT = 16_000
+BENCHMARKS_LIMIT = 25_000  # bytes of docs/benchmarks.md
 FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:checks", "findings:misses", "findings:context",
                    "findings:shear_off", "findings:sensitivity", "findings:size_law", "findings:fronts",
                    "findings:external"}
@@ -52,10 +55,109 @@ def test_readme_is_at_most_16000_characters():
     assert len(_text(README)) <= README_LIMIT, f"README.md has {len(_text(README))} characters (limit {README_LIMIT})"
 
 
+def test_benchmarks_page_is_at_most_25_kb():
+    size = len((DOCS / "benchmarks.md").read_bytes())
+    assert size <= BENCHMARKS_LIMIT, f"docs/benchmarks.md has {size} bytes (limit {BENCHMARKS_LIMIT})"
+
+
 def test_readme_links_the_docs_pages():
     linked = {t for t in _links(README) if t.startswith("docs/") and t.endswith(".md")}
     assert linked >= {"docs/model.md", "docs/simulator.md", "docs/benchmarks.md", "docs/findings.md",
-                      "docs/cluster.md"}
+                      "docs/cluster.md", "docs/cli.md", "docs/code-map.md", "docs/design-notes.md"}
+
+
+def test_every_path_in_the_code_map_exists():
+    """docs/code-map.md names files by their path from the repository root: each must be there."""
+    paths = re.findall(r"`((?:src|workflow|config|benchmarks|docs|tests)/[^`\s]*)`", _text(DOCS / "code-map.md"))
+    assert len(paths) > 20, paths
+    missing = [p for p in paths if not (ROOT / p).exists()]
+    assert not missing, f"docs/code-map.md names paths that do not exist: {missing}"
+
+
+def test_study_page_states_the_schema_defaults(tmp_path):
+    """docs/study.md's default column for the scene keys is what a study without them runs."""
+    import yaml
+
+    from frontpile.study import load_study
+
+    f = tmp_path / "mini.yaml"
+    f.write_text("name: mini\ngrid: {k_on0: [1, 3]}\n")
+    spec = load_study(f, {}, ROOT / "workflow" / "schemas", "exact", "auto").spec
+    rows = dict(re.findall(r"^\| `(\w+)` \|.*\| `([^`]*)` \|$", _text(DOCS / "study.md"), flags=re.M))
+    for key in ("trajectories", "batch_size", "u_max", "stop_after_peaks", "min_phase4_peaks", "record"):
+        assert key in rows, f"docs/study.md has no default for {key}"
+        assert yaml.safe_load(rows[key]) == spec[key], (key, rows[key], spec[key])
+
+
+# ----------------------------------------------------------------------------------- tracked files
+def _tracked_text_files() -> dict[str, str]:
+    """path -> text of every file git tracks (as the work tree holds it), binary files left out."""
+    try:
+        out = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True, check=True, timeout=60).stdout
+    except (OSError, subprocess.SubprocessError):
+        pytest.skip("not a git checkout")
+    files = {}
+    for name in filter(None, out.decode().split("\0")):
+        try:
+            files[name] = (ROOT / name).read_text(encoding="utf-8")
+        except (UnicodeDecodeError, FileNotFoundError, IsADirectoryError):
+            continue
+    return files
+
+
+#: the top folders of a machine's own paths (a checkout, a venv, a home, one run's scratch);
+#: spelt apart so that this file does not match itself
+_MACHINE_DIRS = ("work", "root", "home", "tmp")
+_ABS_PATH = re.compile(r"(?<![\w.~$})/])/(?:" + "|".join(_MACHINE_DIRS) + r")/[^\s`'\")]*")
+#: defaults under the system's temporary directory that are no one machine's: the SLURM state dir
+_ALLOWED_PATHS = re.compile(r"/tmp/frontpile-slurm\b.*|/tmp/\*")
+_DEV_ROUND = re.compile(r"\b(?:sess" + r"ions?|iss" + r"ues?|rou" + r"nds?)\s+#?\d", re.I)
+
+
+def test_no_tracked_file_names_an_absolute_path_of_a_machine():
+    hits = [f"{name}:{text.count(chr(10), 0, m.start()) + 1}: {m.group(0)}"
+            for name, text in _tracked_text_files().items() for m in _ABS_PATH.finditer(text)
+            if not _ALLOWED_PATHS.fullmatch(m.group(0))]
+    assert not hits, "absolute paths of one machine (use a relative path or a required argument):\n" + "\n".join(hits)
+
+
+def test_no_tracked_file_speaks_of_development_rounds_or_issue_numbers():
+    hits = [f"{name}:{text.count(chr(10), 0, m.start()) + 1}: {m.group(0)}"
+            for name, text in _tracked_text_files().items() for m in _DEV_ROUND.finditer(text)]
+    assert not hits, "the project speaks of itself, not of how it was built:\n" + "\n".join(hits)
+
+
+def test_the_tracked_file_checks_catch_what_they_forbid():
+    assert _ABS_PATH.search("source " + "/" + "work/venv/bin/activate")
+    assert _ABS_PATH.search("A = `/" + "home/me/src`")
+    assert not _ABS_PATH.search("results/" + "tmp/x and build/" + "work/y")
+    assert _ALLOWED_PATHS.fullmatch(_ABS_PATH.search("STATE=${X:-/" + "tmp/frontpile-slurm}").group(0))
+    assert _DEV_ROUND.search("measured in sess" + "ion 14") and _DEV_ROUND.search("(iss" + "ue #27)")
+    assert not _DEV_ROUND.search("the round-off of 14 terms") and not _DEV_ROUND.search("issues/469")
+
+
+# ----------------------------------------------------------------------------------- setup costs
+def test_costs_block_renders_measured_rows_and_names_the_unmeasured(tmp_path):
+    f = tmp_path / "costs.json"
+    f.write_text(json.dumps({"runs": {"make venv": {"wall_s": 125.4, "disk_added_bytes": 812e6, "date": "D",
+                                                    "cpu": "CPU", "cores": 2, "git_commit": "abc", "state": "fresh checkout"}}}))
+    block = generate.costs_block(f)
+    assert "| `make venv` | 2 min 05 s | 812 MB | D, CPU (2 cores), commit abc, fresh checkout |" in block
+    assert "| `make test` | not measured yet | - | `python benchmarks/bench_costs.py -- make test` |" in block
+    assert generate.costs_block(tmp_path / "none.json").count("not measured yet") == len(generate.COST_COMMANDS)
+
+
+def test_bench_costs_measures_a_command_and_records_it(tmp_path):
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import bench_costs
+
+    out = tmp_path / "costs.json"
+    cmd = [sys.executable, "-c", "open('blob', 'wb').write(bytes(200_000))"]
+    assert bench_costs.main(["--root", str(tmp_path), "--out", str(out), "--", *cmd]) == 0
+    row = next(iter(json.loads(out.read_text())["runs"].values()))
+    assert row["disk_added_bytes"] >= 200_000 and row["wall_s"] > 0 and row["state"] == "fresh checkout"
+    assert bench_costs.main(["--root", str(tmp_path), "--out", str(out), "--", sys.executable, "-c", "raise SystemExit(3)"]) == 3
+    assert len(json.loads(out.read_text())["runs"]) == 1
 
 
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
@@ -95,16 +197,29 @@ def test_regenerate_check_mode_reports_nothing_to_change():
 
 
 def test_every_block_on_a_page_is_one_the_generator_writes():
-    known = set(generate.BENCH_SECTIONS) | FINDINGS_BLOCKS | {"parameters", "findings:tally", "solver:model"}
+    known = (set(generate.BENCH_SECTIONS) | set(generate.NOTES_SECTIONS) | set(generate.DESIGN_SECTIONS)
+             | FINDINGS_BLOCKS | {"parameters", "findings:tally", "solver:model", "setup:costs"})
     for page in PAGES:
         unknown = set(generate.read_blocks(_text(page))) - known
         assert not unknown, f"{page.name} has blocks no generator writes: {unknown}"
 
 
 def test_bench_tables_live_in_one_place():
-    for name in generate.BENCH_SECTIONS:
+    pages = {**{n: "benchmarks.md" for n in generate.BENCH_SECTIONS},
+             **{n: "design-notes.md" for n in (*generate.NOTES_SECTIONS, *generate.DESIGN_SECTIONS)}}
+    for name, page in pages.items():
         holders = [p.name for p in PAGES if name in generate.read_blocks(_text(p))]
-        assert holders == ["benchmarks.md"], (name, holders)
+        assert holders == [page], (name, holders)
+
+
+def test_each_bench_section_holds_one_current_table():
+    """A section of bench_results.md is one measurement: one first line naming its run, not a series."""
+    for path in (generate.BENCH_RESULTS, generate.DESIGN_RESULTS):
+        for part in re.split(r"^## ", _text(path), flags=re.M)[1:]:
+            title, _, body = part.partition("\n")
+            runs = re.findall(r"^(?:\*\*[^*]+\*\* )?Measured ", body, flags=re.M)
+            limit = 2 if title.startswith("Engines side by side") else 1  # engines and scaling: two parts
+            assert 1 <= len(runs) <= limit, (path.name, title, len(runs))
 
 
 def test_replace_block_names_the_page_when_markers_are_missing():
@@ -225,7 +340,7 @@ def test_findings_fail_clearly_on_a_missing_column(tmp_path, column):
 def test_generator_writes_findings_into_copies_of_the_pages(tmp_path, monkeypatch):
     """regenerate() with a run fills docs/findings.md and the README tally (on copies)."""
     run = _fake_run(tmp_path / "results")
-    for page in ("README.md", "docs/findings.md", "docs/benchmarks.md"):
+    for page in ("README.md", "docs/findings.md", "docs/benchmarks.md", "docs/design-notes.md"):
         (tmp_path / "repo" / page).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / "repo" / page).write_text(_text(ROOT / page))
     monkeypatch.setattr(generate, "ROOT", tmp_path / "repo")
