@@ -5,12 +5,13 @@
 # Units are the simulator's: nm, pN, s (E in MPa = pN/nm^2). With d = 10 nm and V = 50 nm/s the
 # paper's dimensionless re-attachment rate is k_on0 d / V = k_on0 / 5, so
 #   k_on0 d/V = 0.01 0.02 0.06 0.2 0.6 1 2   <->   k_on0 = 0.05 0.1 0.3 1 3 5 10 /s
-# and L/d = 150 300 500 1000 <-> L = 1500 3000 5000 10000 nm.  "Thin" is H = 10 d = 100 nm,
+# and L/d = 50 75 100 150 200 300 500 <-> L = 500 750 1000 1500 2000 3000 5000 nm.  "Thin" is H = 10 d = 100 nm,
 # "thick" H = 100 d = 1000 nm (the figure captions; the text's H/d = 300 disagrees).
 #
 # A scene is a grid (Cartesian product of `grid`, plus explicit `points`) over the parameters on
 # top of `model` and the scene's `params`; every point runs `trajectories` trajectories in jobs of
-# `batch_size` (seeds 0..n-1, so raising the count only adds jobs).
+# `batch_size` (seeds 0..n-1, so raising the count only adds jobs); `batch_sizes` gives the points
+# whose parameters take the listed values another batch size (a point's batches never change).
 
 outdir: results
 
@@ -60,19 +61,14 @@ scenes:
     trajectories: 100
     batch_size: 100
   thin_L:
-    description: "Fig. 1d: shear-off force F_S against L, thin, k_on0 d/V = 0.6"
+    description: "Fig. 1d: shear-off force F_S against L, thin, k_on0 d/V = 0.6 (L = 1000 d: config/extended.yaml)"
     params: {H: 100, k_on0: 3}
-    grid: {L: [1500, 3000, 5000]}
+    grid: {L: [500, 750, 1000, 1500, 2000, 3000, 5000]}   # every trajectory reaches Phase 4 at 50 d too
     trajectories: 100
     batch_size: 50
+    batch_sizes:
+      - {L: [500, 750, 1000], batch_size: 100}   # milliseconds a trajectory: one job a point
     u_max: 1.0     # F_S of the whole Phase 4 up to u = L; stopping early measures the transient
-  thin_L_long:
-    description: "Fig. 1d: the longest interface, 30 trajectories (config/faithful.yaml: 100)"
-    params: {H: 100, k_on0: 3}
-    grid: {L: [10000]}
-    trajectories: 30
-    batch_size: 5
-    u_max: 1.0
   thin_profiles_L:
     description: "Fig. 2: force profiles for L = 150, 300, 500 d at k_on0 d/V = 0.06 and 0.6"
     params: {H: 100}
@@ -108,19 +104,14 @@ scenes:
     batch_size: 50
     u_max: 0.5     # Phase 4 starts near u = 0.1 L: ~120 d of sliding, like thin's ~165 d
   thick_L:
-    description: "Fig. 3d: shear-off force F_S against L, thick, k_on0 d/V = 0.6"
+    description: "Fig. 3d: shear-off force F_S against L, thick, k_on0 d/V = 0.6 (L = 1000 d: config/extended.yaml)"
     params: {H: 1000, k_on0: 3}
-    grid: {L: [3000, 5000]}
+    grid: {L: [1000, 1500, 2000, 3000, 5000]}
     trajectories: 100
     batch_size: 50
+    batch_sizes:
+      - {L: [1000, 1500, 2000], batch_size: 100}
     u_max: 0.5     # Phase 4 starts near 0.1 L and is stationary after it
-  thick_L_long:
-    description: "Fig. 3d: the longest interface, 30 trajectories (config/faithful.yaml: 100)"
-    params: {H: 1000, k_on0: 3}
-    grid: {L: [10000]}
-    trajectories: 30
-    batch_size: 5
-    u_max: 0.5
   thick_profiles_L:
     description: "Fig. 4, ED Fig. 3: force profiles for L = 300, 500, 1000 d, thick"
     params: {H: 1000}
@@ -163,15 +154,18 @@ scenes:
     description: "Fig. 5b: Bell breaking, soft vs stiff solids, thin, L = 150 d"
     params: {L: 1500, H: 100, breaking: bell}
     grid: {E: [1, 5, 25], k_on0: [0.3, 3], k_off0: [0.1, 1]}
-    trajectories: 50
-    batch_size: 50        # as velocity (a job's start-up was most of the cost of 10); faithful adds 50-99
+    trajectories: 100
+    batch_size: 50        # as velocity (a job's start-up was most of the cost of 10)
     record: {curves: true, curve_points: 600}
   bell_L:
-    description: "Fig. 5c: Bell breaking, F_S against L, k_on0 = 3 /s, k_off0 = 1 /s"
+    description: "Fig. 5c: Bell breaking, F_S against L, k_on0 = 3 /s, k_off0 = 1 /s (thin_L's sizes)"
     params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
-    grid: {L: [1500, 3000, 5000]}
-    trajectories: 10
+    grid: {L: [500, 750, 1000, 1500, 2000, 3000, 5000]}
+    trajectories: 100
     batch_size: 5
+    batch_sizes:
+      - {L: [500, 750, 1000], batch_size: 100}   # up to ~0.04 s a trajectory
+      - {L: [2000], batch_size: 25}              # ~0.3 s a trajectory
     u_max: 1.0
   bell_profiles:
     description: "Fig. 5d: Bell breaking, force profiles, L = 500 d"
@@ -187,7 +181,8 @@ figures:
   fig1:
     title: "Fig. 1: thin solids (H = 10 d)"
     script: friction_panels.py
-    scenes: [thin_curves, thin_kon, thin_L, thin_L_long]
+    scenes: [thin_curves, thin_kon, thin_L]
+    options: {paper_slope: [slope_thin]}   # panel d's line: the check's window rule
   fig2:
     title: "Fig. 2: effect of L, thin solids"
     script: profiles_L.py
@@ -196,7 +191,8 @@ figures:
   fig3:
     title: "Fig. 3: thick solids (H = 100 d)"
     script: friction_panels.py
-    scenes: [thick_curves, thick_kon, thick_L, thick_L_long]
+    scenes: [thick_curves, thick_kon, thick_L]
+    options: {paper_slope: [slope_thick]}
   fig4:
     title: "Fig. 4: effect of L, thick solids"
     script: profiles_L.py
@@ -233,6 +229,27 @@ figures:
     title: "Extended Data Table 1: default parameters"
     script: ed_table1.py
     scenes: [thin_curves]
+  # The size law over the whole range the run holds (config/extended.yaml adds L = 1000-5000 d) and
+  # the slope by fit window: frontpile.analysis.size_effect, the window rule of paper_check below.
+  size_law:
+    title: "F_S(L) over the whole range, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
+    script: size_law.py
+    scenes: [thin_L, bell_L]
+    optional_scenes: [thin_L_long, thin_L_extended, bell_L_extended]
+    table: true
+    options:
+      series:
+        threshold: [thin_L, thin_L_long, thin_L_extended]
+        Bell: [bell_L, bell_L_extended]
+      paper_slope: [slope_thin]   # its value and window rule are drawn over the threshold series
+  slope_window:
+    title: "Slope of F_S / F_0T against L / d by fit window: thin and thick"
+    script: slope_window.py
+    scenes: [thin_L, thick_L]
+    optional_scenes: [thin_L_long, thick_L_long]
+    table: true
+    options:
+      paper_slope: [slope_thin, slope_thick]   # one panel each, the check's scenes, its value marked
 
 plot:
   context: paper
@@ -256,19 +273,42 @@ paper_check:
   exceeds_kendall: {scenes: [thin_kon], paper: 2.0, kon_dv: 0.6, tolerance: 0.0}   # F_s / F_0T - 1 > 2
   saturation_thin: {kind: saturation, scenes: [thin_kon], paper: "grows, saturates", tolerance: 0.25}
   saturation_thick: {kind: saturation, scenes: [thick_kon], paper: "grows, saturates", tolerance: 0.25}
-  slope_thin: {kind: slope, scenes: [thin_L, thin_L_long], paper: 0.0073, tolerance: 0.3}
-  slope_thick: {kind: slope, scenes: [thick_L, thick_L_long], paper: 0.0037, tolerance: 0.3}
-  front_size_thin: {kind: front_size, scenes: [thin_curves], paper: 137.0, tolerance: 0.5}     # d
-  front_size_thick: {kind: front_size, scenes: [thick_curves], paper: 270.0, tolerance: 0.5}   # d
+  # The window rule (docs/model.md): the slope of F_S / F_0T against L / d is fitted over the
+  # scene's sizes from `window_d[0]` to `window_d[1]` (L / d, inclusive): from the smallest size run
+  # up to the largest L the paper names for that strip (thin 300 d: Fig. 3a-c, ED Figs. 4a and 5;
+  # thick 500 d: ED Fig. 4b). Each slope's note gives the slope over the other windows too.
+  slope_thin: {kind: slope, scenes: [thin_L], optional_scenes: [thin_L_long], window_d: [50, 300],
+               paper: 0.0073, tolerance: 0.3}
+  slope_thick: {kind: slope, scenes: [thick_L], optional_scenes: [thick_L_long], window_d: [100, 500],
+                paper: 0.0037, tolerance: 0.3}
+  # The paper's front sizes are 1 / slope: these follow from the slopes above (same fit, same
+  # window), they are not independent checks (docs/findings.md's tally says so).
+  front_size_thin: {kind: front_size, slope_from: slope_thin, paper: 137.0, tolerance: 0.5}     # d
+  front_size_thick: {kind: front_size, slope_from: slope_thick, paper: 270.0, tolerance: 0.5}   # d
   velocity: {scenes: [velocity], paper: "< 0 (slower is higher)", tolerance: 0.0}
   defects: {scenes: [defects_thin, defects_thick], paper: "<= 0", tolerance: 1.0e-6}
   fronts_grow_with_L: {scenes: [thin_profiles_L], paper: "> 0", tolerance: 0.0}
   # Context rows (holds = "context", not stated numbers): the slope of the mean largest Phase-4 peak
-  # F_s against L, the paper's slope under that other reading of "the average of the peak forces".
-  context_slope_F_s_thin: {kind: slope_largest_peak, scenes: [thin_L, thin_L_long], paper_from: slope_thin,
+  # F_s against L, the paper's slope under that other reading of "the average of the peak forces";
+  context_slope_F_s_thin: {kind: slope_largest_peak, slope_from: slope_thin, paper_from: slope_thin,
                            tolerance: 0.3}
-  context_slope_F_s_thick: {kind: slope_largest_peak, scenes: [thick_L, thick_L_long], paper_from: slope_thick,
+  context_slope_F_s_thick: {kind: slope_largest_peak, slope_from: slope_thick, paper_from: slope_thick,
                             tolerance: 0.3}
+  # the widest window the run holds from the paper's default size up (150-1000 d when the 1000 d
+  # points of config/extended.yaml exist), and the local slope between neighbouring sizes;
+  context_slope_wide_thin: {kind: slope, scenes: [thin_L], optional_scenes: [thin_L_long], window_d: [150, null],
+                            paper_from: slope_thin, tolerance: 0.3, context: true}
+  context_slope_wide_thick: {kind: slope, scenes: [thick_L], optional_scenes: [thick_L_long],
+                             window_d: [150, null], paper_from: slope_thick, tolerance: 0.3, context: true}
+  context_slope_local_thin: {kind: slope_local, slope_from: slope_thin, window_d: [null, null],
+                             paper_from: slope_thin, tolerance: 0.3}
+  context_slope_local_thick: {kind: slope_local, slope_from: slope_thick, window_d: [null, null],
+                              paper_from: slope_thick, tolerance: 0.3}
+  # and the single static front without re-attachment (Extended Data Figs. 1 and 2), measured.
+  context_front_static_thin: {kind: front_size_static, scenes: [thin_curves], paper_from: front_size_thin,
+                              tolerance: 0.5}
+  context_front_static_thick: {kind: front_size_static, scenes: [thick_curves], paper_from: front_size_thick,
+                               tolerance: 0.5}
 
 # Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
 # workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;

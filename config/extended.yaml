@@ -1,28 +1,38 @@
-# The size law F_S(L) beyond the paper's L = 1000 d (issue 14): thin strips, k_on0 d/V = 0.6, u up to
-# L as in the thin_L scenes. An opt-in overlay, not part of `make paper`; after `make paper`, into the
-# same results/ tree:
+# The size law F_S(L) beyond the paper's interfaces: the 1000 d points of Figs. 1d and 3d
+# (thin_L_long, thick_L_long: 100 trajectories each, as every F_S point) and thin strips out to
+# L = 5000 d, k_on0 d/V = 0.6, u up to L as in the thin_L scenes. An opt-in overlay, not part of
+# `make paper`; after `make paper`, into the same results/ tree:
 #   snakemake --profile profiles/default --configfile config/extended.yaml        (make extended)
-# After `make faithful` as well, keep its trajectory counts: make extended EXTENDED=config/faithful.yaml
-# (overlays do not stack by themselves; without it the paper scenes are re-aggregated at config.yaml's counts).
-# It adds the scene thin_L_extended (L = 1000, 2000, 3000, 5000 d, 10 trajectories each) and the figure
-# results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
-# run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
+# The paper run's figure size_law (config/config.yaml) and the widest-window context rows of the
+# paper check read these scenes whenever they exist; fig1, fig3 and the checks need none of them.
+# It adds the scenes thin_L_long, thick_L_long (L = 1000 d), thin_L_extended (L = 1000, 2000, 3000,
+# 5000 d, 10 trajectories each), the fronts scenes and the figure results/figures/fronts_L.*.
 #
 # Run time. Measured on a 2-core machine (core-seconds per trajectory to u = L, the last column of the
 # size-law table in docs/findings.md): threshold 1000 d ~20,000 events, 6 s; 2000 d ~45,000 events,
-# 62 s; 3000 d ~70,000 events, 168 s (dense store: auto's choice there); 5000 d ~120,000 events
-# (117,721 to 127,372 in session 9's run), 1,300-1,630 s each (banded store, two at a time on the two
-# cores); Bell 1000 d ~316,000 events, 87 s. The whole overlay after `make paper` and `make faithful`
-# (config/extended_2core.yaml's part already on disk, so mostly the ten 5000 d trajectories and the
-# fronts scenes) took 2 h 2 min on the two cores; from nothing, add about half an hour for the rest.
+# 62 s; 3000 d ~70,000 events, 168 s (dense store: auto's choice there); 5000 d ~120,000 events,
+# 1,300-1,630 s each (banded store, two at a time on the two cores); Bell 1000 d ~316,000 events,
+# 87 s. The whole overlay after the paper run (config/extended_2core.yaml's part already on disk, so
+# mostly the ten 5000 d trajectories and the fronts scenes) took about 2 hours on the two cores; from
+# nothing, add about half an hour for the rest.
 # The workflow picks the store per point (`solver: auto`, frontpile.solver) and asks for the memory of
-# that store. Since session 10 (a residual check that rebuilt the dense inverse on round-off is fixed)
-# auto picks the dense store at 5000 d too: half the banded cost per event in the crossover table
-# (docs/benchmarks.md), but a 7.4 GB operator built once in about 10 min. That run is not timed here;
-# a results tree from session 9 built its 5000 d trajectories from the banded operator file; the plan
-# now asks for the dense one, so Snakemake runs them again (`solver: banded` in thin_L_extended would
-# keep them, and move its 1000-3000 d points to the banded store as well).
+# that store; at 5000 d auto picks the dense store (a 7.4 GB operator built once in about 10 min;
+# `solver: banded` in thin_L_extended would keep a banded results tree's 5000 d trajectories).
 scenes:
+  thin_L_long:
+    description: "Fig. 1d: the longest interface, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
+    params: {H: 100, k_on0: 3}
+    grid: {L: [10000]}
+    trajectories: 100
+    batch_size: 5
+    u_max: 1.0
+  thick_L_long:
+    description: "Fig. 3d: the longest interface, thick, k_on0 d/V = 0.6 (config/extended.yaml)"
+    params: {H: 1000, k_on0: 3}
+    grid: {L: [10000]}
+    trajectories: 100
+    batch_size: 5
+    u_max: 0.5
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
     params: {H: 100, k_on0: 3}
@@ -58,17 +68,6 @@ scenes:
     u_max: 1.0
     record: {profiles_at: [0.5, 0.75, 1.0]}
 figures:
-  size_law:
-    title: "F_S(L) out to L = 5000 d, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
-    script: slope_sensitivity.py
-    scenes: [thin_L, thin_L_long, thin_L_extended, bell_L, bell_L_extended]
-    table: true
-    options:
-      series:
-        "threshold, L = 150-1000 d (paper run)": [thin_L, thin_L_long]
-        "threshold, L = 1000-5000 d": [thin_L_extended]
-        "Bell, L = 150-1000 d": [bell_L, bell_L_extended]
-      paper_slope: [slope_thin]   # the paper check whose value is the paper's thin slope
   fronts_L:
     title: "Phase-4 fronts against L, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
     script: fronts_L.py

@@ -19,14 +19,17 @@ scenes:
     grid: {k_on0: [0, 0.3, 3, 10]}
     trajectories: 6
     batch_size: 6
-  thin_L:
-    grid: {L: [1500]}
+  thin_L:                 # three sizes inside the window rule: the slope checks and figures have a fit
+    grid: {L: [500, 1000, 1500]}
     trajectories: 6
     batch_size: 6
-  thin_L_long:            # also exercises stopping early (stop_after_peaks, re-run if too few peaks)
+  thin_L_long:            # (config/extended.yaml's scene, here a quick one) also exercises stopping early
+    description: "quick: a longer thin interface, stopping early (stop_after_peaks, re-run if too few peaks)"
+    params: {H: 100, k_on0: 3}
     grid: {L: [3000]}
     trajectories: 3
     batch_size: 3
+    u_max: 1.0
     stop_after_peaks: 20
     min_phase4_peaks: 3
   thin_profiles_L:
@@ -45,13 +48,16 @@ scenes:
     trajectories: 4
     batch_size: 4
   thick_L:
-    grid: {L: [1000]}
+    grid: {L: [1000, 1200]}
     trajectories: 4
     batch_size: 4
-  thick_L_long:
+  thick_L_long:           # (config/extended.yaml's scene, here a quick one)
+    description: "quick: a longer thick interface"
+    params: {H: 1000, k_on0: 3}
     grid: {L: [1500]}
     trajectories: 3
     batch_size: 3
+    u_max: 0.5
   thick_profiles_L:
     grid: {L: [1000, 1500], k_on0: [3]}
   defects_thin:

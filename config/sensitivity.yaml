@@ -34,7 +34,8 @@ figures:
   sensitivity:
     title: "F_S(L) slope against the open modelling choices, k_on0 d/V = 0.6"
     script: slope_sensitivity.py
-    scenes: [thin_L, thin_L_long, thin_L_dU, thin_L_window, thick_L, thick_L_long, thick_L_dU]
+    scenes: [thin_L, thin_L_dU, thin_L_window, thick_L, thick_L_dU]
+    optional_scenes: [thin_L_long, thick_L_long]   # config/extended.yaml's 1000 d points, where the run has them
     table: true
     options:
       series:              # label: pooled scenes (the thin window is u <= L, the thick u <= L/2)

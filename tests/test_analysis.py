@@ -713,3 +713,50 @@ def test_front_census_counts_fronts_per_length_and_force_per_front():
     assert b["force_per_front_over_F0T"] == pytest.approx(1.5)  # profiles without a front do not count
     assert b["share_in_fronts"] == pytest.approx(0.375) and b["breaking"] == "bell"
     assert front_census(fronts.iloc[:0], summary).empty
+
+
+# ------------------------------------------------------------------ fit windows (size_effect)
+SIZES = np.array([50.0, 75.0, 100.0, 150.0, 200.0, 300.0, 500.0])
+
+
+def test_window_slopes_of_an_exactly_linear_law_are_its_slope_everywhere():
+    from frontpile.analysis import WINDOW_COLUMNS, window_slopes
+
+    d, f0 = 10.0, 130.0
+    t = window_slopes(SIZES * d, f0 * (0.4 + 0.0073 * SIZES), f0, d, min_sizes=2)
+    assert list(t.columns) == list(WINDOW_COLUMNS)
+    n = SIZES.size
+    assert len(t) == n * (n - 1) // 2  # every window of consecutive sizes, two sizes and up
+    assert np.allclose(t["slope"], 0.0073, rtol=1e-10)
+    assert np.allclose(t.loc[t["n_sizes"] > 2, "stderr"], 0.0, atol=1e-9)
+    assert t.loc[t["n_sizes"] == 2, "stderr"].isna().all()
+    assert len(window_slopes(SIZES * d, f0 * SIZES, f0, d, min_sizes=3)) == (n - 1) * (n - 2) // 2
+
+
+def test_window_slopes_of_an_exact_log_law_match_the_closed_form():
+    """F / F_0T = a + b ln(L / d): least squares over a window is b cov(x, ln x) / var(x); between
+    neighbours it is b (ln x2 - ln x1) / (x2 - x1). Both fall with the window's position."""
+    from frontpile.analysis import fit_window, window_slopes
+
+    d, f0, b = 10.0, 130.0, 1.2
+    F = f0 * (0.3 + b * np.log(SIZES))
+    t = window_slopes(SIZES * d, F, f0, d, min_sizes=2)
+    for r in t.itertuples():
+        x = SIZES[(SIZES >= r.first_d) & (SIZES <= r.last_d)]
+        expected = b * np.cov(x, np.log(x), bias=True)[0, 1] / np.var(x)
+        assert r.slope == pytest.approx(expected, rel=1e-10), (r.first_d, r.last_d)
+    local = t[t["n_sizes"] == 2]
+    assert np.allclose(local["slope"], b * np.diff(np.log(SIZES)) / np.diff(SIZES), rtol=1e-10)
+    assert (np.diff(local["slope"]) < 0).all()
+    rule = fit_window(SIZES * d, F, f0, d, (50, 300))
+    assert (rule["first_d"], rule["last_d"], rule["n"]) == (50.0, 300.0, 6)
+    late = fit_window(SIZES * d, F, f0, d, (150, None))
+    assert late["sizes"] == [150.0, 200.0, 300.0, 500.0] and late["slope"] < rule["slope"]
+
+
+def test_fit_window_needs_two_sizes_inside():
+    from frontpile.analysis import fit_window, in_window
+
+    assert in_window([50, 300, 300.0000001, 500], (50, 300)).tolist() == [True, True, True, False]
+    with pytest.raises(ValueError, match="two distinct"):
+        fit_window([500.0, 5000.0], [1.0, 2.0], 1.0, 10.0, (100, 300))

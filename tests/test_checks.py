@@ -107,3 +107,100 @@ def test_slope_interval_follows_the_confidence_level():
     assert ratio == pytest.approx(1.959964 / 0.6744898, rel=1e-6)
     md = checks.to_markdown([r50], 0.5)
     assert "ours (50 % interval)" in md and "| slope_thin |" in md
+
+
+# ------------------------------------------------------------------ the window rule
+SIZES = np.array([50.0, 75.0, 100.0, 150.0, 200.0, 300.0, 500.0, 1000.0])
+
+
+def _size_law(scene_of=lambda x: "thin_L"):
+    """A synthetic summary: F_S / F_0T = 0.6 + 0.008 L/d up to 100 d, then 0.002 L/d more per d."""
+    x = SIZES
+    y = np.where(x <= 100, 0.6 + 0.008 * x, 1.4 + 0.002 * (x - 100))
+    return pd.DataFrame({"scene": [scene_of(v) for v in x], "L": x * 10, "d": 10.0, "F0T_pN": 130.0,
+                         "F_S": 130 * y, "F_s_mean": 130 * (y + 0.5), "n_traj_phase4": 100})
+
+
+def _expected(lo, hi):
+    from scipy import stats
+
+    s = _size_law()
+    x, y = s["L"] / s["d"], s["F_S"] / s["F0T_pN"]
+    m = (x >= lo) & (x <= hi)
+    return stats.linregress(x[m], y[m]).slope
+
+
+def _checks(**over):
+    pc = config()["paper_check"]
+    pc = {k: v for k, v in pc.items() if k in ("slope_thin", "front_size_thin", "context_slope_F_s_thin",
+                                                  "context_slope_wide_thin", "context_slope_local_thin")}
+    for k, v in over.items():
+        pc[k] = {**pc[k], **v}
+    return pc
+
+
+def _run(pc, summary, level=0.95):
+    scenes = {s: [{"L": L, "d": 10.0} for L in g["L"]] for s, g in summary.groupby("scene")}
+    run, skipped = checks.select(pc, scenes)
+    assert not skipped, skipped
+    return {r["check"]: r for r in checks.evaluate(pc, run, summary, pd.DataFrame(), level)}
+
+
+def test_window_rule_fits_over_the_configured_window_and_the_window_changes_it():
+    pc = _checks()
+    lo, hi = pc["slope_thin"]["window_d"]
+    rows = _run(pc, _size_law())
+    r = rows["slope_thin"]
+    assert r["ours"] == pytest.approx(_expected(lo, hi), rel=1e-12)
+    assert r["ours"] != pytest.approx(_expected(0, 1e9), rel=1e-3)  # not the fit over every size
+    assert f"window {lo:g}-{hi:g} d" in r["note"] and "other windows" in r["note"]
+    for start in (75, 100, 150):  # the other windows ending where the rule ends
+        assert f"{start:g}-{hi:g} d: {_expected(start, hi):.4g}" in r["note"]
+    assert f"50-1000 d: {_expected(50, 1000):.4g}" in r["note"]  # and the widest the run holds
+    rows2 = _run(_checks(slope_thin={"window_d": [150, 300]}), _size_law())
+    assert rows2["slope_thin"]["ours"] == pytest.approx(_expected(150, 300), rel=1e-12)
+    # the quantities that follow the rule follow its window too
+    assert rows2["front_size_thin"]["ours"] == pytest.approx(1 / _expected(150, 300), rel=1e-12)
+    assert rows2["context_slope_F_s_thin"]["ours"] == pytest.approx(_expected(150, 300), rel=1e-9)
+
+
+def test_front_size_is_one_over_the_slope_with_its_interval():
+    rows = _run(_checks(), _size_law())
+    s, f = rows["slope_thin"], rows["front_size_thin"]
+    assert f["ours"] == pytest.approx(1 / s["ours"], rel=1e-12)
+    assert f["ours_lo"] == pytest.approx(1 / s["ours_hi"], rel=1e-12)
+    assert f["ours_hi"] == pytest.approx(1 / s["ours_lo"], rel=1e-12)
+    assert f["holds"] == ("yes" if abs(f["ours"] / 137.0 - 1) <= 0.5 else "no")
+    assert "not an independent check" in f["rule"]
+    assert f["scenes"] == s["scenes"] == "thin_L"
+
+
+def test_optional_scenes_join_when_present_and_are_no_error_when_absent():
+    pc = _checks()
+    small = _size_law()
+    small = small[small["L"] <= 5000]  # no 1000 d point, no thin_L_long scene
+    rows = _run(pc, small)
+    assert rows["context_slope_wide_thin"]["quantity"].endswith("150-500")
+    both = _size_law(lambda x: "thin_L_long" if x == 1000 else "thin_L")
+    rows = _run(pc, both)
+    wide = rows["context_slope_wide_thin"]
+    assert wide["holds"] == "context" and wide["quantity"].endswith("150-1000")
+    assert wide["ours"] == pytest.approx(_expected(150, 1000), rel=1e-12)
+    assert wide["scenes"] == "thin_L thin_L_long"
+    assert rows["slope_thin"]["ours"] == pytest.approx(_expected(50, 300), rel=1e-12)
+    local = rows["context_slope_local_thin"]
+    assert local["holds"] == "context" and local["ours"] == pytest.approx(0.008, rel=1e-9)
+    assert local["note"].count(" d: ") == len(SIZES) - 1
+
+
+def test_a_window_with_too_few_planned_sizes_is_skipped():
+    pc = _checks()
+    run, skipped = checks.select(pc, {"thin_L": [{"L": 5000.0, "d": 10.0}, {"L": 3000.0, "d": 10.0}]})
+    assert skipped["slope_thin"] == "needs 2 values of L in the window 50-300 d, the config has 1"
+    assert skipped["front_size_thin"] == skipped["slope_thin"]
+    assert "context_slope_wide_thin" in run
+
+
+def test_slope_from_must_name_another_entry():
+    with pytest.raises(ValueError, match=r"paper_check\.f\.slope_from: 'nope'"):
+        checks.select({"f": {"kind": "front_size", "slope_from": "nope", "paper": 1.0, "tolerance": 0.1}}, {})

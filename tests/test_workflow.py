@@ -25,7 +25,7 @@ from plan import ConfigError, batches, make_plan  # noqa: E402
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 PAPER_FIGURES = {"fig1", "fig2", "fig3", "fig4", "fig5", "ed_fig1", "ed_fig2", "ed_fig3", "ed_fig4", "ed_fig5",
-                 "ed_table1"}
+                 "ed_table1", "size_law", "slope_window"}
 
 
 def load(name="config.yaml"):
@@ -95,36 +95,79 @@ def test_every_paper_figure_has_a_rule_and_scenes(full):
         assert all(plan.scenes[s] for s in fig["scenes"]), name
 
 
-def test_L_sweeps_reach_1000_d_and_F_points_use_100_trajectories(full):
+def _sizes(plan, scene):
+    return sorted(plan.points[(scene, p)].params["L"] / plan.points[(scene, p)].params["d"] for p in plan.scenes[scene])
+
+
+def test_L_sweeps_cover_the_papers_sizes_and_the_1000_d_points_are_the_extended_overlays(full):
     cfg, plan = full
+    assert _sizes(plan, "thin_L") == _sizes(plan, "bell_L") == [50, 75, 100, 150, 200, 300, 500]
+    assert _sizes(plan, "thick_L") == [100, 150, 200, 300, 500]
+    assert "thin_L_long" not in plan.scenes and "thick_L_long" not in plan.scenes
+    ecfg = validated(merged(load(), load("extended.yaml")))
+    eplan = make_plan(ecfg, ROOT / "workflow")
+    for scene in ("thin_L_long", "thick_L_long"):
+        pts = [eplan.points[(scene, p)] for p in eplan.scenes[scene]]
+        assert [p.params["L"] / p.params["d"] for p in pts] == [1000]
+        assert all(p.n_traj == 100 and p.batch_size == 5 for p in pts), scene
+    # the size-law figure and the slope checks read them where they exist, fig1 / fig3 never need them
+    assert plan.figures["size_law"]["scenes"] == ["thin_L", "bell_L"]
+    assert eplan.figures["size_law"]["scenes"] == ["thin_L", "bell_L", "thin_L_long", "thin_L_extended",
+                                                   "bell_L_extended"]
+    assert plan.checks["slope_thin"]["scenes"] == ["thin_L"]
+    assert eplan.checks["context_slope_wide_thin"]["scenes"] == ["thin_L", "thin_L_long"]
+    assert eplan.checks["front_size_thick"]["scenes"] == ["thick_L", "thick_L_long"]
     for fig in ("fig1", "fig3"):
-        Ls = [pt.params["L"] / pt.params["d"] for s in cfg["figures"][fig]["scenes"][2:] for pt in
-              (plan.points[(s, pid)] for pid in plan.scenes[s])]
-        assert max(Ls) >= 1000, fig
-    for scene in ("thin_kon", "thick_kon", "thin_L", "thick_L"):
-        stochastic = [plan.points[(scene, p)] for p in plan.scenes[scene]]
-        assert all(p.n_traj == 100 for p in stochastic if p.params["k_on0"] > 0), scene
+        assert not any(s.endswith("_long") for s in cfg["figures"][fig]["scenes"]), fig
 
 
-def test_faithful_overlay_gives_every_stochastic_F_point_100_trajectories_and_keeps_the_batches(full):
-    """config/faithful.yaml: the paper's 100 trajectories at every F_s / F_S point (the default run
-    samples L = 1000 d with 30 and the Bell scenes with 10 and 50); the default run's batches are a subset
-    of its batches, so after `make paper` it only adds batches."""
+def test_every_stochastic_F_point_runs_the_papers_100_trajectories_and_former_batches_hold(full):
+    """make paper runs the paper's counts (100 trajectories at every F_s / F_S point, the Bell scenes
+    included); the points of the former grids keep their batches (so a results tree that has them
+    runs no new job for them), and the new small points run in jobs of up to 100 trajectories."""
     cfg, plan = full
-    fcfg = validated(merged(load(), load("faithful.yaml")))
-    fplan = make_plan(fcfg, ROOT / "workflow")
-    assert fcfg.get("outdir", "results") == cfg.get("outdir", "results")
-    F_scenes = ("thin_kon", "thick_kon", "thin_L", "thin_L_long", "thick_L", "thick_L_long", "velocity", "bell_E",
-                "bell_L")
-    for scene in F_scenes:
-        pts = [fplan.points[(scene, p)] for p in fplan.scenes[scene]]
+    for scene in ("thin_kon", "thick_kon", "thin_L", "thick_L", "velocity", "bell_E", "bell_L"):
+        pts = [plan.points[(scene, p)] for p in plan.scenes[scene]]
         stochastic = [p for p in pts if p.params["k_on0"] > 0 or p.params["breaking"] == "bell"]
         assert stochastic and all(p.n_traj == 100 for p in stochastic), scene
-    short = [s for s in F_scenes if any(plan.points[(s, p)].n_traj < 100 for p in plan.scenes[s]
-                                         if plan.points[(s, p)].params["k_on0"] > 0)]
-    assert short, "the default run samples some F points with fewer trajectories (else drop the overlay)"
-    for key, pt in plan.points.items():
-        assert set(pt.batches) <= set(fplan.points[key].batches), key
+    former = {("thin_L", L): 50 for L in (1500, 3000, 5000)} | {("thick_L", L): 50 for L in (3000, 5000)}
+    former |= {("bell_L", L): 5 for L in (1500, 3000, 5000)}
+    for (scene, L), size in former.items():
+        assert plan.points[(scene, f"L~{L}")].batch_size == size, (scene, L)
+    assert all(plan.points[("bell_E", p)].batch_size == 50 for p in plan.scenes["bell_E"])
+    assert [plan.points[("thin_L", f"L~{L}")].batch_size for L in (500, 750, 1000, 2000)] == [100, 100, 100, 50]
+    assert plan.points[("bell_L", "L~2000")].batch_size == 25
+
+
+def test_batch_sizes_entries_match_by_value_and_name_unknown_parameters():
+    cfg = merged(load(), {"scenes": {"thin_L": {"batch_sizes": [{"L": [500.0, 3000], "batch_size": 7}]}}})
+    plan = make_plan(validated(cfg))
+    assert [plan.points[("thin_L", f"L~{L}")].batch_size for L in (500, 750, 3000)] == [7, 50, 7]
+    assert plan.points[("thin_L", "L~500")].batches[:2] == ["0-6", "7-13"]
+    bad = merged(load(), {"scenes": {"thin_L": {"batch_sizes": [{"LL": [500], "batch_size": 7}]}}})
+    with pytest.raises(ConfigError, match=r"scenes\.thin_L\.batch_sizes\[0\]\.LL: unknown parameter"):
+        make_plan(validated(bad))
+
+
+def test_optional_scenes_are_scenes_of_some_config_file():
+    """An optional scene that no file in config/ defines would be a typo that is silently never drawn."""
+    defined = set()
+    for f in (ROOT / "config").glob("*.yaml"):
+        defined |= set((yaml.safe_load(f.read_text()) or {}).get("scenes") or {})
+    for f in (ROOT / "config").glob("*.yaml"):
+        c = yaml.safe_load(f.read_text()) or {}
+        for where in ("figures", "paper_check"):
+            for name, spec in (c.get(where) or {}).items():
+                unknown = set(spec.get("optional_scenes") or []) - defined
+                assert not unknown, f"{f.name}: {where}.{name}.optional_scenes: {sorted(unknown)}"
+
+
+def test_a_figure_may_name_a_series_scene_that_is_only_optional(full):
+    cfg, plan = full
+    assert "thin_L_long" not in plan.figures["size_law"]["scenes"]
+    bad = merged(load(), {"figures": {"size_law": {"options": {"series": {"threshold": ["thin_L", "thin_kon"]}}}}})
+    with pytest.raises(ConfigError, match=r"figures\.size_law\.options\.series\.threshold: scene\(s\) thin_kon"):
+        make_plan(validated(bad))
 
 
 def test_sensitivity_overlay_adds_its_scenes_and_figure_and_keeps_the_paper_run(full):
@@ -142,7 +185,8 @@ def test_sensitivity_overlay_adds_its_scenes_and_figure_and_keeps_the_paper_run(
     assert {v.params["L"] for v in added.values()} >= {1500, 10000} and all(v.n_traj == 20 for v in added.values())
     fig = scfg["figures"]["sensitivity"]
     assert fig["table"] is True and set(fig["options"]["series"]) and fig["options"]["paper_slope"]
-    assert all(cfg["figures"][f].get("table") is False for f in cfg["figures"])  # schema default
+    assert all(cfg["figures"][f].get("table") is False for f in cfg["figures"]  # schema default
+               if f not in ("size_law", "slope_window"))
     bad = merged(load(), load("sensitivity.yaml"))
     bad["figures"]["sensitivity"]["options"]["series"]["u <= L"] = ["thin_L_dU", "thin_kon"]
     with pytest.raises(ConfigError, match=r"figures\.sensitivity\.options\.series\.u <= L: scene\(s\) thin_kon"):
@@ -256,7 +300,7 @@ def test_bad_config_stops_before_any_job(workdir, case):
 
 
 def test_quick_and_full_dags_build(workdir):
-    for args in ([], ["--configfile", "config/quick.yaml"], ["--configfile", "config/faithful.yaml"],
+    for args in ([], ["--configfile", "config/quick.yaml"], ["--configfile", "config/extended.yaml"],
                  ["--configfile", "config/sensitivity.yaml"]):
         res = snakemake(workdir, "--dry-run", "--quiet", "rules", *args)
         assert res.returncode == 0, res.stderr[-3000:]

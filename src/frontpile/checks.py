@@ -5,12 +5,20 @@ Where things live
 * **Values**: every paper value, tolerance and scene list is written once, in the config
   (``config/config.yaml``, key ``paper_check``)::
 
-      slope_thin: {kind: slope, scenes: [thin_L, thin_L_long], paper: <the slope>, tolerance: 0.3}
-      context_slope_F_s_thin: {kind: slope_largest_peak, scenes: [...], paper_from: slope_thin, ...}
+      slope_thin: {kind: slope, scenes: [thin_L], optional_scenes: [thin_L_long], window_d: [50, 300],
+                   paper: <the slope>, tolerance: 0.3}
+      front_size_thin: {kind: front_size, slope_from: slope_thin, paper: <1 / the slope>, ...}
 
   ``kind`` names the rule (default: the entry's own name); ``paper`` is the paper's number (or
-  its words, for a trend); ``paper_from`` reuses another entry's ``paper``; further keys are the
-  rule's options (e.g. ``kon_dv``).  Figures and captions read the same values
+  its words, for a trend); ``paper_from`` reuses another entry's ``paper``; ``optional_scenes``
+  are read whenever the config has them (an overlay's); ``slope_from`` takes another entry's
+  scenes, optional scenes and ``window_d`` where the entry sets none (:func:`resolve`); further
+  keys are the rule's options (e.g. ``kon_dv``; ``context: true`` makes a slope a context row).
+
+* **The window rule**: a slope of F / F_0T against L / d is fitted over the sizes inside the
+  entry's ``window_d`` (``[first, last]`` in L / d, ``null`` open;
+  :func:`frontpile.analysis.fit_window`); its note gives the slope over the other windows ending
+  at the same size and over the widest window the run holds.  Figures and captions read the same values
   (:func:`paper_value`; captions through ``snakemake.config``).
 * **Rules**: one function per kind here, registered with :func:`register`, with a ``needs``
   function that tells from the planned points alone whether the config can feed it.  A new check
@@ -40,8 +48,8 @@ import pandas as pd
 
 from . import analysis
 
-__all__ = ["COLUMNS", "NotEvaluable", "Context", "REGISTRY", "register", "paper_value", "select", "evaluate",
-           "skipped_rows", "to_markdown"]
+__all__ = ["COLUMNS", "NotEvaluable", "Context", "REGISTRY", "register", "paper_value", "resolve", "select",
+           "evaluate", "skipped_rows", "to_markdown"]
 
 #: Columns of the check table, in order.
 COLUMNS = ("check", "quantity", "paper", "ours", "ours_lo", "ours_hi", "tolerance", "rule", "holds", "scenes",
@@ -85,6 +93,30 @@ def paper_value(name: str, checks: Mapping):
     return checks[name]["paper"]
 
 
+def resolve(checks: Mapping) -> dict:
+    """The checks with ``slope_from`` followed: scenes, optional scenes and window taken from there.
+
+    Raises ``ValueError`` naming the entry when ``slope_from`` names no entry or the entry has no scenes.
+    """
+    out = {}
+    for name, spec in checks.items():
+        spec = dict(spec)
+        src = spec.get("slope_from")
+        if src is not None:
+            if src not in checks or src == name:
+                raise ValueError(f"config: paper_check.{name}.slope_from: {src!r} is not another paper_check entry")
+            base = checks[src]
+            spec.setdefault("scenes", list(base.get("scenes") or []))
+            if not spec.get("optional_scenes"):
+                spec["optional_scenes"] = list(base.get("optional_scenes") or [])
+            if "window_d" in base:
+                spec.setdefault("window_d", list(base["window_d"]))
+        if not spec.get("scenes"):
+            raise ValueError(f"config: paper_check.{name}: no scenes (give scenes or slope_from)")
+        out[name] = spec
+    return out
+
+
 # ------------------------------------------------------------------------------------ selection
 def select(checks: Mapping, scenes: Mapping[str, list]) -> tuple[dict, dict]:
     """Split the configured checks into (to run, skipped: name -> reason).
@@ -96,13 +128,20 @@ def select(checks: Mapping, scenes: Mapping[str, list]) -> tuple[dict, dict]:
     scenes : mapping
         Scene name -> the parameter dicts of its planned points (every scene of the config).
 
+    Returns
+    -------
+    tuple of dict
+        The checks to run (after :func:`resolve`, ``scenes`` holding the optional scenes the
+        config has too) and the skipped ones with the reason.
+
     Raises
     ------
     ValueError
         For an unknown ``kind`` or a missing paper value, naming the entry.
     """
     run, skipped = {}, {}
-    for name, spec in checks.items():
+    resolved = resolve(checks)
+    for name, spec in resolved.items():
         kind = kind_of(name, spec)
         if kind not in REGISTRY:
             raise ValueError(f"config: paper_check.{name}: unknown kind {kind!r} (known: {', '.join(REGISTRY)})")
@@ -114,7 +153,10 @@ def select(checks: Mapping, scenes: Mapping[str, list]) -> tuple[dict, dict]:
         if missing:
             skipped[name] = f"scene(s) {', '.join(missing)} not in this config"
             continue
-        reason = REGISTRY[kind].needs([p for s in spec["scenes"] for p in scenes[s]], spec)
+        present = [*spec["scenes"], *(s for s in spec.get("optional_scenes") or []
+                                        if s in scenes and s not in spec["scenes"])]
+        spec = {**spec, "scenes": present}
+        reason = REGISTRY[kind].needs([p for s in present for p in scenes[s]], spec)
         if reason:
             skipped[name] = reason
         else:
@@ -150,6 +192,21 @@ def _need_defects(points, spec):
 
 
 _need_k0 = _need(1, "k_on0", lambda p: p["k_on0"] == 0, " equal to 0")
+
+
+def _window_text(window) -> str:
+    lo, hi = window or (None, None)
+    return f"{'smallest' if lo is None else f'{lo:g}'}-{'largest' if hi is None else f'{hi:g}'} d"
+
+
+def _need_window(points, spec):
+    from .analysis import in_window
+
+    window = spec.get("window_d")
+    sizes = {p["L"] / p["d"] for p in points}
+    n = int(in_window(sorted(sizes), window).sum()) if sizes else 0
+    where = f" in the window {_window_text(window)}" if window and any(v is not None for v in window) else ""
+    return None if n >= 2 else f"needs 2 values of L{where}, the config has {n}"
 
 
 # ------------------------------------------------------------------------------------ evaluation
@@ -201,9 +258,10 @@ def evaluate(checks: Mapping, run: Mapping, summary: pd.DataFrame, fronts: pd.Da
 
 def skipped_rows(checks: Mapping, skipped: Mapping[str, str]) -> list[dict]:
     """One row per skipped check (holds = skipped, the reason in rule)."""
+    resolved = resolve(checks)
     return [{"check": name, "quantity": "-", "paper": paper_value(name, checks), "ours": np.nan, "ours_lo": np.nan,
              "ours_hi": np.nan, "tolerance": checks[name]["tolerance"], "rule": f"skipped: {reason}",
-             "holds": "skipped", "scenes": " ".join(checks[name]["scenes"]), "note": ""}
+             "holds": "skipped", "scenes": " ".join(resolved[name]["scenes"]), "note": ""}
             for name, reason in skipped.items()]
 
 
@@ -289,38 +347,106 @@ def saturation(c: Context):
 
 
 def _fitted_slope(c: Context, column: str):
+    """(rows in the entry's window, the window fit, its interval, every row with a finite ``column``)."""
     s = c.scene()
-    s = s[np.isfinite(s[column])]
-    if (s["L"] / s["d"]).nunique() < 2:
-        raise NotEvaluable(f"fewer than two L with a finite {column}")
-    fit = analysis.fit_shear_off_vs_L(s["L"], s[column], s["F0T_pN"], s["d"])
-    return s, fit, analysis.normal_interval(fit["slope"], fit["stderr"], c.confidence_level)
+    s = s[np.isfinite(s[column])].sort_values("L")
+    w = s[analysis.in_window(s["L"] / s["d"], c.spec.get("window_d"))]
+    if (w["L"] / w["d"]).nunique() < 2:
+        raise NotEvaluable(f"fewer than two L with a finite {column} in the window {_window_text(c.spec.get('window_d'))}")
+    fit = analysis.fit_window(w["L"], w[column], w["F0T_pN"], w["d"])
+    return w, fit, analysis.normal_interval(fit["slope"], fit["stderr"], c.confidence_level), s
 
 
-@register("slope", _need(2, "L"))
+def _sizes(x) -> str:
+    return ", ".join(f"{v:g}" for v in x)
+
+
+def _other_windows(s: pd.DataFrame, column: str, fit: dict) -> str:
+    """The slope over the windows ending where the rule's ends (>= 3 sizes), and over every size run."""
+    table = analysis.window_slopes(s["L"], s[column], s["F0T_pN"], s["d"], min_sizes=3)
+    ending = table[np.isclose(table["last_d"], fit["last_d"]) & ~np.isclose(table["first_d"], fit["first_d"])]
+    widest = table[np.isclose(table["first_d"], table["first_d"].min()) & np.isclose(table["last_d"],
+                                                                                     table["last_d"].max())]
+    parts = [f"{r.first_d:g}-{r.last_d:g} d: {r.slope:.4g} ± {r.stderr:.2g}"
+             for r in pd.concat([ending, widest]).drop_duplicates(["first_d", "last_d"]).itertuples()
+             if not (np.isclose(r.first_d, fit["first_d"]) and np.isclose(r.last_d, fit["last_d"]))]
+    return "; other windows (slope ± standard error): " + ("; ".join(parts) if parts else "none of 3 sizes or more")
+
+
+def _slope_note(fit, w, s, column, paper) -> str:
+    return (f"window {fit['first_d']:g}-{fit['last_d']:g} d (L/d = {_sizes(fit['sizes'])}); "
+            f"front size 1/slope = {fit['front_size_d']:.0f} d (paper {1 / paper:.0f} d); r = {fit['r']:.3f}; "
+            f"intercept {fit['intercept']:.2f}; trajectories {', '.join(str(int(n)) for n in w['n_traj_phase4'])}"
+            + _other_windows(s, column, fit))
+
+
+@register("slope", _need_window)
 def slope(c: Context):
-    s, fit, (lo, hi) = _fitted_slope(c, "F_S")
+    """The slope of F_S / F_0T against L / d over the entry's window (``context: true``: a context row)."""
+    w, fit, (lo, hi), s = _fitted_slope(c, "F_S")
     paper = float(c.paper)
-    c.add("slope of F_S / F_0T against L / d, k_on0 d/V = 0.6", fit["slope"], lo, hi,
-          rule=f"|ours / paper - 1| <= {c.tol:g}", holds=_ratio_holds(fit["slope"], paper, c.tol),
-          note=(f"front size 1/slope = {fit['front_size_d']:.0f} d (paper {1 / paper:.0f} d); r = {fit['r']:.3f}; "
-                f"intercept {fit['intercept']:.2f}; L/d = {', '.join(f'{v:g}' for v in s['L'] / s['d'])}; "
-                f"trajectories {', '.join(str(int(n)) for n in s['n_traj_phase4'])}"))
+    within = _ratio_holds(fit["slope"], paper, c.tol)
+    if c.spec.get("context"):
+        rule = (f"context, not a stated number: the window {_window_text(c.spec.get('window_d'))}; ours / paper = "
+                f"{fit['slope'] / paper:.2f}, {'inside' if within else 'outside'} +-{c.tol:g}")
+        holds = "context"
+    else:
+        rule, holds = f"|ours / paper - 1| <= {c.tol:g} (window rule {_window_text(c.spec.get('window_d'))})", within
+    c.add(f"slope of F_S / F_0T against L / d, k_on0 d/V = 0.6, L/d = {fit['first_d']:g}-{fit['last_d']:g}",
+          fit["slope"], lo, hi, rule=rule, holds=holds, note=_slope_note(fit, w, s, "F_S", paper))
 
 
-@register("slope_largest_peak", _need(2, "L"))
+@register("front_size", _need_window)
+def front_size(c: Context):
+    """The paper's front size, 1 / slope of the window rule (follows from the slope: not independent)."""
+    w, fit, (lo, hi), s = _fitted_slope(c, "F_S")
+    paper = float(c.paper)
+    size = fit["front_size_d"]
+    size_lo = 1 / hi if hi > 0 else np.nan
+    size_hi = 1 / lo if lo > 0 else np.inf
+    c.add(f"front size 1 / slope of F_S / F_0T against L / d (d), L/d = {fit['first_d']:g}-{fit['last_d']:g}",
+          size, size_lo, size_hi,
+          rule=(f"|ours / paper - 1| <= {c.tol:g}; follows from {c.spec.get('slope_from', 'the slope')} "
+                f"(same fit), not an independent check"),
+          holds=bool(size > 0 and _ratio_holds(size, paper, c.tol)),
+          note=(f"slope {fit['slope']:.4g} ({lo:.4g} to {hi:.4g}) over L/d = {_sizes(fit['sizes'])}; "
+                f"interval 1 / the slope's interval"))
+
+
+@register("slope_largest_peak", _need_window)
 def slope_largest_peak(c: Context):
     """Context, not a stated number: the paper's slope against another reading of 'the average of
     the peak forces in Phase 4', the mean over trajectories of each one's largest Phase-4 peak."""
-    s, fit, (lo, hi) = _fitted_slope(c, "F_s_mean")
+    w, fit, (lo, hi), s = _fitted_slope(c, "F_s_mean")
     ratio = fit["slope"] / float(c.paper)
-    c.add("context: slope of F_s / F_0T (mean largest Phase-4 peak) against L / d, k_on0 d/V = 0.6",
+    c.add("context: slope of F_s / F_0T (mean largest Phase-4 peak) against L / d, k_on0 d/V = 0.6, "
+          f"L/d = {fit['first_d']:g}-{fit['last_d']:g}",
           fit["slope"], lo, hi,
           rule=(f"context, not a stated number: the paper's slope read as one of the mean largest peak; "
                 f"ours / paper = {ratio:.2f}, {'inside' if abs(ratio - 1) <= c.tol else 'outside'} +-{c.tol:g}"),
           holds="context",
           note=(f"r = {fit['r']:.3f}; F_s/F_0T = "
-                + ", ".join(f"{v:.2f} at {L / d:g} d" for v, L, d in zip(s["F_s_mean"] / s["F0T_pN"], s["L"], s["d"]))))
+                + ", ".join(f"{v:.2f} at {L / d:g} d" for v, L, d in zip(s["F_s_mean"] / s["F0T_pN"], s["L"], s["d"]))
+                + _other_windows(s, "F_s_mean", fit)))
+
+
+@register("slope_local", _need_window)
+def slope_local(c: Context):
+    """Context: the local slope of F_S / F_0T against L / d between neighbouring sizes."""
+    s = c.scene()
+    s = s[np.isfinite(s["F_S"])].sort_values("L")
+    s = s[analysis.in_window(s["L"] / s["d"], c.spec.get("window_d"))]
+    local = analysis.window_slopes(s["L"], s["F_S"], s["F0T_pN"], s["d"], min_sizes=2).query("n_sizes == 2")
+    if local.empty:
+        raise NotEvaluable("fewer than two L with a finite F_S")
+    paper = float(c.paper)
+    first, last = local.iloc[0], local.iloc[-1]
+    c.add(f"context: local slope of F_S / F_0T against L / d between neighbours, first pair "
+          f"{first['first_d']:g}-{first['last_d']:g} d", float(first["slope"]),
+          rule=(f"context, not a stated number: ours / paper = {first['slope'] / paper:.2f} at the smallest sizes, "
+                f"{last['slope'] / paper:.2f} at the largest ({last['first_d']:g}-{last['last_d']:g} d)"),
+          holds="context",
+          note="local slopes: " + "; ".join(f"{r.first_d:g}-{r.last_d:g} d: {r.slope:.4g}" for r in local.itertuples()))
 
 
 def _closed_form_note(z, lam, paper) -> str:
@@ -336,8 +462,9 @@ def _closed_form_note(z, lam, paper) -> str:
     return note
 
 
-@register("front_size", _need_k0)
-def front_size(c: Context):
+@register("front_size_static", _need_k0)
+def front_size_static(c: Context):
+    """Context: the extent of the single static front without re-attachment (ED Figs. 1 and 2)."""
     z = c.scene().query("k_on0 == 0").iloc[0]
     fr = c.fronts
     f = fr[(fr["scene"] == z["scene"]) & (fr["point"] == z["point"]) & (fr["label"] == "profile")]
@@ -347,8 +474,10 @@ def front_size(c: Context):
     paper, d = float(c.paper), z["d"]
     size = f["front_length_max_nm"] / d
     lam = f.get("front_decay_nm", np.nan)
-    c.add("size of the single front without re-attachment (d)", size,
-          rule=f"|ours / paper - 1| <= {c.tol:g} (paper: 'close to' 1/slope)", holds=_ratio_holds(size, paper, c.tol),
+    within = _ratio_holds(size, paper, c.tol)
+    c.add("context: size of the single front without re-attachment (d)", size,
+          rule=(f"context, not a stated number (the paper's front size is 1 / slope): ours / paper = "
+                f"{size / paper:.2f}, {'inside' if within else 'outside'} +-{c.tol:g}"), holds="context",
           note=(f"at u/L = {f['u_over_L']:.3g}, {int(f['n_fronts'])} front(s); extent where f >= 0.05 f_b "
                 f"({f.get('front_length_max_1pc_nm', np.nan) / d:.0f} d where f >= 0.01 f_b); tail decay length "
                 f"{lam / d:.1f} d{_closed_form_note(z, lam, paper)}"))

@@ -8,7 +8,13 @@ A *scene* is a set of parameter *points*: the Cartesian product of its ``grid`` 
 the scene's swept parameters, written canonically (``snakemake.utils.Paramspace`` pattern
 ``name~value_name~value``; 1 and 1.0 are both ``1``, so they are one point).  Every point is
 validated by :func:`frontpile.make_params` before any job exists.  The paper checks are split here
-into those to run and those the config cannot feed (:func:`frontpile.checks.select`).
+into those to run and those the config cannot feed (:func:`frontpile.checks.select`).  A figure's
+(or check's) ``optional_scenes`` join its ``scenes`` where the config has them (``Plan.figures``:
+the registry with each figure's scenes so resolved).
+
+A point runs in batches of its scene's ``batch_size``, or of the first ``batch_sizes`` entry whose
+parameter values it takes (so points added to a scene can run in larger jobs while the existing
+points keep their batches).
 
 The store of the exact engine (``solver``: top level, or per scene; :mod:`frontpile.solver`) is
 resolved here per point (:func:`frontpile.solver.choose_solver`: ``auto`` -> ``dense`` or
@@ -89,6 +95,7 @@ class Plan:
     geometries: dict  # geometry id -> parameter dict of the geometry
     checks: dict = dataclasses.field(default_factory=dict)  # paper checks to run: name -> config entry
     checks_skipped: dict = dataclasses.field(default_factory=dict)  # name -> why it is skipped
+    figures: dict = dataclasses.field(default_factory=dict)  # registry, optional scenes resolved
 
     def table(self) -> pd.DataFrame:
         rows = []
@@ -164,6 +171,27 @@ def _scene_points(name: str, scene: dict, model: dict) -> list[tuple[dict, dict]
     return out
 
 
+def _same_value(value, wanted) -> bool:
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        try:
+            return math.isclose(float(value), float(wanted), rel_tol=1e-12, abs_tol=0.0)
+        except (TypeError, ValueError):
+            return False
+    return str(value) == str(wanted)
+
+
+def _batch_size_of(name: str, scene: dict, p) -> int:
+    """The batch size of point ``p``: the first ``batch_sizes`` entry it matches, else ``batch_size``."""
+    for i, entry in enumerate(scene.get("batch_sizes") or []):
+        where = {k: v for k, v in entry.items() if k != "batch_size"}
+        for key in where:
+            if key not in PARAMETERS:
+                raise ConfigError(f"config: scenes.{name}.batch_sizes[{i}].{key}: unknown parameter")
+        if all(any(_same_value(getattr(p, k), v) for v in vals) for k, vals in where.items()):
+            return int(entry["batch_size"])
+    return int(scene.get("batch_size", 25))
+
+
 def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
     """Expand every scene of a (schema-validated) config; raise :class:`ConfigError` on nonsense."""
     model = dict(config.get("model") or {})
@@ -209,7 +237,7 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
             geometries[geo] = {n: getattr(p, n) for n in GEOMETRY} | ({} if kind == "dense" else {"solver": kind})
             points[(name, pid)] = Point(
                 scene=name, point=pid, swept=dict(row), params=p.as_dict(), canon=canon, geometry=geo,
-                n_traj=n_traj, batch_size=int(scene.get("batch_size", 25)), solver=kind,
+                n_traj=n_traj, batch_size=_batch_size_of(name, scene, p), solver=kind,
             )
             scenes[name].append(pid)
         for k, v in (scene.get("record") or {}).items():
@@ -225,17 +253,20 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
                 raise ConfigError(f"config: {kind}.{key}.scenes: unknown scene {s!r} "
                                   f"(known: {', '.join(scenes_cfg)})")
 
+    figures = {}
     for fig, spec in config["figures"].items():
         _known("figures", fig, spec["scenes"])
+        optional = [s for s in spec.get("optional_scenes") or [] if s in scenes_cfg and s not in spec["scenes"]]
+        figures[fig] = {**spec, "scenes": [*spec["scenes"], *optional]}
         series = (spec.get("options") or {}).get("series") or {}
         if not isinstance(series, dict):
             raise ConfigError(f"config: figures.{fig}.options.series: expected a mapping label -> [scene, ...]")
         for label, names in series.items():
             names = [names] if isinstance(names, str) else list(names)
-            outside = [s for s in names if s not in spec["scenes"]]
+            outside = [s for s in names if s not in spec["scenes"] and s not in (spec.get("optional_scenes") or [])]
             if outside:
                 raise ConfigError(f"config: figures.{fig}.options.series.{label}: scene(s) {', '.join(outside)} "
-                                  f"not among the figure's scenes")
+                                  f"not among the figure's scenes or optional_scenes")
         for check in (spec.get("options") or {}).get("paper_slope") or []:
             if check not in (config.get("paper_check") or {}):
                 raise ConfigError(f"config: figures.{fig}.options.paper_slope: {check!r} is not a paper_check entry")
@@ -255,7 +286,8 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
         run, skipped = checks.select(config.get("paper_check") or {}, by_scene)
     except ValueError as e:
         raise ConfigError(str(e)) from None
-    return Plan(points=points, scenes=scenes, geometries=geometries, checks=run, checks_skipped=skipped)
+    return Plan(points=points, scenes=scenes, geometries=geometries, checks=run, checks_skipped=skipped,
+                figures=figures)
 
 
 def fmt_seconds(s: float) -> str:

@@ -32,7 +32,7 @@ PLAN = make_plan(config, WORKFLOW_DIR)
 config["provenance"] = provenance()
 R = config["outdir"].rstrip("/")
 SCENES = config["scenes"]
-FIGURES = config["figures"]
+FIGURES = PLAN.figures  # the registry, each figure's optional_scenes resolved against this config
 
 
 wildcard_constraints:

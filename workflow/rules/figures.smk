@@ -10,10 +10,13 @@ from frontpile import checks  # noqa: E402
 
 
 def _paper_values(spec):
-    """{check: {paper, scenes}} of the checks a figure names in options.paper_slope (config paper_check)."""
+    """{check: {paper, scenes, window_d}} of the checks a figure names in options.paper_slope (config
+    paper_check; scenes: the check's own and its optional ones; window_d: its window rule, if any)."""
     names = (spec.get("options") or {}).get("paper_slope") or []
-    pc = config["paper_check"]
-    return {n: {"paper": checks.paper_value(n, pc), "scenes": list(pc[n]["scenes"])} for n in names}
+    pc = checks.resolve(config["paper_check"])
+    return {n: {"paper": checks.paper_value(n, pc),
+                "scenes": [*pc[n]["scenes"], *(s for s in pc[n].get("optional_scenes") or [] if s in SCENES)],
+                **({"window_d": list(pc[n]["window_d"])} if "window_d" in pc[n] else {})} for n in names}
 
 
 def _figure_rule(name, spec):

@@ -126,6 +126,23 @@ $defs:
         default: 25
         description: trajectories per job; batch j holds seeds j*batch_size ... (fixed, so raising
           `trajectories` only adds batches)
+      batch_sizes:
+        type: array
+        default: []
+        description: >-
+          other batch sizes for some points: each entry lists parameter values ({L: [500, 750]}) and
+          the batch_size of the points that take them (the first entry that matches wins; an overlay
+          that changes the grid may leave an entry matching nothing)
+        items:
+          type: object
+          required: [batch_size]
+          minProperties: 2
+          properties:
+            batch_size: {type: integer, minimum: 1}
+          additionalProperties:
+            type: array
+            minItems: 1
+            items: {type: [number, string]}
       u_max:
         type: number
         exclusiveMinimum: 0
@@ -192,10 +209,13 @@ $defs:
   check:
     type: object
     additionalProperties: false
-    required: [scenes, tolerance]
+    required: [tolerance]
     oneOf:
       - required: [paper]
       - required: [paper_from]
+    anyOf:
+      - required: [scenes]
+      - required: [slope_from]
     properties:
       kind:
         type: string
@@ -205,6 +225,30 @@ $defs:
         minItems: 1
         items: {type: string}
         description: scenes the check reads (a check whose scenes the config lacks is skipped)
+      optional_scenes:
+        type: array
+        default: []
+        items: {type: string}
+        description: >-
+          scenes the check also reads whenever the config has them (an overlay's); absent ones are
+          no error and no reason to skip
+      slope_from:
+        type: string
+        description: >-
+          a slope check whose scenes, optional_scenes and window_d this one takes where it does not
+          set its own (front sizes, the F_s reading of the slope)
+      window_d:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: [number, "null"]}
+        description: >-
+          the fit window of a slope, [first, last] L / d inclusive; null = the scene's smallest /
+          largest size (slope rules; the window rule of docs/model.md)
+      context:
+        type: boolean
+        default: false
+        description: a context row (holds = context), not a number the paper states
       paper:
         type: [number, string]
         description: the paper's value (in the unit of the check's quantity) or its words for a trend
@@ -234,6 +278,13 @@ $defs:
         minItems: 1
         items: {type: string}
         description: scenes whose data the figure draws (each must exist under `scenes`)
+      optional_scenes:
+        type: array
+        default: []
+        items: {type: string}
+        description: >-
+          scenes the figure also draws whenever the config has them (an overlay's, e.g.
+          config/extended.yaml); each must be a scene of some file in config/ (tests/test_workflow.py)
       title: {type: string}
       select:
         type: object

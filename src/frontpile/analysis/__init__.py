@@ -7,7 +7,7 @@ module             what it defines
 ``peaks``          stick-slip peaks, per-trajectory statistics, the shear-off force
 ``bootstrap``      the one confidence-interval method (BCa), per-point seeds, fit CIs
 ``fronts``         adhesive fronts in a force profile, their tail decay length
-``size_effect``    the linear fit of F_S / F_0T against L / d, slope tables
+``size_effect``    the linear fit of F_S / F_0T against L / d, fit windows, slope tables
 ``theory``         closed forms: Kendall's force, the shear-lag length
 ``summary``        a scene's batch tables -> its summary and fronts tables
 =================  ==================================================================
@@ -23,7 +23,8 @@ from .bootstrap import METHOD, bootstrap_ci, mean_ci, normal_interval, point_see
 from .fronts import FRONT_COLUMNS, count_fronts, find_fronts, front_decay_length
 from .peaks import PEAK_COLUMNS, default_prominence, find_peaks_F, phase4_peak_summary, shear_off, trajectory_stats
 from .phase4 import mean_over_u, phase4_onset
-from .size_effect import SLOPE_COLUMNS, SLOPE_STATISTICS, SPLIT, fit_shear_off_vs_L, series_groups, slope_table
+from .size_effect import (SLOPE_COLUMNS, SLOPE_STATISTICS, SPLIT, WINDOW_COLUMNS, fit_shear_off_vs_L, fit_window,
+                          in_window, series_groups, slope_table, window_slopes)
 from .summary import CENSUS_COLUMNS, front_census, fronts_table, summary_table
 from .theory import kendall_force, shear_lag_length
 
@@ -47,6 +48,10 @@ __all__ = [
     "count_fronts",
     "front_decay_length",
     "fit_shear_off_vs_L",
+    "fit_window",
+    "in_window",
+    "window_slopes",
+    "WINDOW_COLUMNS",
     "SPLIT",
     "SLOPE_STATISTICS",
     "SLOPE_COLUMNS",

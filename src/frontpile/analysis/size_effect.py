@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["SPLIT", "SLOPE_STATISTICS", "SLOPE_COLUMNS", "fit_shear_off_vs_L", "series_groups", "slope_table"]
+__all__ = ["SPLIT", "SLOPE_STATISTICS", "SLOPE_COLUMNS", "WINDOW_COLUMNS", "fit_shear_off_vs_L", "in_window",
+           "fit_window", "window_slopes", "series_groups", "slope_table"]
 
 
 def fit_shear_off_vs_L(L, F_S, F0T, d) -> dict:
@@ -60,6 +61,83 @@ def fit_shear_off_vs_L(L, F_S, F0T, d) -> dict:
         "n": int(xs.size),
         "front_size_d": float(1.0 / res.slope) if res.slope != 0 else float("inf"),
     }
+
+
+# --------------------------------------------------------------------------------------------------
+# Fit windows
+# --------------------------------------------------------------------------------------------------
+#: Columns of :func:`window_slopes`.
+WINDOW_COLUMNS = ("first_d", "last_d", "n_sizes", "n", "slope", "stderr", "intercept", "r")
+
+
+def in_window(x, window_d) -> np.ndarray:
+    """Mask of sizes ``x`` (L / d) inside ``window_d = (first, last)``, inclusive; ``None`` is open."""
+    x = np.asarray(x, dtype=float)
+    lo, hi = (window_d or (None, None))
+    lo = -np.inf if lo is None else float(lo)
+    hi = np.inf if hi is None else float(hi)
+    tol = 1e-9 * np.maximum(1.0, np.abs(x))
+    return (x >= lo - tol) & (x <= hi + tol)
+
+
+def fit_window(L, F_S, F0T, d, window_d=(None, None)) -> dict:
+    """:func:`fit_shear_off_vs_L` over the sizes inside ``window_d`` (see :func:`in_window`).
+
+    Returns the fit's dict plus ``first_d`` and ``last_d``, the smallest and largest size used, and
+    ``sizes`` (the distinct sizes used, ascending).  Raises ``ValueError`` for fewer than two sizes.
+
+    >>> fit = fit_window([500, 1000, 3000, 10000], [1.5, 2.0, 4.0, 99.0], 1.0, 10.0, (None, 300))
+    >>> round(fit["slope"], 6), fit["first_d"], fit["last_d"], fit["n"]
+    (0.01, 50.0, 300.0, 3)
+    """
+    L, F_S, F0T, d = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (L, F_S, F0T, d)))
+    x = (L / d).reshape(-1)
+    ok = in_window(x, window_d) & np.isfinite(x) & np.isfinite(F_S.reshape(-1))
+    fit = fit_shear_off_vs_L(L.reshape(-1)[ok], F_S.reshape(-1)[ok], F0T.reshape(-1)[ok], d.reshape(-1)[ok])
+    sizes = np.unique(x[ok])
+    return {**fit, "first_d": float(sizes[0]), "last_d": float(sizes[-1]), "sizes": [float(v) for v in sizes]}
+
+
+def window_slopes(L, F_S, F0T, d, min_sizes: int = 3):
+    """The fitted slope over every window of consecutive sizes with at least ``min_sizes`` sizes.
+
+    Parameters
+    ----------
+    L, F_S, F0T, d : array_like
+        As :func:`fit_shear_off_vs_L` (several rows may share a size; non-finite rows are dropped).
+    min_sizes : int
+        Smallest number of distinct sizes in a window (2 adds the local slopes between neighbours).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per window, columns :data:`WINDOW_COLUMNS` (``n_sizes`` distinct sizes, ``n`` rows
+        fitted; ``stderr`` is NaN for a two-size window), ordered by ``first_d`` then ``last_d``.
+
+    Examples
+    --------
+    >>> w = window_slopes([500, 1000, 1500], [2.0, 3.0, 4.0], 1.0, 10.0, min_sizes=2)
+    >>> w[["first_d", "last_d", "n_sizes"]].to_numpy().tolist()
+    [[50.0, 100.0, 2.0], [50.0, 150.0, 3.0], [100.0, 150.0, 2.0]]
+    >>> [round(v, 6) for v in w["slope"]]
+    [0.02, 0.02, 0.02]
+    """
+    import pandas as pd
+
+    L, F_S, F0T, d = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (L, F_S, F0T, d)))
+    L, F_S, F0T, d = (a.reshape(-1) for a in (L, F_S, F0T, d))
+    x = L / d
+    ok = np.isfinite(x) & np.isfinite(F_S / F0T)
+    sizes = np.unique(x[ok])
+    rows = []
+    for i in range(sizes.size):
+        for j in range(i + max(int(min_sizes), 2) - 1, sizes.size):
+            fit = fit_window(L[ok], F_S[ok], F0T[ok], d[ok], (sizes[i], sizes[j]))
+            n_sizes = j - i + 1
+            rows.append({"first_d": float(sizes[i]), "last_d": float(sizes[j]), "n_sizes": n_sizes, "n": fit["n"],
+                         "slope": fit["slope"], "stderr": fit["stderr"] if fit["n"] > 2 else np.nan,
+                         "intercept": fit["intercept"], "r": fit["r"]})
+    return pd.DataFrame(rows, columns=list(WINDOW_COLUMNS))
 
 
 # --------------------------------------------------------------------------------------------------

@@ -2,6 +2,9 @@
 
 Scenes, in the registry's order: the curves scene, the k_on0 sweep, then one or more L sweeps
 (pooled in panel d; a linear fit of F_S / F0T against L / d is drawn when >= 2 lengths exist).
+
+Registry options: paper_slope: [check] (config paper_check): panel d fits over that check's
+window rule (its window_d) instead of every size.
 """
 
 import sys
@@ -55,7 +58,8 @@ frames = [F.summary(sc) for sc in L_scenes]
 sL = pd.concat(frames, ignore_index=True).sort_values("L") if frames else pd.DataFrame()
 sL = sL[np.isfinite(sL["F_S"])] if len(sL) else sL
 if len(sL):
-    shear_off_panel(d, sL, annotate_n=True)
+    windows = [v.get("window_d") for v in snakemake.params.paper.values()]  # noqa: F821
+    shear_off_panel(d, sL, annotate_n=True, window_d=windows[0] if windows else None)
     kdv = float(kon_dv(sL).iloc[0])
     d.legend(fontsize="x-small", frameon=False, title=rf"$k_{{on}}^0 d/V = {kdv:g}$", title_fontsize="x-small")
 else:

@@ -68,9 +68,10 @@ def profile_panel(ax, prof: pd.DataFrame, row, snapshot_u=None, ref: pd.DataFram
     return u
 
 
-def shear_off_panel(ax, s: pd.DataFrame, annotate_n: bool = False):
-    """F_S / F_0T against L / d with bootstrap error bars and, with two or more L, the linear fit of
-    frontpile.analysis.fit_shear_off_vs_L (slope in the legend). ``s``: summary rows with finite F_S."""
+def shear_off_panel(ax, s: pd.DataFrame, annotate_n: bool = False, window_d=None):
+    """F_S / F_0T against L / d with bootstrap error bars and, with two or more L in ``window_d``
+    (every L when None), the linear fit of frontpile.analysis.fit_window over them, drawn over the
+    window (slope in the legend). ``s``: summary rows with finite F_S."""
     x = s["L"] / s["d"]
     y = s["F_S"] / s["F0T_pN"]
     err = np.vstack([(s["F_S"] - s["F_S_lo"]) / s["F0T_pN"], (s["F_S_hi"] - s["F_S"]) / s["F0T_pN"]])
@@ -79,11 +80,13 @@ def shear_off_panel(ax, s: pd.DataFrame, annotate_n: bool = False):
     if annotate_n:
         for xi, yi, ni in zip(x, y, s["n_run"]):
             ax.annotate(f"n={ni}", (xi, yi), textcoords="offset points", xytext=(3, -9), fontsize="xx-small")
-    if x.nunique() >= 2:
-        fit = analysis.fit_shear_off_vs_L(s["L"], s["F_S"], s["F0T_pN"], s["d"])
-        xx = np.linspace(0, x.max() * 1.05, 50)
+    inside = analysis.in_window(x, window_d)
+    if x[inside].nunique() >= 2:
+        fit = analysis.fit_window(s["L"], s["F_S"], s["F0T_pN"], s["d"], window_d)
+        xx = np.linspace(0 if window_d is None else fit["first_d"], fit["last_d"] * (1.05 if window_d is None else 1), 50)
+        where = "" if window_d is None else f", L/d = {fit['first_d']:g}-{fit['last_d']:g}"
         ax.plot(xx, fit["intercept"] + fit["slope"] * xx, color="C1", lw=1,
-                label=f"slope {fit['slope']:.4f} ± {fit['stderr']:.4f}")
+                label=f"slope {fit['slope']:.4f} ± {fit['stderr']:.4f}{where}")
 
 
 def log_axis(ax, values, axis="x"):
