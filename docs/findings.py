@@ -19,6 +19,7 @@ from __future__ import annotations
 import datetime as _dt
 import json
 import math
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -115,6 +116,20 @@ def _tally(checks: pd.DataFrame) -> tuple[int, int, list[str]]:
     return int((stated["holds"] == "yes").sum()), len(stated), list(stated.loc[stated["holds"] != "yes", "check"])
 
 
+def _dependent(checks: pd.DataFrame) -> str:
+    """The sentence naming the stated checks that follow from others (their rule says so), or ''."""
+    rule = checks["rule"].astype(str)
+    rows = checks[rule.str.contains("not an independent check") & checks["holds"].isin(["yes", "no", "n/a"])]
+    if rows.empty:
+        return ""
+    pairs = [(r["check"], (re.search(r"follows from (\w+)", str(r["rule"])) or [None, "another check"])[1])
+             for _, r in rows.iterrows()]
+    names = " and ".join(f"`{c}`" for c, _ in pairs)
+    srcs = " and ".join(f"`{s}`" for _, s in pairs)
+    return (f" {names} follow from {srcs} (the paper's front size is 1 / slope, the same fit), so they are "
+            f"not independent checks.")
+
+
 def _checks_table(checks: pd.DataFrame) -> str:
     lines = ["| check | quantity | paper's value | ours (interval) | ours / paper | tolerance | holds |",
              "|---|---|---|---|---|---|---|"]
@@ -174,10 +189,11 @@ def blocks(results: Path) -> dict[str, str]:
     miss = ", ".join(f"`{c}`" for c in missed) or "none"
     return {
         "findings:run": provenance(results, summary, metas),
-        "findings:tally": f"**{held} of {stated}** stated checks hold; the ones that do not: {miss}. "
+        "findings:tally": f"**{held} of {stated}** stated checks hold; the ones that do not: {miss}."
+                          f"{_dependent(checks)} "
                           f"{int((checks['holds'] == 'context').sum())} context rows add another reading.",
         "findings:tally_short": f"In the last run documented, **{held} of {stated}** of the paper's stated "
-                                f"checks hold (not: {miss}).",
+                                f"checks hold (not: {miss}).{_dependent(checks)}",
         "findings:checks": _checks_table(checks),
         "findings:misses": _notes(checks, ("no", "n/a")),
         "findings:context": _notes(checks, ("context",)),

@@ -184,6 +184,20 @@ def test_findings_from_a_run(tmp_path):
     assert "findings:size_law" not in b and "findings:fronts" not in b
     assert b["findings:external"].count("**External reference:") == 2
     assert "This run's F_S (thin_L): 270 at L = 150 d, 340 at L = 300 d." in b["findings:external"]
+    assert "independent" not in b["findings:tally"]  # no check of this run follows from another
+
+
+def test_the_tally_says_which_checks_follow_from_others(tmp_path):
+    root = _fake_run(tmp_path / "results")
+    df = pd.read_csv(root / "paper_check.csv", keep_default_na=False)
+    extra = df[df["check"] == "slope_thin"].assign(check="front_size_thin", holds="yes",
+                                                   rule="|ours / paper - 1| <= 0.5; follows from slope_thin "
+                                                        "(same fit), not an independent check")
+    pd.concat([df, extra]).to_csv(root / "paper_check.csv", index=False)
+    b = findings.blocks(root)
+    assert "**2 of 4**" in b["findings:tally"]
+    sentence = "`front_size_thin` follow from `slope_thin` (the paper's front size is 1 / slope"
+    assert sentence in b["findings:tally"] and sentence in b["findings:tally_short"]
 
 
 def test_size_law_and_fronts_blocks_from_a_run(tmp_path):
