@@ -204,3 +204,10 @@ def test_a_window_with_too_few_planned_sizes_is_skipped():
 def test_slope_from_must_name_another_entry():
     with pytest.raises(ValueError, match=r"paper_check\.f\.slope_from: 'nope'"):
         checks.select({"f": {"kind": "front_size", "slope_from": "nope", "paper": 1.0, "tolerance": 0.1}}, {})
+
+
+def test_a_two_size_window_has_no_interval():
+    rows = _run(_checks(slope_thin={"window_d": [200, 300]}), _size_law())
+    r, f = rows["slope_thin"], rows["front_size_thin"]
+    assert r["ours"] == pytest.approx(0.002, rel=1e-9)
+    assert np.isnan(r["ours_lo"]) and np.isnan(r["ours_hi"]) and np.isnan(f["ours_lo"]) and np.isnan(f["ours_hi"])

@@ -354,7 +354,9 @@ def _fitted_slope(c: Context, column: str):
     if (w["L"] / w["d"]).nunique() < 2:
         raise NotEvaluable(f"fewer than two L with a finite {column} in the window {_window_text(c.spec.get('window_d'))}")
     fit = analysis.fit_window(w["L"], w[column], w["F0T_pN"], w["d"])
-    return w, fit, analysis.normal_interval(fit["slope"], fit["stderr"], c.confidence_level), s
+    # two points fit exactly: no standard error, no interval
+    ci = analysis.normal_interval(fit["slope"], fit["stderr"], c.confidence_level) if fit["n"] > 2 else (np.nan,) * 2
+    return w, fit, ci, s
 
 
 def _sizes(x) -> str:
@@ -392,7 +394,8 @@ def slope(c: Context):
         holds = "context"
     else:
         rule, holds = f"|ours / paper - 1| <= {c.tol:g} (window rule {_window_text(c.spec.get('window_d'))})", within
-    c.add(f"slope of F_S / F_0T against L / d, k_on0 d/V = 0.6, L/d = {fit['first_d']:g}-{fit['last_d']:g}",
+    c.add(f"{'context: ' if c.spec.get('context') else ''}slope of F_S / F_0T against L / d, k_on0 d/V = 0.6, "
+          f"L/d = {fit['first_d']:g}-{fit['last_d']:g}",
           fit["slope"], lo, hi, rule=rule, holds=holds, note=_slope_note(fit, w, s, "F_S", paper))
 
 
@@ -402,8 +405,8 @@ def front_size(c: Context):
     w, fit, (lo, hi), s = _fitted_slope(c, "F_S")
     paper = float(c.paper)
     size = fit["front_size_d"]
-    size_lo = 1 / hi if hi > 0 else np.nan
-    size_hi = 1 / lo if lo > 0 else np.inf
+    size_lo = 1 / hi if hi > 0 else np.nan  # NaN bounds (two sizes, or a slope interval reaching 0): none
+    size_hi = 1 / lo if lo > 0 else np.nan
     c.add(f"front size 1 / slope of F_S / F_0T against L / d (d), L/d = {fit['first_d']:g}-{fit['last_d']:g}",
           size, size_lo, size_hi,
           rule=(f"|ours / paper - 1| <= {c.tol:g}; follows from {c.spec.get('slope_from', 'the slope')} "

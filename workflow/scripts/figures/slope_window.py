@@ -17,6 +17,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
 from figlib import Figure  # noqa: E402
 
+import matplotlib  # noqa: E402
 import matplotlib.colors as mcolors  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
@@ -54,10 +55,13 @@ for ax, (name, check) in zip(axes[0], checks.items()):
     spread = np.nanmax(np.abs(grid - 1)) if np.isfinite(grid).any() else 1.0
     norm = mcolors.TwoSlopeNorm(vcenter=1.0, vmin=min(np.nanmin(grid), 1 - 1e-3) if spread else 0.5,
                                 vmax=max(np.nanmax(grid), 1 + 1e-3) if spread else 1.5)
-    im = ax.imshow(grid, cmap="RdBu_r", norm=norm, origin="lower", aspect="auto")
+    cmap = matplotlib.colormaps["RdBu_r"].copy()
+    cmap.set_bad("0.85")  # no window of three sizes there
+    im = ax.imshow(np.ma.masked_invalid(grid), cmap=cmap, norm=norm, origin="lower", aspect="auto")
     for r in table.itertuples():
         i, j = starts.index(r.first_d), ends.index(r.last_d)
-        ax.text(j, i, f"{r.slope:.4f}", ha="center", va="center", fontsize="xx-small")
+        dark = abs(norm(r.ours_over_paper) - 0.5) > 0.3
+        ax.text(j, i, f"{r.slope:.4f}", ha="center", va="center", fontsize="xx-small", color="w" if dark else "k")
         if r.window_rule:
             ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, lw=1.6, ec="k"))
     ax.set_xticks(range(len(ends)), [f"{v:g}" for v in ends])
