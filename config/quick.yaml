@@ -47,14 +47,14 @@ scenes:
     grid: {k_on0: [0.3, 3, 10]}
     trajectories: 4
     batch_size: 4
-  thick_L:
-    grid: {L: [1000, 1200]}
+  thick_L:                # the operators of thick_profiles_L; with thick_L_long three sizes for the slopes
+    grid: {L: [1000, 1500]}
     trajectories: 4
     batch_size: 4
   thick_L_long:           # (config/extended.yaml's scene, here a quick one)
     description: "quick: a longer thick interface"
     params: {H: 1000, k_on0: 3}
-    grid: {L: [1500]}
+    grid: {L: [2000]}
     trajectories: 3
     batch_size: 3
     u_max: 0.5

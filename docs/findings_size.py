@@ -2,8 +2,8 @@
 
 Sources, under the run's results/ directory, read by column name:
 
-* ``figures/size_law.csv``: the slopes of the ``size_law`` figure (``make extended``,
-  config/extended.yaml), columns :data:`SLOPE_COLUMNS`;
+* ``figures/size_law.csv``: the slopes of the ``size_law`` figure (``make paper``; its 1000-5000 d
+  points from config/extended.yaml), columns :data:`SLOPE_COLUMNS`;
 * ``data/summary/scene=*/summary.parquet``: F_S and F_s per point (the caller's summary frame);
 * ``figures/fronts_L.csv``: fronts per length and force per front of the ``fronts_L`` figure
   (``make extended``), columns :data:`CENSUS_COLUMNS`;

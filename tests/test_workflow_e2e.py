@@ -97,7 +97,8 @@ def test_paper_check_covers_every_stated_number(run):
     stated = table[~table["check"].str.startswith("context_")]
     assert set(stated["holds"]) <= {"yes", "no"}, stated[["check", "holds", "note"]]
     context = table[table["check"].str.startswith("context_")]
-    assert len(context) == 2 and set(context["holds"]) == {"context"}, context[["check", "holds", "note"]]
+    # F_s readings, widest windows, local slopes, static fronts: each thin and thick
+    assert len(context) == 8 and set(context["holds"]) == {"context"}, context[["check", "holds", "note"]]
     assert context["rule"].str.contains("ours / paper = ").all()
     assert table["ours"].notna().all()
     row = table.set_index("check").loc["kendall"]
