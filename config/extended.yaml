@@ -1,12 +1,12 @@
-# The size law F_S(L) beyond the paper's L = 1000 d: thin strips, k_on0 d/V = 0.6, u up to
-# L as in the thin_L scenes. An opt-in overlay, not part of `make paper`; after `make paper`, into the
-# same results/ tree:
+# The size law F_S(L) beyond the paper's interfaces: the 1000 d points of Figs. 1d and 3d
+# (thin_L_long, thick_L_long: 100 trajectories each, as every F_S point) and thin strips out to
+# L = 5000 d, k_on0 d/V = 0.6, u up to L as in the thin_L scenes. An opt-in overlay, not part of
+# `make paper`; after `make paper`, into the same results/ tree:
 #   snakemake --profile profiles/default --configfile config/extended.yaml        (make extended)
-# After `make faithful` as well, keep its trajectory counts: make extended EXTENDED=config/faithful.yaml
-# (overlays do not stack by themselves; without it the paper scenes are re-aggregated at config.yaml's counts).
-# It adds the scene thin_L_extended (L = 1000, 2000, 3000, 5000 d, 10 trajectories each) and the figure
-# results/figures/size_law.{png,pdf,csv}: the slope of F_S / F_0T against L / d fitted over the paper
-# run's 150-1000 d (thin_L, thin_L_long) and over 1000-5000 d (this scene), beside the paper's 0.0073.
+# The paper run's figure size_law (config/config.yaml) and the widest-window context rows of the
+# paper check read these scenes whenever they exist; fig1, fig3 and the checks need none of them.
+# It adds the scenes thin_L_long, thick_L_long (L = 1000 d), thin_L_extended (L = 1000, 2000, 3000,
+# 5000 d, 10 trajectories each), the fronts scenes and the figure results/figures/fronts_L.*.
 #
 # Run time: the core-seconds per trajectory of each point are the last column of the size-law table
 # in docs/findings.md (generated from the run); the events and cost per event of each store at these
@@ -19,6 +19,20 @@
 # one (`solver: banded` in thin_L_extended would keep them, and move its 1000-3000 d points to the
 # banded store as well).
 scenes:
+  thin_L_long:
+    description: "Fig. 1d: the longest interface, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
+    params: {H: 100, k_on0: 3}
+    grid: {L: [10000]}
+    trajectories: 100
+    batch_size: 5
+    u_max: 1.0
+  thick_L_long:
+    description: "Fig. 3d: the longest interface, thick, k_on0 d/V = 0.6 (config/extended.yaml)"
+    params: {H: 1000, k_on0: 3}
+    grid: {L: [10000]}
+    trajectories: 100
+    batch_size: 5
+    u_max: 0.5
   thin_L_extended:
     description: "size law: F_S against L beyond 1000 d, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
     params: {H: 100, k_on0: 3}
@@ -54,17 +68,6 @@ scenes:
     u_max: 1.0
     record: {profiles_at: [0.5, 0.75, 1.0]}
 figures:
-  size_law:
-    title: "F_S(L) out to L = 5000 d, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
-    script: slope_sensitivity.py
-    scenes: [thin_L, thin_L_long, thin_L_extended, bell_L, bell_L_extended]
-    table: true
-    options:
-      series:
-        "threshold, L = 150-1000 d (paper run)": [thin_L, thin_L_long]
-        "threshold, L = 1000-5000 d": [thin_L_extended]
-        "Bell, L = 150-1000 d": [bell_L, bell_L_extended]
-      paper_slope: [slope_thin]   # the paper check whose value is the paper's thin slope
   fronts_L:
     title: "Phase-4 fronts against L, thin, k_on0 d/V = 0.6: threshold and Bell breaking"
     script: fronts_L.py
