@@ -57,24 +57,46 @@ class Interface:
     The strip's energy at grip displacement u is 1/2 u_b^T Sc u_b - u rb . u_b + 1/2 tu u^2, each
     attached spring's 1/2 k |e_i|^2 with e_i = (X_i + w_x,i - s_i d, w_y,i), w_i = C_i u_b + cp_i u.
     Its minimum solves (Sc + k sum_A C_i^T C_i) u_b = rb u - k sum_A C_i^T (cp_i u + (X_i - s_i d, 0)),
-    affine in u: u_b = z0 + z1 u.
+    affine in u: u_b = z0 + z1 u.  C is read from the operator's compact form (``cidx``, ``cval``).
     """
 
     def __init__(self, op, k, d, att, site, C=None):
         self.op, self.k, self.d = op, float(k), float(d)
         self.att = np.asarray(att, bool).copy()
         self.site = np.where(self.att, np.asarray(site), -1).astype(np.int64)
-        self.C = coupling_matrix(op) if C is None else C
+        self._C = C
         A = np.flatnonzero(self.att)
-        CA = self.C[A]  # (nA, 2, n_b)
-        self.K = op.Sc + self.k * np.einsum("acm,acn->mn", CA, CA)
+        ci, cv = op.cidx[A], op.cval[A]  # (nA, 2, nc)
+        K = np.array(op.Sc, dtype=float, copy=True)
+        r0 = np.zeros(op.n_b)
+        r1 = np.array(op.rb, dtype=float, copy=True)
+        nc = ci.shape[2]
+        for c in (0, 1):
+            for a in range(nc):
+                for b in range(nc):
+                    on = (ci[:, c, a] >= 0) & (ci[:, c, b] >= 0)
+                    np.add.at(K, (ci[on, c, a], ci[on, c, b]), self.k * cv[on, c, a] * cv[on, c, b])
         off = op.X[A] - self.site[A] * self.d
-        r0 = -self.k * CA[:, 0, :].T @ off
-        r1 = op.rb - self.k * CA[:, 0, :].T @ op.cp[A, 0]
-        z = np.linalg.solve(self.K, np.stack([r0, r1], axis=1))
+        for a in range(nc):
+            on = ci[:, 0, a] >= 0
+            np.add.at(r0, ci[on, 0, a], -self.k * cv[on, 0, a] * off[on])
+            np.add.at(r1, ci[on, 0, a], -self.k * cv[on, 0, a] * op.cp[A[on], 0])
+        self.K = K
+        z = np.linalg.solve(K, np.stack([r0, r1], axis=1))
         self.z = np.ascontiguousarray(z.T)  # (2, n_b)
-        self.wa = self.C @ self.z[0]  # (N, 2)
-        self.wb = self.C @ self.z[1] + op.cp
+        self.wa = self._apply_C(self.z[0])  # (N, 2)
+        self.wb = self._apply_C(self.z[1]) + op.cp
+
+    def _apply_C(self, v):
+        """C v for every spring point, (N, 2)."""
+        ci, cv = self.op.cidx, self.op.cval
+        return np.sum(np.where(ci >= 0, cv * v[np.maximum(ci, 0)], 0.0), axis=2)
+
+    @property
+    def C(self):
+        if self._C is None:
+            self._C = coupling_matrix(self.op)
+        return self._C
 
     def point(self, u):
         """Spring points' positions (N, 2): (X_i + w_x, w_y)."""
@@ -194,12 +216,11 @@ def threshold_run(op, p, u_max, pick=most_loaded_first, tie=1e-9):
     att = np.ones(N, bool)
     att[p.missing_springs()] = False
     site = np.where(att, np.arange(N), -1)
-    C = coupling_matrix(op)
     rho = p.f_b / p.k
     rows = []
     margin = math.inf
     u = 0.0
-    st = Interface(op, p.k, p.d, att, site, C)
+    st = Interface(op, p.k, p.d, att, site)
     while att.any():
         u_c, i, gap = crossing(st, u, rho)
         if u_c > u_max:
@@ -212,7 +233,7 @@ def threshold_run(op, p, u_max, pick=most_loaded_first, tie=1e-9):
             j = int(site[i])
             att[i] = False
             site[i] = -1
-            st = Interface(op, p.k, p.d, att, site, C)
+            st = Interface(op, p.k, p.d, att, site)
             f = st.forces(u)
             fmax = float(f.max()) if att.any() else 0.0
             rows.append((u, i, j, F_before, st.F(u), fmax, first))
@@ -283,7 +304,7 @@ def attachment_energies(op, p, att, site, i, j, u, C=None):
     g = before.point(u)[i] - np.array([j * p.d, 0.0])
     att2, site2 = np.asarray(att, bool).copy(), np.asarray(site).copy()
     att2[i], site2[i] = True, j
-    after = Interface(op, p.k, p.d, att2, site2, before.C)
+    after = Interface(op, p.k, p.d, att2, site2, before._C)
     e_new = after.extension(u)[0][i]
     return {"spring": 0.5 * p.k * float(g @ g), "relaxed": 0.5 * p.k * float(e_new @ e_new),
             "total": after.energy(u) - before.energy(u)}, g

@@ -9,9 +9,10 @@ import math
 
 import numpy as np
 
+import oracles
 from frontpile.engine import layout as L
 from frontpile.engine.exact import run_exact
-from frontpile.engine.geometry import affine, friction, most_loaded
+from frontpile.engine.geometry import affine, friction
 from frontpile.engine.inverse import system_matrix
 from frontpile.engine.stepped import run_stepped, seed_rng
 
@@ -60,22 +61,16 @@ def apply_logged_event(tr, e, att, site, occupied):
 
 
 def fresh_state(op, p, att, site):
-    """Fresh dense solve of the condensed system for this attached set: (wa, wb, z) with w = wa + wb u."""
-    K = system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
-    r = op.rhs(att, site, p.k, p.d)
-    z = np.ascontiguousarray(np.linalg.solve(K, r.T).T)
-    wa = np.zeros((len(att), 2))
-    wb = np.zeros((len(att), 2))
-    affine(z, op.cidx, op.cval, op.cp, wa, wb)
-    return wa, wb, z
+    """Fresh dense solve of the condensed system for this attached set, assembled and solved by
+    ``oracles.Interface`` (nothing of the engine's): (wa, wb, z) with w = wa + wb u."""
+    st = oracles.Interface(op, p.k, p.d, att, site)
+    return st.wa, st.wb, st.z
 
 
 def fresh_F(op, p, att, site, u):
-    """F(u) = k sum_A e_x from a fresh solve, and the largest attached spring force."""
-    wa, wb, _ = fresh_state(op, p, att, site)
-    F, _, _ = friction(att, site, op.X, wa, wb, p.d, p.k, u)
-    _, v = most_loaded(att, site, op.X, wa, wb, p.d, u)
-    return F, p.k * math.sqrt(v)
+    """F(u) = k sum_A e_x from a fresh solve (``oracles.Interface``), and the largest attached force."""
+    st = oracles.Interface(op, p.k, p.d, att, site)
+    return st.F(u), float(st.forces(u).max()) if np.any(att) else 0.0
 
 
 def reaction_floor(op, tr):
@@ -195,6 +190,44 @@ def replay_check(p, tr, op, samples=8, rel=1e-9, extra=()):
     return err, over
 
 
+def strip_check(p, tr, strip, samples=3):
+    """F_after of sampled events (and the last) against the full strip assembled and solved without
+    the condensation (``oracles.Strip``) for the replayed attached set: the largest relative error
+    |F - F_strip| / max(|F_strip|, f_b)."""
+    m = len(tr.ev_u)
+    if m == 0:
+        return 0.0
+    want = set(np.linspace(0, m - 1, min(samples, m)).astype(int).tolist()) | {m - 1}
+    att, site, occupied = initial_sites(p)
+    err = 0.0
+    for e in range(max(want) + 1):
+        apply_logged_event(tr, e, att, site, occupied)
+        if e in want:
+            F, _ = strip.F(att, site, tr.ev_u[e])
+            err = max(err, abs(F - tr.ev_F_after[e]) / max(abs(F), p.f_b))
+    return err
+
+
+def culprit(message):
+    """The parameter a refusal designates: ``parameter NAME: ...`` (or ``unknown parameter 'NAME'``) for
+    a ParameterError; for a ModelStateError, the first ``NAME=value`` or ``NAME = value`` naming a
+    model parameter.  None if the message designates none."""
+    import re
+
+    from frontpile.params import PARAMETERS
+
+    m = re.match(r"(?:unknown )?parameter '?([A-Za-z_][A-Za-z_0-9]*)'?", message)
+    if m:
+        return m.group(1)
+    for m in re.finditer(r"\b([A-Za-z_][A-Za-z_0-9]*) ?= ?\S", message):
+        if m.group(1) in PARAMETERS:
+            return m.group(1)
+    return None
+
+
+STRIP_MAX_DOF = 50000  # the full-strip reference runs on every grid case up to this size
+
+
 # ----------------------------------------------------------------------------- the grid worker
 def u_max_rule(p):
     """Past the first break (at u = f_b / k on the grip spring) and through a short strip's detachment."""
@@ -207,9 +240,11 @@ FB_FLOOR = 1e3  # force balance: allowed |F - F_reaction| floor, in units of eps
 def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples=8, seed=1, _ops={}):  # noqa: B006 (_ops: per-process operator cache)
     """One stress case; never raises.  Returns a dict: status passed | refused | failed | crash, and details.
 
-    refused: make_params raised ParameterError (the message must name an overridden parameter) or the
-    run raised ModelStateError.  failed: an invariant was violated (``violations``).  crash: anything
-    else (``error`` holds the traceback).
+    refused: make_params or simulate raised ParameterError, or the run raised ModelStateError; the
+    message is one line and ``culprit`` the parameter it designates (:func:`culprit`), which the
+    caller compares with the case's.  failed: an invariant was violated (``violations``), or a
+    refusal is not one line or designates no parameter.  crash: anything else (``error`` holds the
+    traceback).
     """
     import time
     import traceback
@@ -225,12 +260,7 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
         try:
             p = make_params(over)
         except ParameterError as exc:
-            out.update(status="refused", message=str(exc))
-            msg = str(exc)
-            named = [n for n in over if f"parameter {n}:" in msg or f"parameter {n!r}" in msg]
-            if not named or "\n" in msg.strip():
-                out.update(status="failed", violations=[f"refusal does not name the culprit in one line: {exc}"])
-            return out
+            return _refused(out, exc, "make_params")
         key = geometry_key(p)
         op = _ops.get(key)
         if op is None:
@@ -245,20 +275,16 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
         out["violations"] += [f"operator: {v}" for v in obad]
         um = u_max_rule(p) if u_max is None else float(u_max)
         out["u_max"] = um
+        strip = None
         for eng in engines:
             dt = None if eng == "exact" else um / (steps * p.V)
             t = time.perf_counter()
             try:
                 tr = simulate(p, engine=eng, dt=dt, seed=seed, u_max=um, operator=op if eng != "naive" else None)
-            except ModelStateError as exc:
-                out.update(status="refused", message=str(exc))
-                return out
+            except ModelStateError as exc:  # stopped mid-run
+                return _refused(out, exc, f"{eng} run")
             except ParameterError as exc:  # refused before any work, e.g. the event budget
-                out.update(status="refused", message=str(exc))
-                msg = str(exc)
-                if not any(f"parameter {n}:" in msg for n in over) or "\n" in msg.strip():
-                    out.update(status="failed", violations=[f"refusal does not name the culprit in one line: {exc}"])
-                return out
+                return _refused(out, exc, f"{eng} set-up")
             out[f"{eng}_s"] = time.perf_counter() - t
             strict, bad = invariants(p, tr, op)
             loose, bad_loose = invariants(p, tr, op, floor_factor=FB_FLOOR)
@@ -274,6 +300,15 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
                 out["violations"].append(f"{eng}: F_after differs from a fresh solve by {rerr:.3g} (relative)")
             if rover > 1e-9:
                 out["violations"].append(f"{eng}: fresh solve has an attached spring {rover:.3g} above f_b")
+            if p.coupling == "node" and op.n_dof <= STRIP_MAX_DOF:
+                if strip is None:
+                    t = time.perf_counter()
+                    strip = oracles.Strip(p)
+                    out["strip_build_s"] = time.perf_counter() - t
+                serr = strip_check(p, tr, strip)
+                out["metrics"][eng]["strip_F"] = serr
+                if serr > tol:
+                    out["violations"].append(f"{eng}: F_after differs from the full strip by {serr:.3g} (relative)")
         if out["violations"]:
             out["status"] = "failed"
     except AssertionError as exc:
@@ -282,6 +317,15 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
         out.update(status="crash", error=traceback.format_exc())
     finally:
         out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
+def _refused(out, exc, where):
+    """Record a refusal; a message of more than one line, or one that designates no parameter, fails."""
+    msg = str(exc)
+    out.update(status="refused", message=msg, culprit=culprit(msg), where=where, kind=type(exc).__name__)
+    if out["culprit"] is None or "\n" in msg.strip():
+        out.update(status="failed", violations=[f"{where}: refusal does not name a culprit in one line: {msg}"])
     return out
 
 
@@ -331,7 +375,7 @@ class Worker:
 
 # ----------------------------------------------------------------------------- a run from a given state
 def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0, refactor_every=4000, stops=None,
-                   P0=None):
+                   P0=None, check_every=None):
     """Run the compiled loop of ``engine`` from an arbitrary attached set at grip displacement u0.
 
     Uses the engines' own set-up (:func:`frontpile.engine.pack.pack`, which :func:`frontpile.simulate.simulate`
@@ -339,7 +383,8 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     a namespace with the event arrays and the final att / site.  ``stops``: pause points in (u0, u_max];
     after each the running drift is recorded in ``trace`` as (u, drift so far, events so far,
     refactorisations so far).  ``seed`` is the raw generator seed (simulate uses ``trajectory_seed(p, i)``);
-    ``P0`` the initial inverse (default: a fresh inv).
+    ``P0`` the initial inverse (default: a fresh inv; for a banded operator, the band factor);
+    ``check_every``: events between residual checks (default: the engines' own).
     """
     from types import SimpleNamespace
 
@@ -356,7 +401,8 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     if engine != "exact" and dt is None:
         dt = sim.default_dt(p)
     st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=48,
-              check_every=sim.default_check_every(op.n_b), refactor_every=refactor_every, u0=float(u0))
+              check_every=sim.default_check_every(op.n_b) if check_every is None else int(check_every),
+              refactor_every=refactor_every, u0=float(u0))
     z, wa, wb, stv, sti = st.z, st.wa, st.wb, st.stv, st.sti
     affine(z, op.cidx, op.cval, op.cp, wa, wb)
     F0, slope0, n0 = friction(att, site, op.X, wa, wb, p.d, p.k, float(u0))

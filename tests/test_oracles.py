@@ -257,7 +257,7 @@ def test_energy_comparison_sees_a_dropped_cross_term(mode):
 STRIP_CASES = {
     "Q4": {"L": 200, "H": 50, "k_on0": 3.0},
     "Q9 strain nu 0.45": {"L": 100, "H": 30, "element": "Q9", "plane": "strain", "nu": 0.45, "k_on0": 3.0},
-    "roller": {"L": 200, "H": 50, "grip": "roller", "k_on0": 300.0},
+    "roller": {"L": 200, "H": 50, "grip": "roller", "k_on0": 1e4},
     "refine 2, graded": {"L": 100, "H": 100, "refine": 2, "grading": 1.5, "k_on0": 3.0},
 }
 
@@ -280,7 +280,7 @@ def strip_errors(p, tr, strip, events):
 @pytest.mark.parametrize("name", list(STRIP_CASES))
 def test_engine_F_matches_the_full_strip(name):
     p = make_params(STRIP_CASES[name])
-    tr = simulate(p, seed=2, u_max=80.0 if p.grip == "roller" else 300.0)
+    tr = simulate(p, seed=2, u_max=300.0)
     assert np.sum(tr.ev_kind == L.EV_ATTACH) >= 3
     events = np.linspace(0, len(tr.ev_u) - 1, 6).astype(int)
     err = strip_errors(p, tr, O.Strip(p), events)

@@ -75,10 +75,12 @@ def _grid():
 
 
 # parameter values outside the model: refused up front by make_params, naming the parameter
+# (the override, the parameter the one-line refusal must designate)
 REFUSALS = [
-    {"k": 0.0}, {"k": -0.3}, {"k": math.inf}, {"E": 0.0}, {"E": math.nan}, {"f_b": 0.0}, {"f_b": -1.0},
-    {"k_on0": -1.0}, {"V": 0.0}, {"kBT": 0.0}, {"nu": 0.5, "plane": "strain"}, {"nu": -1.0},
-    {"H": 15.0}, {"H": 0.0}, {"L": 205.0}, {"L": 0.0}, {"d": 0.0}, {"stiffness": 1.0},
+    ({"k": 0.0}, "k"), ({"k": -0.3}, "k"), ({"k": math.inf}, "k"), ({"E": 0.0}, "E"), ({"E": math.nan}, "E"),
+    ({"f_b": 0.0}, "f_b"), ({"f_b": -1.0}, "f_b"), ({"k_on0": -1.0}, "k_on0"), ({"V": 0.0}, "V"), ({"kBT": 0.0}, "kBT"),
+    ({"nu": 0.5, "plane": "strain"}, "nu"), ({"nu": -1.0}, "nu"), ({"H": 15.0}, "H"), ({"H": 0.0}, "H"),
+    ({"L": 205.0}, "L"), ({"L": 0.0}, "L"), ({"d": 0.0}, "d"), ({"stiffness": 1.0}, "stiffness"),
 ]
 
 
@@ -148,24 +150,27 @@ def format_table(rows):
 
 
 def _describe(r):
-    return f"{r['status']}: {r.get('violations')} {r.get('message', '')} {r.get('error', '')}"
+    return (f"{r['status']}: {r.get('violations')} {r.get('message', '')} (culprit {r.get('culprit')}, "
+            f"{r.get('where')}) {r.get('error', '')}")
 
 
 # ----------------------------------------------------------------------------- 1. the stress grid
 @pytest.mark.parametrize("group, over", _params(_grid()))
 def test_stress_grid(group, over, worker, grid_table):
+    """Every case lies inside the model: it must run with every invariant intact (a refusal, up front
+    or mid-run, fails)."""
     r = worker.run(CASE_TIMEOUT, over={**BASE, **over})
     grid_table.append((group, over, r))
-    assert r["status"] in ("passed", "refused"), _describe(r)
-    if r["status"] == "refused":  # nothing in the grid is outside the model: a refusal must say why
-        assert r["message"] and "\n" not in r["message"].strip(), _describe(r)
+    assert r["status"] == "passed", _describe(r)
 
 
-@pytest.mark.parametrize("over", REFUSALS, ids=[_case_id("refusal", o) for o in REFUSALS])
-def test_stress_grid_refusals(over, worker, grid_table):
+@pytest.mark.parametrize("over, culprit", REFUSALS, ids=[_case_id("refusal", o) for o, _ in REFUSALS])
+def test_stress_grid_refusals(over, culprit, worker, grid_table):
+    """Refused up front (by make_params), in one line designating exactly the parameter at fault."""
     r = worker.run(CASE_TIMEOUT, over={**BASE, **over})
     grid_table.append(("refusal", over, r))
-    assert r["status"] == "refused", _describe(r)
+    assert r["status"] == "refused" and r["where"] == "make_params", _describe(r)
+    assert r["culprit"] == culprit, _describe(r)
 
 
 GIANT = [("L/d", {"L": 10000.0, "k_on0": 1e4}), ("L/d", {"L": 30000.0, "k_on0": 3.0})]
@@ -189,6 +194,11 @@ def test_stress_grid_giant_strip(group, over, worker, grid_table):
 # ----------------------------------------------------------------------------- 1b. beyond the required range
 BEYOND = [(f"{name} 1e-4/1e4", {name: getattr(DEF, name) * f, "k_on0": kon})
           for name in SCALED for f in (1e-4, 1e4) for kon in KON]
+# the parameter a refusal of a beyond-range case must designate: the one scaled, for a corner the one
+# whose rule refuses it (the event budget names k_on0; a roller grip left with nothing attached, grip)
+BEYOND_CULPRIT = {**{_case_id(g, o): g.split()[0] for g, o in BEYOND},
+                  _case_id("corners", {"k_on0": 1e4, "kBT": 4140.0, "V": 0.05}): "k_on0",
+                  _case_id("corners", {"grip": "roller", "k_on0": 0.0}): "grip"}
 CORNERS = [("corners", o) for o in [
     {"k": 300.0, "E": 5e-3}, {"k": 3e-4, "E": 5e3}, {"k": 300.0, "E": 5e3}, {"k": 3e-4, "E": 5e-3},
     {"f_b": 0.01, "E": 5e3}, {"f_b": 0.01, "k": 3e-4}, {"f_b": 1e4, "k": 300.0},
@@ -202,15 +212,16 @@ CORNERS = [("corners", o) for o in [
 ]]
 @pytest.mark.slow
 @pytest.mark.parametrize("group, over", _params(BEYOND + CORNERS))
-def test_stress_beyond_range_never_crashes_or_hangs(group, over, worker, grid_table):
-    """Outside the required range (4 decades, corners of the grid, variants): no crash and no hang.
-
-    Invariant losses here are reported in the table (and to the lead), not failures: they show where
-    an up-front refusal or a better-conditioned formulation is needed.
-    """
+def test_stress_beyond_range(group, over, worker, grid_table):
+    """Outside the required range (4 decades, corners of the grid, variants): each case either runs with
+    every invariant intact or is refused in one line designating the parameter of BEYOND_CULPRIT (a
+    corner without an entry there must run)."""
     r = worker.run(30.0, over={**BASE, **over})
     grid_table.append((group, over, r))
-    assert r["status"] in ("passed", "refused", "failed"), _describe(r)
+    if r["status"] == "refused":
+        assert r["culprit"] == BEYOND_CULPRIT.get(_case_id(group, over)), _describe(r)
+    else:
+        assert r["status"] == "passed", _describe(r)
 
 
 # ----------------------------------------------------------------------------- known defects (reported)
