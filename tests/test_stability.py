@@ -2,9 +2,11 @@
 
 1. A stress grid over extreme parameters (k, E, f_b, V, kBT three decades either side of the default,
    each with k_on0 in {0, 3, 1e4}; k_on0 from 0 to 1e4; H/d from 1 to 1000; L/d from 2 to 3000; nu up
-   to 0.499 in plane strain): every case runs with every invariant holding or is refused up front
-   with a one-line message naming the culprit.  Cases run in a child process with a timeout, so a
-   hang is a reported failure, not a stuck CI job.  ``pytest -s`` prints the table.
+   to 0.499 in plane strain): every case lies inside the model and must run with every invariant
+   holding (a refusal, up front or mid-run, fails); the refusal cases, outside the model, must be
+   refused up front in one line designating exactly the parameter at fault.  Cases run in a child
+   process with a timeout, so a hang is a reported failure, not a stuck CI job.  ``pytest -s``
+   prints the table.
 2. Long-run drift of the low-rank updates (slow): >= 1e6 events, fresh-solve checkpoints.
 3. Degenerate states: everything detached, one site for all, a spring exactly at f_b, u_max shorter
    than one event, L = d.
@@ -16,7 +18,9 @@ of size |tu u| that cancel to the spring force; it matters only when |tu u| >> f
 stiffer than the springs (E d / k), f_b tiny against E d u, u ~ 1e6 nm, or nu -> 0.5; the table counts
 the cases that needed it (column "(floor)"); the measured error stays below 1e3 eps |tu u|); no
 attached spring above f_b after an avalanche; 0 <= attached <= N; F after sampled events equal to a
-fresh dense solve of the replayed attached set; Sc symmetric positive definite (clamped grip).
+fresh dense solve of the replayed attached set (``oracles.Interface``) and, for node coupling, to the
+full strip assembled and solved without the condensation (``oracles.Strip``); Sc symmetric positive
+definite (clamped grip).
 """
 
 from __future__ import annotations
