@@ -386,18 +386,23 @@ def _window_state(kon):
     return p, st
 
 
+def _spring_energy(k, gx, gy):
+    """dU of the spring attachment energy (docs/model.md): the energy the new spring stores, 1/2 k |g|^2."""
+    return 0.5 * k * (gx * gx + gy * gy)
+
+
 def _exact_first_event(p, st, u, u_h, nodes=4001):
     """{(i, j): probability that pair (i, j) attaches first in [u, u_h)}, and P(none), from the pairs'
-    rates on a fine grid (trapezoid rule)."""
+    rates on a fine grid (trapezoid rule). Written from the model's definitions alone (nothing from the
+    engine's kinetics): rate k_on0 exp(-dU / kBT), dU = 1/2 k |g|^2 of the extension g the spring would
+    have on site j, no attachment at or beyond the breaking extension (threshold law), pairs whose
+    smallest dU in the window is above the energy cut-off left out."""
     from frontpile.engine import layout as L
-    from frontpile.engine.exact import pair_energy
-    from frontpile.engine.kinetics import attach_gate2, attach_rate
 
     cst, flg = st.cst, st.flg
     k, d, kBT, kon, Ecut = cst[L.C_K], cst[L.C_D], cst[L.C_KBT], cst[L.C_KON], cst[L.C_ECUT]
     off = int(flg[L.F_OFF])
-    rho2 = (cst[L.C_FB] / k) ** 2 * (1.0 - cst[L.C_TOL])
-    gate2 = attach_gate2(int(flg[L.F_LAW]), rho2)
+    gate2 = (p.f_b / p.k) ** 2 * (1.0 - cst[L.C_TOL]) if p.breaking == "threshold" else np.inf
     s = np.linspace(0.0, u_h - u, nodes)
     rates = {}
     X, sp = st.opr[6], st.spr
@@ -407,12 +412,12 @@ def _exact_first_event(p, st, u, u_h, nodes=4001):
         for j in range(-off, sp.occ.shape[0] - off):
             if sp.occ[j + off] >= 0:
                 continue
-            qa, qb, qc, dmin = pair_energy(k, 0.0, k, x0, y0, st.wb[i, 0], st.wb[i, 1], j, d, u_h - u)
-            if dmin > Ecut:
-                continue
-            lam = np.array([attach_rate(kon, qa * t * t + qb * t + qc, kBT) for t in s]) / cst[L.C_V]
             gx = x0 + st.wb[i, 0] * s - j * d
             gy = y0 + st.wb[i, 1] * s
+            dU = _spring_energy(k, gx, gy)
+            if dU.min() > Ecut:
+                continue
+            lam = kon * np.exp(-dU / kBT) / cst[L.C_V]
             lam[gx * gx + gy * gy >= gate2] = 0.0
             rates[(int(i), j)] = lam
     Lam = np.sum(list(rates.values()), axis=0)
@@ -430,8 +435,7 @@ def test_window_draw_follows_the_pairs_exact_first_event_law():
     from numba import njit
 
     from frontpile.engine import layout as L
-    from frontpile.engine.exact import attachment_pool, pair_energy, thinning
-    from frontpile.engine.kinetics import attach_rate
+    from frontpile.engine.exact import attachment_pool, thinning
     from frontpile.engine.stepped import seed_rng
 
     p, st = _window_state(kon=4.0)
@@ -469,8 +473,9 @@ def test_window_draw_follows_the_pairs_exact_first_event_law():
         seen = 0
         while seen < nopen:
             if sp.occ[j + off] < 0:
-                _, _, _, dmin = pair_energy(k, 0.0, k, x0, y0, st.wb[i, 0], st.wb[i, 1], j, d, u_h - u)
-                assert attach_rate(kon, dmin, kBT) <= pool_f[r, L.PF_BOUND] * (1 + 1e-12)
+                t = np.linspace(0.0, u_h - u, 2001)
+                dU = _spring_energy(k, x0 + st.wb[i, 0] * t - j * d, y0 + st.wb[i, 1] * t)
+                assert kon * np.exp(-dU.min() / kBT) <= pool_f[r, L.PF_BOUND] * (1 + 1e-12)
                 seen += 1
             j += 1
 
