@@ -286,7 +286,8 @@ def test_tiny_figure_and_report(tiny_run):
     img = mpimg.imread(out / "figures" / "tiny.png")
     assert img.shape[1] > 1000 and img[..., :3].std() > 0.05
     assert (out / "figures" / "tiny.pdf").read_bytes()[:5] == b"%PDF-"
-    assert (out / "report.html").stat().st_size > 100_000
+    html = (out / "report.html").read_text(errors="replace")
+XX
 
 
 @pytest.mark.slow

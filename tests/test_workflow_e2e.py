@@ -152,7 +152,10 @@ def test_report_has_every_figure(run):
     work = run[0]
     res = snakemake(work, "--configfile", "config/quick.yaml", "--report", "report.html")
     assert res.returncode == 0, res.stderr[-3000:]
-    assert (work / "report.html").stat().st_size > 100_000
+    html = (work / "report.html").read_text(errors="replace")
+    missing = [f for f in FIGURES if f"{f}.png" not in html]
+    assert not missing, f"the report lacks the registered figures {missing}"
+    assert "paper_check" in html
 
 
 def test_nothing_to_do_after_a_run(run):
