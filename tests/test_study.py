@@ -287,7 +287,7 @@ def test_tiny_figure_and_report(tiny_run):
     assert img.shape[1] > 1000 and img[..., :3].std() > 0.05
     assert (out / "figures" / "tiny.pdf").read_bytes()[:5] == b"%PDF-"
     html = (out / "report.html").read_text(errors="replace")
-XX
+    assert "tiny.png" in html and "summary.csv" in html  # both outputs the study wraps in report()
 
 
 @pytest.mark.slow
