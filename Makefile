@@ -86,26 +86,46 @@ clean:  ## remove results/demo (never .venv)
 # ---- the paper's Snakemake workflow (Snakefile, workflow/, config/) -------------------------------
 SNAKEMAKE := $(VENV)/bin/snakemake
 
-.PHONY: paper quick bench faithful sensitivity extended study stale prune
+.PHONY: paper quick bench sensitivity extended drop-overlay overlays study stale prune
 
-paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html
-	$(SNAKEMAKE) --profile profiles/default
-	$(SNAKEMAKE) --profile profiles/default --report results/report.html
+# Overlays add up: a results tree remembers the overlays run into it (RESULTS/overlays.txt, written by
+# each overlay target, frontpile.overlays), and every target below runs Snakemake with the config plus
+# all of them, in the order applied. `make drop-overlay OVERLAY=...` removes one from the tree.
+OVERLAYS_OF = $(PY) -m frontpile.overlays --outdir $(RESULTS)
+# $(call on_tree,[--add FILE ...],[--base FILE]): Snakemake, then the report, on RESULTS with its overlays
+define on_tree
+	@args="$$($(OVERLAYS_OF) $(1))" || exit 2; \
+	echo "$(SNAKEMAKE) --profile profiles/default $$args"; \
+	$(SNAKEMAKE) --profile profiles/default $$args && \
+	$(SNAKEMAKE) --profile profiles/default $$args --report $(RESULTS)/report.html
+endef
 
+paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html (with the tree's overlays)
+	$(call on_tree,)
+
+quick: RESULTS = results/quick
 quick: $(STAMP)  ## quick scene set (minutes on 2 cores) -> results/quick/, report -> results/quick/report.html
-	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml
-	$(SNAKEMAKE) --profile profiles/default --configfile config/quick.yaml --report results/quick/report.html
+	$(call on_tree,--base config/quick.yaml)
 
 bench: $(STAMP)  ## speed against error (tens of minutes on 2 cores) -> results/bench/ (tables, figures, bench.md)
 	$(SNAKEMAKE) --profile profiles/default bench
 
-faithful: $(STAMP)  ## after `paper`: add the batches up to 100 trajectories at every F_s / F_S point (the paper's counts at L = 1000 d and in the Bell scenes)
-	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml
-	$(SNAKEMAKE) --profile profiles/default --configfile config/faithful.yaml --report results/report.html
-
 sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU choices and a longer window -> results/figures/sensitivity.*
-	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml
-	$(SNAKEMAKE) --profile profiles/default --configfile config/sensitivity.yaml --report results/report.html
+	$(call on_tree,--add config/sensitivity.yaml)
+
+# EXTENDED: more overlays on top of config/extended.yaml, registered with it, e.g. config/extended_2core.yaml
+# (the part one 2-core machine affords: L up to 3000 d; `make drop-overlay OVERLAY=config/extended_2core.yaml`
+# before a full `make extended`).
+EXTENDED ?=
+extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/{size_law,fronts_L}.*
+	$(call on_tree,--add config/extended.yaml $(foreach f,$(EXTENDED),--add $(f)))
+
+overlays: $(STAMP)  ## list the overlays run into RESULTS (results/overlays.txt), in the order applied
+	@$(OVERLAYS_OF) --list
+
+drop-overlay: $(STAMP)  ## forget an overlay of RESULTS: make drop-overlay OVERLAY=config/sensitivity.yaml (its files stay; `make stale` lists them)
+	@test -n "$(OVERLAY)" || { echo "make drop-overlay: name the overlay, e.g. make drop-overlay OVERLAY=config/sensitivity.yaml" >&2; exit 2; }
+	@$(OVERLAYS_OF) --drop $(OVERLAY)
 
 study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon.yaml -> results/studies/<name>/ (+ report.html)
 	@test -n "$(STUDY)" || { echo "make study: name the study file, e.g. make study STUDY=config/studies/e_kon.yaml" >&2; exit 2; }
@@ -114,17 +134,8 @@ study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon
 	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY) \
 		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
 
-# EXTENDED: more config files on top of config/extended.yaml, e.g. config/extended_2core.yaml (the part
-# one 2-core machine affords: L up to 3000 d). Overlays do not stack by themselves: after `make faithful`
-# pass EXTENDED=config/faithful.yaml too, or the summaries and the paper check are re-aggregated at the
-# paper run's trajectory counts (faithful's extra trajectories stay on disk, unused).
-EXTENDED ?=
-extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/{size_law,fronts_L}.*
-	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml $(EXTENDED)
-	$(SNAKEMAKE) --profile profiles/default --configfile config/extended.yaml $(EXTENDED) --report results/report.html
+stale: $(STAMP)  ## list files under RESULTS/data and RESULTS/operators that the config and the tree's overlays no longer produce
+	$(PY) workflow/stale.py --outdir $(RESULTS)
 
-stale: $(STAMP)  ## list files under results/data and results/operators that the config no longer produces
-	$(PY) workflow/stale.py
-
-prune: $(STAMP)  ## move those files to results/stale/<UTC time>/ (nothing is deleted)
-	$(PY) workflow/stale.py --move
+prune: $(STAMP)  ## move those files to RESULTS/stale/<UTC time>/ (nothing is deleted)
+	$(PY) workflow/stale.py --outdir $(RESULTS) --move

@@ -247,3 +247,95 @@ def test_a_study_takes_the_solver_like_the_engine(tmp_path):
                                  "engine": "stepped"}))
     with pytest.raises(StudyError, match=rf"^{f}: solver: banded refused at point st/k_on0~1 \(engine=stepped"):
         load_study(f, model, schemas)
+
+
+# ------------------------------------------------------------------ the whole cost of a run
+def _merged(*files) -> dict:
+    cfg: dict = {}
+    for f in files:
+        snakemake_utils.update_config(cfg, yaml.safe_load((ROOT / f).read_text()))
+    snakemake_utils.validate(cfg, str(SCHEMA))
+    return cfg
+
+
+def _per_event_choice(p) -> str:
+    """auto as it chose before the whole cost: the memory cap, then the cheaper store per event."""
+    from frontpile import solver
+
+    if solver.banded_refusal(p, "exact") is not None:
+        return "dense"
+    n_b = solver.system_shape(p)[0]
+    if solver.DENSE_BYTES_PER_NB2 * n_b * n_b > solver.available_bytes():
+        return "banded"
+    dense, band = solver.predicted_cost(p)
+    return "banded" if band < dense else "dense"
+
+
+#: points whose store the whole cost changes (none: every config's point keeps its operator and results)
+FLIPPED: dict = {}
+
+
+@pytest.mark.parametrize("files", [("config/config.yaml",), ("config/config.yaml", "config/quick.yaml"),
+                                   ("config/config.yaml", "config/sensitivity.yaml", "config/extended.yaml")])
+def test_the_whole_cost_keeps_every_configured_point_on_its_store(files, monkeypatch, tmp_path):
+    monkeypatch.setenv("FRONTPILE_MEM_BYTES", str(24 * 2**30))  # the machine the configs were run on
+    monkeypatch.chdir(tmp_path)  # no results tree: every operator is to be built
+    plan = make_plan(_merged(*files))
+    got = {k: p.solver for k, p in plan.points.items() if p.solver != _per_event_choice(make_params(p.params))}
+    assert got == {k: v for k, v in FLIPPED.items() if k in plan.points}
+    assert all(p.solver_reason for p in plan.points.values())
+
+
+def test_long_thin_strip_from_scratch_runs_banded_and_says_why(monkeypatch):
+    from frontpile import solver
+
+    monkeypatch.setenv("FRONTPILE_MEM_BYTES", str(24 * 2**30))
+    p = make_params({"L": 50000, **THIN})  # 5000 d thin: dense is cheaper per event ...
+    dense, band = solver.predicted_cost(p)
+    assert dense < band
+    c = solver.choose(p, "exact", "auto", u_max=2000, cached=False)  # ... but its condensation dominates
+    assert c.store == "banded" and c.banded_s < c.dense_s / 5
+    assert c.reason.startswith("auto: predicted") and "condensation" in c.reason and "against dense" in c.reason
+    # a cached condensed operator saves the condensation, not the initial inverse
+    cached = solver.choose(p, "exact", "auto", u_max=2000, cached=True)
+    assert cached.dense_s == pytest.approx(c.dense_s - solver.operator_seconds(p, "dense"))
+    assert "condensation cached" in cached.reason
+    # many long trajectories pay the condensation back: dense again (the extended overlay's 5000 d point)
+    assert solver.choose(p, "exact", "auto", u_max=p.L, n_traj=10, n_jobs=10, cached=False).store == "dense"
+    # the memory cap refuses dense whatever the costs, and says so
+    monkeypatch.setenv("FRONTPILE_MEM_BYTES", "1e9")
+    capped = solver.choose(p, "exact", "auto", u_max=p.L, n_traj=10, n_jobs=10)
+    assert capped.store == "banded" and "memory cap" in capped.reason
+    # small N stays dense (the paper's default point)
+    q = make_params({"L": 1500, **THIN})
+    assert solver.choose(q, "exact", "auto").store == "dense"
+    assert solver.choose(q, "exact", "dense").reason == "solver=dense requested"
+
+
+def test_the_cli_logs_the_store_and_its_reason(capsys):
+    from frontpile import cli
+
+    assert cli.main(["simulate", "--set", "L=300", "--u-max", "60", "--json"]) == 0
+    err = capsys.readouterr().err
+    assert "frontpile: store dense: auto: predicted" in err and "against banded" in err, err
+
+
+# ------------------------------------------------------------------ runtime requests
+def test_runtime_requests_come_from_the_cost_model_and_grow_with_the_attempt():
+    from frontpile import solver
+    from plan import operator_runtime_minutes, runtime_minutes
+
+    cfg = config(s={"params": THIN, "grid": {"L": [1500, 10000, 30000]}, "trajectories": 10, "batch_size": 5})
+    plan = make_plan(cfg)
+    pts = [plan.points[("s", f"L~{L}")] for L in (1500, 10000, 30000)]
+    mins = [runtime_minutes(p) for p in pts]
+    assert mins[0] == solver.RUNTIME_FLOOR_MIN and mins[0] <= mins[1] < mins[2]  # small jobs sit at the floor
+    for p in pts:
+        q = make_params(p.params)
+        job = solver.job_seconds(q, p.solver, p.u_max * q.L, 5)
+        assert runtime_minutes(p) * 60 >= solver.SAFETY * job  # the stated safety factor
+        assert runtime_minutes(p) * 60 >= job + 46.0  # a first job's compilation on a fresh numba cache
+        assert runtime_minutes(p, attempt=2) >= 2 * runtime_minutes(p) - 1  # a retry asks for about twice
+        assert runtime_minutes(p, "0-0") <= runtime_minutes(p, "0-4")  # a short last batch asks less
+    for geo in plan.geometries.values():
+        assert operator_runtime_minutes(geo, attempt=2) > operator_runtime_minutes(geo) >= solver.RUNTIME_FLOOR_MIN

@@ -8,12 +8,14 @@ which files under ``<outdir>/data/`` and ``<outdir>/operators/`` no rule of the 
 uses (``snakemake --list-untracked``), prints them, and with ``--move`` moves them (nothing is
 deleted) to ``<outdir>/stale/<UTC time>/``, keeping their paths.
 
-    python workflow/stale.py                       # list, default config, outdir results
+    python workflow/stale.py                       # list: config/config.yaml + the tree's overlays
     python workflow/stale.py --move                # move them aside
     python workflow/stale.py --outdir results/quick -- --configfile config/quick.yaml
 
-Everything after ``--`` goes to Snakemake (config files, ``--directory``, ``--snakefile``); the
-paths printed are relative to the workflow's working directory.
+The config is the Snakefile's plus the overlays the results tree was run with (``<outdir>/overlays.txt``,
+:mod:`frontpile.overlays`), appended to any ``--configfile`` list given, so an overlay's outputs are
+not stale while the tree holds it.  Everything after ``--`` goes to Snakemake (config files,
+``--directory``, ``--snakefile``); the paths printed are relative to the workflow's working directory.
 """
 
 from __future__ import annotations
@@ -33,7 +35,14 @@ def snakemake_exe() -> str:
     return str(exe) if exe.exists() else "snakemake"
 
 
+def workdir(smk_args: list[str]) -> Path:
+    return Path(smk_args[smk_args.index("--directory") + 1]) if "--directory" in smk_args else ROOT
+
+
 def stale_files(outdir: str, smk_args: list[str]) -> list[str]:
+    from frontpile.overlays import merge_args
+
+    smk_args = merge_args(smk_args, outdir, workdir(smk_args))
     cmd = [snakemake_exe(), "--list-untracked", "--quiet", "all", *smk_args]
     if "--snakefile" not in smk_args and "-s" not in smk_args:
         cmd += ["--snakefile", str(ROOT / "Snakefile")]
@@ -55,11 +64,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--outdir", default="results", help="the config's outdir (results; the quick set: results/quick)")
     ap.add_argument("--move", action="store_true", help="move the stale files to <outdir>/stale/<UTC time>/")
     a = ap.parse_args(argv)
-    files = stale_files(a.outdir, smk_args)
+    from frontpile.overlays import OverlayError
+
+    try:
+        files = stale_files(a.outdir, smk_args)
+    except OverlayError as e:
+        raise SystemExit(f"stale: error: {e}") from None
     if not files:
         print(f"stale: nothing under {a.outdir}/data or {a.outdir}/operators that the workflow does not use")
         return 0
-    base = Path(smk_args[smk_args.index("--directory") + 1]) if "--directory" in smk_args else ROOT
+    base = workdir(smk_args)
     dest = Path(a.outdir) / "stale" / dt.datetime.now(dt.timezone.utc).strftime("%Y%m%dT%H%M%S")
     for f in files:
         if a.move:

@@ -103,7 +103,7 @@ rule study_simulate:
         "short"
     resources:
         mem_mb=lambda wc: simulate_memory_mb(STUDY.point(wc.point)),
-        runtime=lambda wc: runtime_minutes(STUDY.point(wc.point), SPEC),
+        runtime=lambda wc, attempt: runtime_minutes(STUDY.point(wc.point), wc.trajs, attempt),
         cpus_per_task=1,
     threads: 1
     script:

@@ -11,8 +11,9 @@ validated by :func:`frontpile.make_params` before any job exists.  The paper che
 into those to run and those the config cannot feed (:func:`frontpile.checks.select`).
 
 The store of the exact engine (``solver``: top level, or per scene; :mod:`frontpile.solver`) is
-resolved here per point (:func:`frontpile.solver.choose_solver`: ``auto`` -> ``dense`` or
-``banded``; a forced ``banded`` the point cannot run stops the plan).  It never enters a point's id,
+resolved here per point (:func:`frontpile.solver.choose`: ``auto`` -> ``dense`` or ``banded`` by the
+whole predicted cost of the point's trajectories and jobs, a dense operator already in the results
+tree counting as built; a forced ``banded`` the point cannot run stops the plan).  It never enters a point's id,
 seeds or columns; it enters only its operator file: a banded point's geometry id ends in
 ``_solver~banded`` (a band operator, no dense matrix), a dense point's is the plain geometry id.
 """
@@ -22,7 +23,6 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import json
-import math
 from pathlib import Path
 
 import pandas as pd
@@ -30,10 +30,11 @@ import pandas as pd
 from . import checks
 from .batch import TABLES
 from .params import PARAMETERS, ParameterError, make_params
-from .solver import SOLVERS, choose_solver, predicted_memory_mb
+from . import solver as _solver
+from .solver import SOLVERS, predicted_memory_mb
 
 __all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES", "operator_memory_mb",
-           "simulate_memory_mb"]
+           "simulate_memory_mb", "runtime_minutes", "operator_runtime_minutes", "store_choice"]
 
 
 GEOMETRY = [n for n, s in PARAMETERS.items() if s.geometry]
@@ -76,6 +77,8 @@ class Point:
     n_traj: int
     batch_size: int
     solver: str = "dense"  # the exact engine's store, resolved: "dense" or "banded"
+    solver_reason: str = ""  # why (frontpile.solver.Choice.reason)
+    u_max: float = 1.4  # the scene's u_max, in units of L
 
     @property
     def batches(self) -> list[str]:
@@ -124,13 +127,30 @@ def _solver_of(config: dict, name: str, scene: dict) -> tuple[str, str]:
     return value, key
 
 
-def _resolve_solver(p, engine: str, requested: str, key: str, where: str) -> str:
+def _resolve_solver(p, engine: str, requested: str, key: str, where: str, **run) -> _solver.Choice:
     """The store a point runs on; a forced banded the point cannot run names the key and the point."""
     try:
-        return choose_solver(p, engine, requested)
+        return _solver.choose(p, engine, requested, **run)
     except ParameterError as e:
         why = str(e).removeprefix(f"solver={requested}: ")
         raise ConfigError(f"config: {key}: {requested} refused at point {where} ({why})") from None
+
+
+def _run_shape(config: dict, scene: dict, p, canon: dict) -> dict:
+    """What the whole-cost choice of a point's store weighs: u_max (nm), trajectories, jobs, and
+    whether the results tree already holds the point's dense operator (its condensation is then paid)."""
+    n_traj = 1 if is_deterministic(p) else int(scene.get("trajectories", 1))
+    dense_file = Path(str(config.get("outdir", "results"))) / "operators" / f"{geometry_id(canon)}.npz"
+    return dict(u_max=float(scene.get("u_max", 1.4)) * p.L, n_traj=n_traj,
+                n_jobs=len(batches(n_traj, int(scene.get("batch_size", 25)))), cached=dense_file.is_file())
+
+
+def store_choice(config: dict, scene: str, params) -> "_solver.Choice":
+    """The store a point of ``scene`` (validated ``params``) takes under ``config``, and why: what
+    :func:`make_plan` resolves, evaluated again where it is called (a simulate job logs it)."""
+    requested, _ = _solver_of(config, scene, config["scenes"][scene])
+    return _solver.choose(params, config.get("engine", "exact"), requested,
+                          **_run_shape(config, config["scenes"][scene], params, canonical(params)))
 
 
 def operator_memory_mb(geometry: dict) -> int:
@@ -203,13 +223,17 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
             if pid in scenes[name]:
                 continue  # the same point written twice (e.g. 1 and 1.0)
             n_traj = 1 if is_deterministic(p) else int(scene.get("trajectories", 1))
-            kind = _resolve_solver(p, engine, requested, solver_key, f"{name}/{pid}")
+            batch_size = int(scene.get("batch_size", 25))
+            u_max = float(scene.get("u_max", 1.4))
+            choice = _resolve_solver(p, engine, requested, solver_key, f"{name}/{pid}",
+                                     **_run_shape(config, scene, p, canon))
+            kind = choice.store
             geo = geometry_id(canon, kind)
             # a dense geometry's params stay exactly the former ones (no rerun of existing operators)
             geometries[geo] = {n: getattr(p, n) for n in GEOMETRY} | ({} if kind == "dense" else {"solver": kind})
             points[(name, pid)] = Point(
                 scene=name, point=pid, swept=dict(row), params=p.as_dict(), canon=canon, geometry=geo,
-                n_traj=n_traj, batch_size=int(scene.get("batch_size", 25)), solver=kind,
+                n_traj=n_traj, batch_size=batch_size, solver=kind, solver_reason=choice.reason, u_max=u_max,
             )
             scenes[name].append(pid)
         for k, v in (scene.get("record") or {}).items():
@@ -262,8 +286,23 @@ def fmt_seconds(s: float) -> str:
     return f"{s:.0f} s" if s < 120 else f"{s / 60:.1f} min"
 
 
-def runtime_minutes(p: Point, scene: dict) -> int:
-    """Rough wall-time request of one batch (SLURM profiles): grows like N^3.5 with the springs."""
-    n = p.params["L"] / p.params["d"] + 1
-    per_traj = 0.2 * (n / 150.0) ** 3.5 * (1 + 0.3 * p.params["k_on0"])
-    return max(2, int(math.ceil(3 * per_traj * min(p.batch_size, p.n_traj) / 60)))
+def _batch_size_of(p: Point, trajs: str | None) -> int:
+    if trajs is None:
+        return min(p.batch_size, p.n_traj)
+    first, last = (int(x) for x in trajs.split("-"))
+    return last - first + 1
+
+
+def runtime_minutes(p: Point, trajs: str | None = None, attempt: int = 1) -> int:
+    """Wall-time request (minutes) of one simulate job of ``p`` (seeds ``trajs``, "a-b"; default a
+    full batch): the engine's cost model (:func:`frontpile.solver.job_runtime_minutes`), which grows
+    with the attempt, so that a retry asks for more."""
+    return _solver.job_runtime_minutes(make_params(p.params), p.solver, p.u_max * p.params["L"],
+                                       _batch_size_of(p, trajs), attempt)
+
+
+def operator_runtime_minutes(geometry: dict, attempt: int = 1) -> int:
+    """Wall-time request (minutes) of the operator job of a plan geometry (dense or banded)."""
+    g = dict(geometry)
+    store = g.pop("solver", "dense")
+    return _solver.operator_runtime_minutes(make_params(g), store, attempt)

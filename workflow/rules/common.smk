@@ -15,6 +15,7 @@ from plan import (  # noqa: E402  (workflow/scripts/plan.py)
     ConfigError,
     make_plan,
     operator_memory_mb,
+    operator_runtime_minutes,
     runtime_minutes,
     simulate_memory_mb,
 )
@@ -116,8 +117,9 @@ def simulate_spec(wildcards):
     }
 
 
-def simulate_runtime(wildcards):
-    return runtime_minutes(point_of(wildcards), SCENES[wildcards.scene])
+def simulate_runtime(wildcards, attempt):
+    """Minutes of a batch: the engine's cost model (frontpile.solver.job_runtime_minutes) x the attempt."""
+    return runtime_minutes(point_of(wildcards), wildcards.trajs, attempt)
 
 
 def simulate_mem_mb(wildcards):
@@ -157,6 +159,11 @@ if FAIL_ONCE and not any(
 ):
     raise ConfigError(f"config: debug.fail_once: {FAIL_ONCE!r} matches no simulate job "
                      "(pattern over <scene>/<point>/<trajs>, e.g. thin_kon/k_on0~3/0-5)")
+
+
+def operator_runtime(wildcards, attempt):
+    """Minutes of an operator build (frontpile.solver.operator_runtime_minutes) x the attempt."""
+    return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)
 
 
 def operator_mem_mb(wildcards):

@@ -1,7 +1,8 @@
 # The FE operator of a geometry: built once, shared by every point and batch using it.  A dense
 # geometry id gives the condensed operator (frontpile.operator); an id ending in _solver~banded,
 # the band operator of the whole strip (frontpile.band_operator: no dense matrix), for the
-# points the plan resolved to the banded store.  Memory: frontpile.solver.predicted_memory_mb.
+# points the plan resolved to the banded store.  Memory and runtime: frontpile.solver (predicted_memory_mb,
+# operator_runtime_minutes).
 
 
 rule operator:
@@ -13,7 +14,7 @@ rule operator:
         geometry=lambda wc: PLAN.geometries[wc.geometry],
     resources:
         mem_mb=operator_mem_mb,
-        runtime=60,
+        runtime=operator_runtime,  # minutes, from the condensation's (or band's) measured cost
     threads: 1
     priority: 10  # operators first: every simulation waits for one
     cache: "omit-software"

@@ -22,7 +22,7 @@ rule simulate:
         "short"
     resources:
         mem_mb=simulate_mem_mb,  # MB, from the point's store (dense: grows as L^2; banded: as L)
-        runtime=simulate_runtime,  # minutes, from L, k_on0 and the batch size of the point
+        runtime=simulate_runtime,  # minutes: expected events x cost per event + start-up, x the attempt
         cpus_per_task=1,
         **fail_once_resources(),  # only with config debug.fail_once (tests), see common.smk
     threads: 1

@@ -13,6 +13,7 @@ from frontpile.plan import (  # noqa: F401
     fmt_seconds,
     make_plan,
     operator_memory_mb,
+    operator_runtime_minutes,
     runtime_minutes,
     simulate_memory_mb,
 )
