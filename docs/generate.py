@@ -13,6 +13,8 @@ is prose that people edit::
 block                     source                                      page
 ========================  ==========================================  =====================
 parameter table           :data:`frontpile.params.PARAMETERS`         README.md
+``solver:model``,         :mod:`frontpile.solver`, the plan of        docs/benchmarks.md,
+``cluster:requests``      config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
 ``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
 ``bench:dt``,             (written by ``python benchmarks/bench.py
 ``bench:engines``,        readme`` after ``make bench``; bench:ab,
@@ -65,6 +67,8 @@ BENCH_SECTIONS = {
     "bench:ideas": "Two ideas measured and dropped",
 }
 BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
+PAPER_CONFIG = ROOT / "config" / "config.yaml"
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
 FIGURE_WIDTH_PX = 900
 _BLOCK = re.compile(r"<!-- (?P<name>[a-z_]+:[a-z_0-9]+) -->\n(?P<body>.*?)<!-- /(?P=name) -->", re.S)
@@ -133,7 +137,8 @@ def solver_model_block() -> str:
     lines = [f"Predicted by `frontpile.solver` (its constants, fitted to the crossover table above) for a "
              f"{MODEL_MEM_GIB} GiB machine, k_on0 d/V = 0.6, node Q4; dense memory = "
              f"`DENSE_BYTES_PER_NB2` n_b^2, the band factor 8 n_f (w + 1) bytes; `auto` is what "
-             "`choose_solver` picks.", "",
+             "`choose_solver` picks for one trajectory to u = 1.4 L from scratch (the whole cost: set-up + "
+             "events x cost per event).", "",
              "| H / d | L / d | n_b | dense memory (GB) | dense ms / event | n_f | w | band factor (MB) | "
              "banded ms / event | auto |", "|---" * 10 + "|"]
     old = os.environ.get("FRONTPILE_MEM_BYTES")
@@ -146,7 +151,7 @@ def solver_model_block() -> str:
                 dense, band = solver.predicted_cost(p)
                 lines.append(f"| {H} | {L} | {n_b:.0f} | {solver.DENSE_BYTES_PER_NB2 * n_b * n_b / 1e9:.2f} | "
                              f"{dense * 1e3:.3g} | {n_f:.0f} | {w} | {8 * n_f * (w + 1) / 1e6:.0f} | {band * 1e3:.3g} | "
-                             f"{solver.choose_solver(p, 'exact', 'auto')} |")
+                             f"{solver.choose_solver(p, 'exact', 'auto', cached=False)} |")
     finally:
         if old is None:
             os.environ.pop("FRONTPILE_MEM_BYTES")
@@ -155,10 +160,81 @@ def solver_model_block() -> str:
     return "\n".join(lines)
 
 
+#: simulate and operator jobs of the paper run listed in docs/cluster.md's request block
+CLUSTER_TOP_JOBS = 8
+
+
+def _paper_plan():
+    """The plan of config/config.yaml as a fresh results tree has it (no operator built yet), on the
+    cost model's 24 GiB machine, with the schema's defaults."""
+    import os
+    import tempfile
+
+    import yaml
+    from snakemake.utils import validate
+
+    from frontpile.plan import make_plan
+
+    cfg = yaml.safe_load(PAPER_CONFIG.read_text())
+    validate(cfg, str(SCHEMA))
+    old_env, old_cwd = os.environ.get("FRONTPILE_MEM_BYTES"), os.getcwd()
+    os.environ["FRONTPILE_MEM_BYTES"] = str(MODEL_MEM_GIB * 2**30)
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            os.chdir(tmp)
+            return make_plan(cfg)
+    finally:
+        os.chdir(old_cwd)
+        if old_env is None:
+            os.environ.pop("FRONTPILE_MEM_BYTES")
+        else:
+            os.environ["FRONTPILE_MEM_BYTES"] = old_env
+
+
+def cluster_requests_block() -> str:
+    """The runtime and memory requests of the paper run's largest jobs (frontpile.plan, code, not a run)."""
+    from frontpile import make_params, solver
+    from frontpile.plan import operator_memory_mb, operator_runtime_minutes, runtime_minutes, simulate_memory_mb
+
+    plan = _paper_plan()
+    jobs = []
+    for p in plan.points.values():
+        q = make_params(p.params)
+        for trajs in p.batches:
+            a, b = (int(x) for x in trajs.split("-"))
+            jobs.append((runtime_minutes(p, trajs), p, trajs, solver.job_seconds(q, p.solver, p.u_max * q.L, b - a + 1)))
+    jobs.sort(key=lambda j: (-j[3], j[1].scene, j[1].point, j[2]))
+    n_floor = sum(1 for j in jobs if j[0] <= solver.RUNTIME_FLOOR_MIN)
+    lines = [f"The plan of `config/config.yaml` (`frontpile.plan`, the cost model of `frontpile.solver`; safety "
+             f"factor {solver.SAFETY:g}, floor {solver.RUNTIME_FLOOR_MIN} min, first attempt; a retry asks "
+             f"for the attempt's multiple): {len(jobs)} simulate jobs, {n_floor} of them at the floor. "
+             f"The {CLUSTER_TOP_JOBS} largest by predicted time:", "",
+             "| scene | point | store | trajectories | predicted (s) | runtime request (min) | mem_mb |",
+             "|---" * 7 + "|"]
+    for req, p, trajs, sec in jobs[:CLUSTER_TOP_JOBS]:
+        a, b = (int(x) for x in trajs.split("-"))
+        lines.append(f"| {p.scene} | {p.point} | {p.solver} | {b - a + 1} | {sec:.3g} | {req} | {simulate_memory_mb(p)} |")
+    def build_s(g):
+        gg = dict(g)
+        store = gg.pop("solver", "dense")
+        return solver.operator_seconds(make_params(gg), store)
+
+    ops = sorted(plan.geometries.items(), key=lambda g: -build_s(g[1]))[:4]
+    lines += ["", f"Operator jobs, the {len(ops)} largest of {len(plan.geometries)}:", "",
+              "| geometry | store | predicted build (s) | runtime request (min) | mem_mb |", "|---" * 5 + "|"]
+    for geo, g in ops:
+        store = g.get("solver", "dense")
+        lines.append(f"| {geo} | {store} | {build_s(g):.3g} | "
+                     f"{operator_runtime_minutes(g)} | {operator_memory_mb(g)} |")
+    return "\n".join(lines)
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
     pages = {ROOT / "README.md": {"parameters": parameter_block()},
              HERE / "benchmarks.md": {**bench_blocks(), "solver:model": solver_model_block()}}
+    if (HERE / "cluster.md").exists():
+        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block()}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))
         pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}

@@ -95,7 +95,8 @@ def test_regenerate_check_mode_reports_nothing_to_change():
 
 
 def test_every_block_on_a_page_is_one_the_generator_writes():
-    known = set(generate.BENCH_SECTIONS) | FINDINGS_BLOCKS | {"parameters", "findings:tally", "solver:model"}
+    known = set(generate.BENCH_SECTIONS) | FINDINGS_BLOCKS | {"parameters", "findings:tally", "solver:model",
+                                                                        "cluster:requests"}
     for page in PAGES:
         unknown = set(generate.read_blocks(_text(page))) - known
         assert not unknown, f"{page.name} has blocks no generator writes: {unknown}"

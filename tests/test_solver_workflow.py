@@ -334,7 +334,7 @@ def test_runtime_requests_come_from_the_cost_model_and_grow_with_the_attempt():
         q = make_params(p.params)
         job = solver.job_seconds(q, p.solver, p.u_max * q.L, 5)
         assert runtime_minutes(p) * 60 >= solver.SAFETY * job  # the stated safety factor
-        assert runtime_minutes(p) * 60 >= job + 46.0  # a first job's compilation on a fresh numba cache
+        assert runtime_minutes(p) * 60 >= job + 120.0  # a first job's compilation on a fresh numba cache
         assert runtime_minutes(p, attempt=2) >= 2 * runtime_minutes(p) - 1  # a retry asks for about twice
         assert runtime_minutes(p, "0-0") <= runtime_minutes(p, "0-4")  # a short last batch asks less
     for geo in plan.geometries.values():

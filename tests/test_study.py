@@ -201,6 +201,8 @@ def test_bad_study_starts_no_job(work):
 def test_slurm_profile_plans_the_study_alone(work):
     """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
     pytest.importorskip("snakemake_executor_plugin_slurm")
+    from frontpile.solver import RUNTIME_FLOOR_MIN
+
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
            str(work), "--profile", str(ROOT / "profiles" / "slurm"), "--workflow-profile", "none", "--dry-run",
@@ -210,7 +212,9 @@ def test_slurm_profile_plans_the_study_alone(work):
     rules = sorted(r for r, _ in planned_jobs(res))
     assert rules == sorted(["operator"] + ["study_simulate"] * 4 + ["study_point"] * 4
                            + ["study_summary", "study_figure"]), rules
-    assert "slurm_partition=debug" in res.stdout + res.stderr
+    out = res.stdout + res.stderr
+    assert "slurm_partition" not in out  # the partition is the user's to set (commented in the profile)
+    assert f"runtime={RUNTIME_FLOOR_MIN}," in out  # the cost model's request (tiny jobs: the floor)
     assert not (work / "results").exists()
 
 

@@ -12,8 +12,9 @@ results tree's overlays (``<outdir>/overlays.txt``, frontpile.overlays), as the 
     python workflow/request_report.py --csv requests.csv                # every job, one row each
 
 Prints a table per scene (jobs, trajectories, request, measured, ratio) and a closing line with
-the range of request / measured over every job and over the jobs above the floor; exits 1 if a
-request is below its measured job time, 2 on bad input.
+the range of request / measured over every job and over the jobs above the floor (``model_s``: the
+cost model's job seconds before the safety factor and the floor); exits 1 if a request is below its
+measured job time, 2 on bad input.
 """
 
 from __future__ import annotations
@@ -68,8 +69,9 @@ def load_config(workdir: Path, configfiles: list[str], outdir: str) -> dict:
 def report(workdir: Path, outdir: str, configfiles: list[str]) -> pd.DataFrame:
     """One row per simulate job of the plan that has a log and a stats table in the tree."""
     sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
+    from frontpile import make_params
     from frontpile.plan import make_plan, runtime_minutes
-    from frontpile.solver import RUNTIME_FLOOR_MIN
+    from frontpile.solver import RUNTIME_FLOOR_MIN, job_seconds
 
     cfg = load_config(workdir, configfiles, outdir)
     cwd = os.getcwd()
@@ -89,8 +91,10 @@ def report(workdir: Path, outdir: str, configfiles: list[str]) -> pd.DataFrame:
             wall = pd.read_parquet(stats, columns=["wall_s"])["wall_s"]
             req = runtime_minutes(p, trajs)
             measured = job_seconds_from_log(log)
+            q = make_params(p.params)
             rows.append({"scene": scene, "point": pid, "trajs": trajs, "store": p.solver, "trajectories": len(wall),
-                         "request_min": req, "at_floor": req <= RUNTIME_FLOOR_MIN, "measured_s": measured,
+                         "request_min": req, "at_floor": req <= RUNTIME_FLOOR_MIN,
+                         "model_s": job_seconds(q, p.solver, p.u_max * q.L, len(wall)), "measured_s": measured,
                          "trajectories_s": float(wall.sum()), "ratio": req * 60.0 / measured})
     return pd.DataFrame(rows)
 

@@ -17,7 +17,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from frontpile.batch import TABLES
-from frontpile.plan import operator_memory_mb, runtime_minutes, simulate_memory_mb
+from frontpile.plan import operator_memory_mb, operator_runtime_minutes, runtime_minutes, simulate_memory_mb
 from frontpile.provenance import provenance
 from frontpile.study import StudyError, load_study
 
@@ -75,6 +75,10 @@ def simulate_spec(wildcards):
 
 def operator_mem_mb(wildcards):
     return operator_memory_mb(PLAN.geometries[wildcards.geometry])  # frontpile.solver.predicted_memory_mb
+
+
+def operator_runtime(wildcards, attempt):
+    return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)  # frontpile.solver
 
 
 include: "rules/operators.smk"  # rule `operator`: <outdir>/operators/<geometry>.npz, shared with the paper

@@ -31,17 +31,18 @@ jobs: 50
 # stay PENDING forever).
 cores: 1
 
-# Failed jobs are resubmitted this many times; rules can grow their request with the attempt,
-# e.g.  resources: mem_mb=lambda wc, attempt: 2000 * attempt
+# Failed jobs are resubmitted this many times. simulate and operator jobs ask for a runtime that
+# grows with the attempt (frontpile.solver.job_runtime_minutes: attempt 2 asks for twice attempt 1's),
+# so a job that ran out of time gets more on its retry.
 retries: 2
 
 # Resources of every rule that does not set its own. The rules set theirs (workflow/rules/):
-# simulate's runtime grows with L, k_on0 and the batch size of its parameter point, operator's
-# mem_mb with the mesh; simulate asks for mem_mb=1000 (it peaks at ~330 MB for L = 300 d) and
-# every rule for one CPU. So these are only portable fallbacks.
+# simulate's and operator's runtime and mem_mb come from the engine's cost model (frontpile.solver:
+# expected events x cost per event + set-up, x a safety factor; memory from measured peaks); every
+# rule asks for one CPU. So these are only portable fallbacks.
 default-resources:
-  # >>> CHANGE: your cluster's partition (sinfo -s lists them) <<<
-  - slurm_partition=debug
+  # >>> CHANGE: your cluster's partition (sinfo -s lists them); without it SLURM takes its default <<<
+  # - slurm_partition=batch
   # >>> CHANGE (if your cluster wants one): the account to charge, e.g. slurm_account=myproject.
   #     Without it the plugin tries to guess one via sacct and otherwise submits without -A;
   #     on a cluster without accounting use  slurm-no-account: true  below instead.

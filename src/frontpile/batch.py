@@ -126,6 +126,35 @@ def _store_name(spec: Mapping, operator) -> str:
     return spec.get("solver", "auto")
 
 
+def process_age_s() -> float:
+    """Seconds since this process started (Linux /proc; nan elsewhere): a job's start-up before its log."""
+    import os
+    from pathlib import Path
+
+    try:
+        start = int(Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()[19])
+        uptime = float(Path("/proc/uptime").read_text().split()[0])
+        return uptime - start / os.sysconf("SC_CLK_TCK")
+    except (OSError, ValueError, IndexError):
+        return float("nan")
+
+
+def _store_line(p, spec: Mapping, operator, u_max: float, n_traj: int) -> str:
+    """The store the batch runs on and why: the spec's (the plan's choice, :func:`frontpile.solver.choose`
+    over the point's whole run) or, when the spec names none, auto's choice for this batch alone."""
+    from .solver import choose
+
+    store = _store_name(spec, operator)
+    if store == "auto":
+        return "auto -> " + "{0.store}: {0.reason}".format(choose(p, spec["engine"], "auto", u_max=u_max, n_traj=n_traj))
+    dense_op = operator is not None and store == "dense"
+    try:
+        mine = choose(p, spec["engine"], "auto", u_max=u_max, n_traj=n_traj, cached=dense_op or None)
+    except Exception as e:  # the log line never fails a batch
+        return f"{store} (the plan's choice; {type(e).__name__} re-evaluating it)"
+    return f"{store} (the plan's choice over the point's whole run); this batch alone: {mine.store}, {mine.reason}"
+
+
 def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     """Run a batch spec.
 
@@ -152,8 +181,11 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     u_max = spec["u_max"] * p.L
     prom = spec["prominence"] * p.F0T  # config analysis.prominence is in units of F0T
     seeds = range(spec["first"], spec["last"] + 1)
+    log.info("process start-up %.2f s (interpreter, imports; workflow/request_report.py adds it)", process_age_s())
     log.info("scene %s point %s: trajectories %d..%d, u_max = %g nm, F0T = %.2f pN, prominence %.2f pN",
              spec["scene"], spec["point"], spec["first"], spec["last"], u_max, p.F0T, prom)
+    if spec["engine"] == "exact":
+        log.info("store %s", _store_line(p, spec, operator, u_max, len(seeds)))
     parts = {name: [] for name in TABLES}
     t0 = time.perf_counter()
     for i in seeds:

@@ -138,9 +138,10 @@ EVENTS_X0 = 0.6  # k_on0 d / V of the calibration
 # SAFETY x attempt x the predicted seconds, at least RUNTIME_FLOOR_MIN.  JOB_START_S: a job's start-up
 # (a local job's is about 2 s, config/config.yaml's batch-size comments; on a cluster node Snakemake
 # parses the workflow again first).  The first jobs on a fresh numba cache also compile the engine
-# (about 46 s at -O2, frontpile.engine.jit); the floor and the safety factor cover it: a request is at
-# least max(RUNTIME_FLOOR_MIN min, SAFETY x (JOB_START_S + compute)), above JOB_START_S + 46 s + compute
-# for every compute.  The measurements it was fitted to (findings:size_law's core-s per trajectory,
+# (frontpile.engine.jit; the first Bell trajectory of a quick run on a 2-core machine loaded by two
+# other runs took 101 s, its three next 2 s each); the floor and the safety factor cover it: a request
+# is at least max(RUNTIME_FLOOR_MIN min, SAFETY x (JOB_START_S + compute)), above JOB_START_S + 120 s
+# + compute for every compute.  The measurements it was fitted to (findings:size_law's core-s per trajectory,
 # threshold 150-5000 d and Bell 150-1000 d) lie between 0.9 and 1.8 times the model's trajectory
 # seconds, so SAFETY = 3 keeps a request above its job and within 5x of it.
 SAFETY = 3.0
@@ -150,7 +151,7 @@ SAFETY = 3.0
 # operator file and re-runs its results, which seconds of saving (within the model's error) do not pay for.
 AUTO_MIN_SAVING_S = 60.0
 AUTO_MIN_SAVING_FRAC = 0.25
-RUNTIME_FLOOR_MIN = 2
+RUNTIME_FLOOR_MIN = 5
 JOB_START_S = 10.0
 
 

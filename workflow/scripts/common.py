@@ -32,18 +32,6 @@ def setup_logging(snakemake) -> logging.Logger:
     return log
 
 
-def process_age_s() -> float:
-    """Seconds since this process started (Linux /proc; nan elsewhere): a job's start-up before its log."""
-    import os
-
-    try:
-        start = int(Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()[19])
-        uptime = float(Path("/proc/uptime").read_text().split()[0])
-        return uptime - start / os.sysconf("SC_CLK_TCK")
-    except (OSError, ValueError, IndexError):
-        return float("nan")
-
-
 def provenance(**extra) -> dict:
     """Metadata every table carries: version, git commit, lock hash (frontpile.provenance), plus ``extra``."""
     return table_metadata(**extra)

@@ -10,16 +10,14 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from common import process_age_s, provenance, setup_logging, write_parquet  # noqa: E402
+from common import provenance, setup_logging, write_parquet  # noqa: E402
 
 from frontpile import make_params  # noqa: E402
 from frontpile.batch import TABLES, run_batch  # noqa: E402
 from frontpile.band_operator import load_band_operator  # noqa: E402
 from frontpile.operator import load_operator  # noqa: E402
-from frontpile.plan import store_choice  # noqa: E402
 
 log = setup_logging(snakemake)  # noqa: F821
-log.info("process start-up %.2f s (interpreter, imports)", process_age_s())  # the request report adds it
 spec = snakemake.params.spec  # noqa: F821
 # Fault injection for the tests (config debug.fail_once, off by default; see rules/common.smk):
 # the chosen job fails on its first attempt, so that a retry has to complete it.
@@ -27,15 +25,7 @@ if snakemake.params.get("fail_once") and snakemake.resources.get("attempt_no", 1
     raise RuntimeError(f"frontpile debug.fail_once: forced failure of {spec['scene']}/{spec['point']}/"
                        f"{spec['first']}-{spec['last']} on attempt 1")
 # the operator of the point's store (frontpile.plan): banded points name it in the spec, dense ones not
-store = spec.get("solver", "dense")
-if spec["engine"] == "exact":  # the store and why (the plan's whole-cost choice, evaluated here again)
-    try:
-        choice = store_choice(snakemake.config, spec["scene"], make_params(spec["params"]))  # noqa: F821
-        why = choice.reason if choice.store == store else f"planned; on this host: {choice.store}, {choice.reason}"
-    except Exception as e:  # the log line must never fail the job
-        why = f"as planned ({type(e).__name__} re-evaluating the choice)"
-    log.info("store %s: %s", store, why)
-load = load_band_operator if store == "banded" else load_operator
+load = load_band_operator if spec.get("solver") == "banded" else load_operator
 op = load(snakemake.input.operator, make_params(spec["params"]))  # noqa: F821
 tables, meta = run_batch(spec, operator=op, log=log)
 meta = provenance(**meta)

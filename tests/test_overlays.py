@@ -1,0 +1,163 @@
+"""Overlays that add up (frontpile.overlays): the registry of a results tree, and with real Snakemake on
+a copy of the quick run's tree (the session fixture `quick_local_run`, tests/conftest.py, left as it
+is): paper, then a quick sensitivity overlay, then a quick extended one, then paper again runs
+nothing; every summary counts every overlay's trajectories; `workflow/stale.py` lists nothing, and
+after `drop` it lists the dropped overlay's files.  The request report (workflow/request_report.py)
+runs over the quick run's tree too.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from frontpile import overlays
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = "results/quick"
+
+
+# ------------------------------------------------------------------------------ the registry
+def test_registry_adds_in_order_once_and_drops(tmp_path):
+    for name in ("a.yaml", "b.yaml"):
+        (tmp_path / name).write_text("{}\n")
+    assert overlays.read("res", tmp_path) == [] and overlays.snakemake_args("res", (), tmp_path) == []
+    assert overlays.add("res", ["b.yaml", "a.yaml"], tmp_path) == ["b.yaml", "a.yaml"]
+    assert overlays.add("res", ["./b.yaml"], tmp_path) == ["b.yaml", "a.yaml"]  # listed once, keeps its place
+    assert overlays.snakemake_args("res", ["base.yaml"], tmp_path) == ["--configfile", "base.yaml", "b.yaml", "a.yaml"]
+    assert sorted(p.name for p in (tmp_path / "res").iterdir()) == ["overlays.txt"]  # no temporary file left
+    assert overlays.drop("res", "b.yaml", tmp_path) == ["a.yaml"]
+    with pytest.raises(overlays.OverlayError, match=r"overlay b.yaml: not run into res \(its overlays: a.yaml\)"):
+        overlays.drop("res", "b.yaml", tmp_path)
+
+
+def test_merge_appends_to_the_given_configfile_list(tmp_path):
+    (tmp_path / "s.yaml").write_text("{}\n")
+    overlays.add("res", ["s.yaml"], tmp_path)
+    got = overlays.merge_args(["--directory", "w", "--configfile", "q.yaml", "--dry-run"], "res", tmp_path)
+    assert got == ["--directory", "w", "--configfile", "q.yaml", "s.yaml", "--dry-run"]
+    assert overlays.merge_args(["--dry-run"], "res", tmp_path) == ["--dry-run", "--configfile", "s.yaml"]
+
+
+def test_a_missing_overlay_is_one_line_naming_it(tmp_path, capsys):
+    os.chdir(tmp_path)
+    assert overlays.main(["--add", "config/nope.yaml"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["overlays: error: overlay config/nope.yaml: no such config file"]
+    assert not (tmp_path / "results").exists()  # nothing written
+    (tmp_path / "gone.yaml").write_text("{}\n")
+    overlays.add("results", ["gone.yaml"])
+    (tmp_path / "gone.yaml").unlink()
+    assert overlays.main([]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "overlay gone.yaml does not exist" in err[0] and "drop-overlay OVERLAY=gone.yaml" in err[0]
+
+
+# ------------------------------------------------------------------------------ real Snakemake
+def _snakemake(work, *args, timeout=600):
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
+           "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", *args]
+    return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout)
+
+
+def _quick_overlay(src: str, grids: dict) -> dict:
+    """The overlay ``src`` with tiny grids (two trajectories, batches of one or two) over the quick set's L."""
+    data = yaml.safe_load((ROOT / src).read_text())
+    for name, scene in data["scenes"].items():
+        scene["grid"] = {**scene["grid"], "L": grids[name]}
+        if "dU" in scene["grid"]:
+            scene["grid"]["dU"] = ["relaxed"]
+        scene["trajectories"] = 2
+        scene["batch_size"] = min(scene.get("batch_size", 2), 2)
+    return data
+
+
+SENSITIVITY = {"thin_L_dU": [1500, 3000], "thin_L_window": [1500, 3000], "thick_L_dU": [1000, 1500]}
+EXTENDED = {"thin_L_extended": [1500, 3000], "thin_L_fronts": [1500, 3000], "bell_L_fronts": [1500, 3000],
+            "bell_L_extended": [3000]}
+
+
+def _jobs(res) -> list[str]:
+    import re
+
+    return [m.group(1) for m in re.finditer(r"^(?:local)?rule (\S+):$", res.stdout + res.stderr, re.M)
+            if m.group(1) != "all"]
+
+
+@pytest.mark.slow
+def test_overlays_add_up_on_a_real_tree(quick_local_run, tmp_path):
+    import pyarrow.dataset as ds
+
+    from frontpile.plan import make_plan
+
+    pytest.importorskip("snakemake")
+    from snakemake.utils import update_config, validate
+
+    work = tmp_path / "tree"
+    shutil.copytree(quick_local_run.work, work, symlinks=True, ignore=shutil.ignore_patterns("locks", "incomplete"))
+    for name, src, grids in (("sensitivity_quick", "config/sensitivity.yaml", SENSITIVITY),
+                             ("extended_quick", "config/extended.yaml", EXTENDED)):
+        (work / "config" / f"{name}.yaml").write_text(yaml.safe_dump(_quick_overlay(src, grids)))
+
+    def args():
+        return overlays.snakemake_args(OUT, ["config/quick.yaml"], work)
+
+    assert args() == ["--configfile", "config/quick.yaml"]  # the paper: no overlay yet, nothing to do
+    assert _jobs(_snakemake(work, "--dry-run", *args())) == []
+    for name in ("sensitivity_quick", "extended_quick"):  # each overlay target registers, then runs
+        overlays.add(OUT, [f"config/{name}.yaml"], work)
+        res = _snakemake(work, *args())
+        assert res.returncode == 0, (res.stdout + res.stderr)[-4000:]
+    assert overlays.read(OUT, work) == ["config/sensitivity_quick.yaml", "config/extended_quick.yaml"]
+    res = _snakemake(work, "--dry-run", *args())  # the paper again, with the tree's overlays: nothing
+    assert res.returncode == 0 and _jobs(res) == [], _jobs(res)
+    assert (work / OUT / "figures" / "sensitivity.png").exists() and (work / OUT / "figures" / "size_law.png").exists()
+
+    # every summary counts every overlay's trajectories: the plan of the merged config, point by point
+    cfg: dict = {}
+    for f in ["config/config.yaml", *args()[1:]]:  # the Snakefile's configfile, then the list
+        update_config(cfg, yaml.safe_load((work / f).read_text()))
+    validate(cfg, str(ROOT / "workflow" / "schemas" / "config.schema.yaml"))
+    plan = make_plan(cfg)
+    def table(name):
+        return ds.dataset(str(work / OUT / "data" / name), partitioning="hive").to_table().to_pandas()
+
+    summary, stats = table("summary"), table("stats")
+    for scene in (*SENSITIVITY, *EXTENDED, "thin_L", "thin_kon"):
+        for pid in plan.scenes[scene]:
+            st = stats[(stats["scene"] == scene) & (stats["point"] == pid)]
+            row = summary[(summary["scene"] == scene) & (summary["point"] == pid)]
+            assert len(st) == plan.points[(scene, pid)].n_traj, (scene, pid, len(st))  # every batch on disk
+            assert len(row) == 1 and int(row["n_traj_phase4"].iloc[0]) == int((st["n_peaks_phase4"] > 0).sum()), \
+                (scene, pid, row)  # ... and in the point's summary
+
+    stale = [sys.executable, str(ROOT / "workflow" / "stale.py"), "--outdir", OUT, "--", "--directory", str(work),
+             "--configfile", "config/quick.yaml"]
+    res = subprocess.run(stale, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0 and "nothing under" in res.stdout, res.stdout + res.stderr
+    overlays.drop(OUT, "config/sensitivity_quick.yaml", work)  # `make drop-overlay`: its files become stale
+    res = subprocess.run(stale, capture_output=True, text=True, timeout=300)
+    listed = [ln for ln in res.stdout.splitlines() if ln.strip()]
+    assert res.returncode == 0 and listed, res.stderr
+    assert all("thin_L_dU" in ln or "thin_L_window" in ln or "thick_L_dU" in ln or "operators/" in ln for ln in listed)
+    assert any("scene=thin_L_dU" in ln for ln in listed)
+
+
+@pytest.mark.slow
+def test_request_report_puts_every_request_above_its_job(quick_local_run):
+    """workflow/request_report.py over the quick run: every job's request is above its measured job
+    time (start-up included); the range of request / measured is printed."""
+    cmd = [sys.executable, str(ROOT / "workflow" / "request_report.py"), "--directory", str(quick_local_run.work),
+           "--outdir", OUT, "--configfile", "config/quick.yaml"]
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
+    last = res.stdout.strip().splitlines()[-1]
+    assert "0 below 1" in last, last
+    print(f"[request_report] {last}")
