@@ -88,8 +88,9 @@ def fake_sim(monkeypatch):
         pass
 
     def simulate(params, engine="exact", dt=None, seed=0, u_max=None, record=None, stop_after_peaks=None,
-                 progress=None):
-        fake.calls.append(dict(params=params, engine=engine, dt=dt, seed=seed, u_max=u_max, progress=progress))
+                 progress=None, solver="auto"):
+        fake.calls.append(dict(params=params, engine=engine, dt=dt, seed=seed, u_max=u_max, progress=progress,
+                               solver=solver))
         if progress is not None:
             progress(0.5)
         if fake.error is not None:
@@ -244,7 +245,8 @@ def test_no_progress_bar_with_json(fake_sim, capsys, monkeypatch):
     assert fake_sim.calls[0]["progress"].enabled is False
     assert cli.main(["simulate"]) == 0
     assert fake_sim.calls[1]["progress"].enabled is True
-    assert capsys.readouterr().err == ""  # a run shorter than the delay draws nothing
+    err = capsys.readouterr().err.splitlines()  # a run shorter than the delay draws nothing ...
+    assert [ln for ln in err if not ln.startswith("frontpile: store ")] == []  # ... but the store's log line
 
 
 def test_model_state_error_is_one_line_and_leaves_outputs_untouched(fake_sim, capsys, tmp_path):

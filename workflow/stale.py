@@ -46,7 +46,7 @@ def stale_files(outdir: str, smk_args: list[str]) -> list[str]:
     cmd = [snakemake_exe(), "--list-untracked", "--quiet", "all", *smk_args]
     if "--snakefile" not in smk_args and "-s" not in smk_args:
         cmd += ["--snakefile", str(ROOT / "Snakefile")]
-    res = subprocess.run(cmd, capture_output=True, text=True, cwd=None if "--directory" in smk_args else ROOT)
+    res = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir(smk_args))  # config files are relative to it
     if res.returncode != 0:
         tail = (res.stderr or res.stdout).strip().splitlines()[-1:] or ["(no output)"]
         raise SystemExit(f"stale: snakemake --list-untracked failed: {tail[0]}")

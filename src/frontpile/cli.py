@@ -236,17 +236,18 @@ def run_simulate(req: SimulateRequest) -> int:
     from .progress import ProgressBar
     from .simulate import Record, simulate
 
-    store = {}
-    if req.engine == "exact":  # the store and why, on stderr (the log line; stdout keeps the summary)
+    store, choice = {}, None
+    if req.engine == "exact":  # the store and why: a log line on stderr once the run has succeeded
         from .solver import choose
 
         choice = choose(req.params, req.engine, req.solver, u_max=req.u_max)
-        print(f"{PROG}: store {choice.store}: {choice.reason}", file=sys.stderr, flush=True)
         store = {"solver": choice.store}
     bar = ProgressBar(label=f"{PROG} {req.engine} seed {req.seed}", enabled=False if req.json else None)
     with bar:
         traj = simulate(req.params, engine=req.engine, dt=req.dt, seed=req.seed, u_max=req.u_max,
                         record=Record(), progress=bar, **store)
+    if choice is not None:
+        print(f"{PROG}: store {choice.store}: {choice.reason}", file=sys.stderr, flush=True)
     summary = _jsonable(dict(traj.summary()))
     if req.out is not None:
         from .io import write_parquet_atomic
