@@ -17,7 +17,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from frontpile.batch import TABLES
-from frontpile.plan import operator_memory_mb, runtime_minutes, simulate_memory_mb
+from frontpile.plan import operator_memory_mb, operator_runtime_minutes, runtime_minutes, simulate_memory_mb
 from frontpile.provenance import provenance
 from frontpile.study import StudyError, load_study
 
@@ -77,6 +77,10 @@ def operator_mem_mb(wildcards):
     return operator_memory_mb(PLAN.geometries[wildcards.geometry])  # frontpile.solver.predicted_memory_mb
 
 
+def operator_runtime(wildcards, attempt):
+    return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)  # frontpile.solver
+
+
 include: "rules/operators.smk"  # rule `operator`: <outdir>/operators/<geometry>.npz, shared with the paper
 
 
@@ -103,7 +107,7 @@ rule study_simulate:
         "short"
     resources:
         mem_mb=lambda wc: simulate_memory_mb(STUDY.point(wc.point)),
-        runtime=lambda wc: runtime_minutes(STUDY.point(wc.point), SPEC),
+        runtime=lambda wc, attempt: runtime_minutes(STUDY.point(wc.point), wc.trajs, attempt),
         cpus_per_task=1,
     threads: 1
     script:
