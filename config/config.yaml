@@ -263,7 +263,7 @@ plot:
 
 # docs/model.md "Numbers the paper states": the one place of every paper value (`paper`, in the unit of
 # the check's `quantity`, or the paper's words for a trend), its tolerance and the scenes each check
-# reads. `kind` names the rule in src/frontpile/checks.py (default: the entry's name); `paper_from`
+# reads. `kind` names the rule in src/frontpile/checks/rules.py (default: the entry's name); `paper_from`
 # reuses another entry's value. Figures (config/sensitivity.yaml) and captions read them from here.
 # A check whose scenes this config lacks, or has too few points for, is skipped (listed, with why).
 paper_check:

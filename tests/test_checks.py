@@ -32,7 +32,7 @@ def test_paper_values_are_written_once_in_config():
     pc = config()["paper_check"]
     numbers = {str(spec["paper"]) for spec in pc.values() if isinstance(spec.get("paper"), float)}
     numbers |= {n.rstrip("0").rstrip(".") for n in numbers}
-    files = [ROOT / "src" / "frontpile" / "checks.py", *(ROOT / "workflow").rglob("*.py"),
+    files = [*(ROOT / "src" / "frontpile" / "checks").glob("*.py"), *(ROOT / "workflow").rglob("*.py"),
              *(ROOT / "workflow" / "report").glob("*.rst"), ROOT / "config" / "sensitivity.yaml"]
     for f in files:
         text = f.read_text()

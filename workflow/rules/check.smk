@@ -1,5 +1,5 @@
 # The paper's numbers (docs/model.md "Numbers the paper states"), checked against ours: the rules are
-# src/frontpile/checks.py, the values config `paper_check`. Checks the config cannot feed (a scene it
+# src/frontpile/checks/rules.py, the values config `paper_check`. Checks the config cannot feed (a scene it
 # lacks, too few points) were set aside while parsing (PLAN.checks_skipped) and are listed as skipped.
 
 

@@ -219,7 +219,7 @@ $defs:
     properties:
       kind:
         type: string
-        description: the rule (a function registered in src/frontpile/checks.py); default the entry's name
+        description: the rule (a function registered in src/frontpile/checks/rules.py); default the entry's name
       scenes:
         type: array
         minItems: 1
