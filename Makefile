@@ -9,7 +9,7 @@ STAMP  := $(VENV)/.frontpile-installed
 LOCK   := requirements/lock.txt
 DEMO   := results/demo
 
-.PHONY: help venv lock uv-lock test demo docs readme clean
+.PHONY: help venv lock uv-lock test lint demo docs readme clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -70,8 +70,12 @@ uv-lock: | $(UV)  ## re-pin requirements/uv.txt to UV_VERSION (with the hash of 
 # a random order (pytest-randomly prints its seed), SHUFFLE=<seed> repeats that order.
 SHUFFLE ?=
 SHUFFLE_ARGS := $(if $(SHUFFLE),$(if $(filter 1,$(SHUFFLE)),,--randomly-seed=$(SHUFFLE)),-p no:randomly)
-test: $(STAMP)  ## run the test suite (fails if no test ran; SHUFFLE=1: in a random order)
+test: $(STAMP)  ## lint (ruff, pyproject.toml) and run the test suite (fails if no test ran; SHUFFLE=1: in a random order)
+	$(VENV)/bin/ruff check --quiet .
 	$(PY) -m pytest -q -rs $(SHUFFLE_ARGS)
+
+lint: $(STAMP)  ## ruff alone (pyflakes, pycodestyle, import order, bugbear: pyproject.toml [tool.ruff])
+	$(VENV)/bin/ruff check .
 
 demo: $(STAMP)  ## one trajectory of the thin default (L = 150 d, H = 10 d) -> results/demo/
 	@mkdir -p $(DEMO)

@@ -36,13 +36,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import pandas as pd  # noqa: E402
-
 import bench_accuracy  # noqa: E402
 import bench_dt  # noqa: E402
 import bench_engines  # noqa: E402
 import bench_plots  # noqa: E402
+import pandas as pd  # noqa: E402
 from benchlib import ROOT, log, machine, write_table  # noqa: E402
+
 from frontpile.io import write_text_atomic  # noqa: E402
 
 __all__ = ["PARTS", "run_part", "make_figures", "report", "main"]

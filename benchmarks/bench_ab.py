@@ -99,7 +99,7 @@ def write_markdown(out: list, a: str, b: str, m: dict) -> None:
     from benchlib import tree_label, write_block
 
     lines = [f"Measured {m['date']} on {m['cpu']} ({m['cores']} cores, shared: load average "
-             f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = {tree_label(a)}, B = {tree_label(b)}; CPU time "
+             f"{m['load_avg_at_start']:.2f} at start), commit {m['git_commit']}; A = {tree_label(a)}, B = {tree_label(b)}; CPU time "  # noqa: E501
              "of each worker per event, set-up excluded; A and B run the same seeds alternately (A B, then B A). "
              "Identical pairs: those whose A and B took the same trajectory (event count and last force equal); "
              "where round-off parted them (a changed summation order, a rebuild by another factorisation) the "
@@ -131,7 +131,7 @@ def main(argv=None):
     m0 = machine()
     out = [measure(args.a, args.b, c, args.repeats, args.seeds, args.u_max) for c in (args.case or list(CASES))]
     for r in out:
-        print(f"{r['case']:12s} {r['pairs']:3d} pairs ({r['identical_pairs']} identical), {r['events_per_traj']:.0f} events/trajectory: "
+        print(f"{r['case']:12s} {r['pairs']:3d} pairs ({r['identical_pairs']} identical), {r['events_per_traj']:.0f} events/trajectory: "  # noqa: E501
               f"A {r['us_per_event_A']:.1f} us/event, B {r['us_per_event_B']:.1f} us/event, "
               f"B/A = {r['ratio_B_over_A']:.3f} (median pair {r['median_pair_ratio']:.3f}, "
               f"IQR {r['pair_ratio_q25']:.3f}-{r['pair_ratio_q75']:.3f})")

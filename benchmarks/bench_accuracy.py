@@ -28,7 +28,6 @@ import math
 
 import numpy as np
 import pandas as pd
-
 from benchlib import log, richardson, timed
 
 __all__ = ["cases", "check_config", "run_accuracy", "summarise_accuracy", "markdown_accuracy", "family_name"]

@@ -31,7 +31,7 @@ import numpy as np
 from numba import njit
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from benchlib import RESULTS_MD, ROOT, log, machine, write_block  # noqa: E402
+from benchlib import RESULTS_MD, log, machine, write_block  # noqa: E402
 
 #: (N springs, H/d, law, engine); N = 2001 stepped is left out (the stepped loop's rates, not the
 #: inverse store, and about a minute a point on a shared core)
@@ -52,7 +52,7 @@ def _rep_cols(reps, P0, Xs, gam, m, cidx, cval, out, out2, att):
 
 @njit(cache=False)
 def _rep_fold(reps, P0, Xs, gam, sti, m):
-    for r in range(reps):
+    for _ in range(reps):
         sti[7] = m
         _fold(P0, Xs, gam, sti)
 
@@ -359,7 +359,7 @@ def markdown(rows, rates, m, elapsed, label) -> str:
     for r in rows:
         ref = rate.get(r["n"])
         lines.append(f"| {r['N']} | {r['n']} | {r['H_d']:g} | {r['law']} | {r['engine']} | {r['u_max_d']:.0f} | "
-                     f"{r['events']} | {r['events_per_net']:.2f} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "
+                     f"{r['events']} | {r['events_per_net']:.2f} | {r['windows'] / r['events']:.2f} | {r['rebuilds']} | {r['us_event']:.1f} | "  # noqa: E501
                      + " | ".join(f(r[p]) for p in PARTS)
                      + f" | {r['fold_gflops']:.1f}" + (f" ({ref:.1f})" if ref else "") + " |")
     lines += ["", "This core's BLAS-3 rate (scipy.linalg.blas, Fortran order, one thread; GFlop/s, dsyrk "

@@ -72,7 +72,7 @@ def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) 
     t = S.simulate(p, seed=seed, operator=op, solver=solver, u_max=u_max, refactor_every=refactor_every)
     cpu = time.process_time() - c0 - t.setup_s
     st = kept["st"]
-    sti, stv = st.sti, st.stv
+    sti = st.sti
     n_ev = len(t.ev_u)
     out = {"solver": solver, "refactor_every": refactor_every, "seed": seed, "u_max": u_max, "u_end": t.u_end,
            "stop_reason": t.stop_reason, "events": n_ev, "cpu_s": cpu, "wall_s": t.wall_s,

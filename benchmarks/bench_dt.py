@@ -26,9 +26,8 @@ import math
 
 import numpy as np
 import pandas as pd
-from scipy import stats
-
 from benchlib import bias_se, ks_distance, ks_null_mean, log, noise, timed
+from scipy import stats
 
 __all__ = ["QUANTITIES", "schemes", "run_dt_study", "summarise_dt", "fit_dt_bias", "largest_dt_below_noise",
            "markdown_dt"]

@@ -25,7 +25,6 @@ import sys
 
 import numpy as np
 import pandas as pd
-
 from benchlib import fit_power_law, log, mean_se, timed
 
 __all__ = ["run_engines", "summarise_engines", "run_scaling", "fit_scaling", "numba_vs_interpreted",

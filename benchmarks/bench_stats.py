@@ -289,7 +289,7 @@ def markdown(out: list, a: str, b: str, elapsed: float) -> str:
              f"cores, shared: load average {min(x['load_avg_at_start'] for x in ms):.1f}-"
              f"{max(x['load_avg_at_start'] for x in ms):.1f} at the cases' starts), {code}; every sample in a worker "
              "process of its tree, the statistics by this tree's analysis. Compared on the same seeds: "
-             + ", ".join(dict.fromkeys(COMPARED[r["comparison"]] for r in out)) + ". Paired z = mean of the per-seed differences / its standard error "
+             + ", ".join(dict.fromkeys(COMPARED[r["comparison"]] for r in out)) + ". Paired z = mean of the per-seed differences / its standard error "  # noqa: E501
              "('identical': every difference exactly 0, z = 0); unpaired z = (m_A - m_B) / sqrt(s_A^2 / n + "
              "s_B^2 / n); pass: |z| < 3. Statistics: F_max the record's largest force; Phase-4 peaks by "
              "`analysis.trajectory_stats` (prominence 0.1 F0T); F_mean, A_mean by `Trajectory.summary` "

@@ -68,13 +68,13 @@ def machine() -> dict:
                 break
     except OSError:
         pass
+    import hashlib
+    import subprocess
+
     import numba
     import scipy
 
     import frontpile
-
-    import hashlib
-    import subprocess
 
     try:
         head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True,

@@ -22,9 +22,8 @@ import math
 import re
 from pathlib import Path
 
-import pandas as pd
-
 import findings_size
+import pandas as pd
 
 __all__ = ["CHECK_COLUMNS", "SUMMARY_COLUMNS", "SENSITIVITY_COLUMNS", "SLOPE_CHECKS", "read_checks",
            "read_summaries", "provenance", "blocks"]

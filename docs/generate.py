@@ -55,8 +55,8 @@ sys.path.insert(0, str(HERE))
 import findings  # noqa: E402
 import findings_size  # noqa: E402
 
-__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "costs_block", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
-           "expected", "regenerate", "copy_figure", "main"]
+__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "costs_block", "replace_block",
+           "read_blocks", "parameter_block", "bench_blocks", "expected", "regenerate", "copy_figure", "main"]
 
 #: bench block name -> the start of its section heading in benchmarks/bench_results.md
 BENCH_SECTIONS = {

@@ -5,27 +5,35 @@ and scalar a :class:`~frontpile.simulate.Trajectory` carries about the physics (
 initial state, end point, drift), never timings.
 
 The last bits of a trajectory depend on the numerical platform it ran on, not only on the code:
-OpenBLAS picks its kernels by CPU (``Haswell``, ``Sandybridge``, ...), numpy dispatches SIMD loops by
-CPU, glibc's libm picks FMA variants. So ``tests/digests.json`` records the digests *per platform*
-(:func:`platform`: the BLAS core, numpy's enabled SIMD targets, the libm-relevant CPU flags and the
-versions of the numerical stack), and :func:`plan` decides how a machine checks them:
+OpenBLAS picks its kernels by CPU (``Haswell``, ``Sandybridge``, ...) and its blocking by the CPU's
+caches and its thread count, numpy dispatches SIMD loops by CPU, glibc's libm picks FMA variants. Two
+machines that agree on the BLAS core, SIMD targets and versions can still part in the last bits (seen:
+two AMD EPYC hosts, both OpenBLAS ``Haswell`` on 2 threads, parted by up to 1e-12 of the scale in three
+cases). So ``tests/digests.json`` records the digests *per platform* (:func:`platform`: the CPU itself
+(vendor, family, model, stepping, caches), the BLAS core and thread count, numpy's enabled SIMD
+targets, the libm-relevant CPU flags and the versions of the numerical stack), and :func:`plan` decides
+how a machine checks them:
 
 ``bit-for-bit``
     this process's platform is a recorded one: the digests must match exactly;
 ``bit-for-bit (forced)``
-    a recorded platform can be reproduced here by forcing OpenBLAS's core (``OPENBLAS_CORETYPE``)
-    and switching numpy's extra SIMD targets off (``NPY_DISABLE_CPU_FEATURES``) in a subprocess,
-    whose own platform is verified before its digests are compared;
+    a platform recorded on this same CPU can be reproduced by forcing OpenBLAS's core
+    (``OPENBLAS_CORETYPE``) and thread count (``OPENBLAS_NUM_THREADS``) and switching numpy's extra
+    SIMD targets off (``NPY_DISABLE_CPU_FEATURES``) in a subprocess, whose own platform is verified
+    before its digests are compared;
 ``tolerance``
     neither: the same trajectories are compared with ``tests/digests_reference.npz`` (the arrays of a
     recorded run), integers and strings exactly, floats to :data:`RTOL` of each array's scale. Two BLAS
     cores of one machine differ by about 1e-12 of the scale (measured when recording), so this still
     fails on any real change of the physics.
 
-``FRONTPILE_DIGESTS=tolerance`` forces the last path (to exercise it). ``python tests/digests.py
---record Haswell Sandybridge`` re-records: one platform per named OpenBLAS core (each in a subprocess),
-the reference arrays from the first. Re-record only in a commit that changes results on purpose, and
-say why there.
+A new machine therefore takes the tolerance path unless its CPU was recorded: that path is the
+portable check, bit for bit the refactor check on a recorded machine. ``FRONTPILE_DIGESTS=tolerance``
+forces the last path (to exercise it). ``python tests/digests.py --record Haswell Sandybridge`` adds
+this machine: one platform per named OpenBLAS core (each in a subprocess), replacing earlier entries of
+the same platform and keeping the others. A commit that changes results on purpose re-records with
+``--fresh`` (drops every other machine's entries, which no longer hold, and rewrites the reference
+arrays from the first core) and says why.
 """
 
 from __future__ import annotations
@@ -124,6 +132,28 @@ def cpu_flags() -> set[str]:
     return set()
 
 
+def cpu_identity() -> dict:
+    """The CPU as OpenBLAS sees it when it sizes its blocks: vendor, family, model, stepping, caches."""
+    info: dict = {}
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            key, _, value = line.partition(":")
+            key = key.strip()
+            if key in ("vendor_id", "cpu family", "model", "model name", "stepping") and key not in info:
+                info[key] = value.strip()
+    except OSError:
+        pass
+    caches = []
+    for index in sorted(Path("/sys/devices/system/cpu/cpu0/cache").glob("index*")):
+        try:
+            parts = [(index / f).read_text().strip() for f in ("level", "type", "size")]
+        except OSError:
+            continue
+        caches.append(" ".join(parts))
+    info["caches"] = caches
+    return info
+
+
 def platform() -> dict:
     """This process's numerical platform: everything besides the code that moves a trajectory's last bits."""
     import numba
@@ -138,7 +168,9 @@ def platform() -> dict:
     flags = cpu_flags()
     return {
         "machine": _platform.machine(),
+        "cpu": cpu_identity(),
         "blas_core": sorted({str(i.get("architecture")) for i in blas}),
+        "blas_threads": sorted({int(i.get("num_threads", 0)) for i in blas}),
         "blas": sorted({f"{i.get('internal_api')} {i.get('version')}" for i in blas}),
         "numpy_simd": [f for f in __cpu_dispatch__ if __cpu_features__.get(f)],
         "libm_flags": [f for f in LIBM_FLAGS if f in flags],
@@ -152,16 +184,16 @@ def recorded() -> list[dict]:
 
 def forcing_env(target: dict, here: dict, flags: set[str]) -> dict | None:
     """Environment variables under which this machine reproduces platform ``target``, or None."""
-    if len(target["blas_core"]) != 1:
+    if len(target.get("blas_core", ())) != 1 or len(target.get("blas_threads", ())) != 1:
         return None
-    core = target["blas_core"][0]
-    same = ("machine", "blas", "libm_flags", "versions")
-    if any(target[k] != here[k] for k in same) or core not in CORE_NEEDS:
+    core, threads = target["blas_core"][0], target["blas_threads"][0]
+    same = ("machine", "cpu", "blas", "libm_flags", "versions")
+    if any(target.get(k) != here[k] for k in same) or core not in CORE_NEEDS:
         return None
     if not set(CORE_NEEDS[core]) <= flags or not set(target["numpy_simd"]) <= set(here["numpy_simd"]):
         return None
     extra = [f for f in here["numpy_simd"] if f not in target["numpy_simd"]]
-    env = {"OPENBLAS_CORETYPE": core}
+    env = {"OPENBLAS_CORETYPE": core, "OPENBLAS_NUM_THREADS": str(threads)}
     if extra:
         env["NPY_DISABLE_CPU_FEATURES"] = " ".join(extra)
     return env
@@ -191,7 +223,10 @@ def describe(path: str, entry: dict | None, env: dict | None) -> str:
     if path == "bit-for-bit (forced)":
         forced = " ".join(f"{k}={v}" for k, v in env.items())
         return f"bit-for-bit in a subprocess forced to a recorded platform ({forced})"
-    return (f"tolerance: no recorded platform can be reproduced here (this one: {platform()['blas_core']}); "
+    why = ("FRONTPILE_DIGESTS=tolerance" if os.environ.get("FRONTPILE_DIGESTS") == "tolerance"
+           else f"no recorded platform can be reproduced here (this CPU: {platform()['cpu'].get('model name', '?')}, "
+                f"OpenBLAS {platform()['blas_core']})")
+    return (f"tolerance: {why}; "
             f"the trajectories are compared with {REFERENCE.name} to {RTOL:g} of each array's scale")
 
 
@@ -248,18 +283,27 @@ def compute() -> dict:
     return {"platform": platform(), "digests": {name: digest(run_case(name)) for name in sorted(CASES)}}
 
 
-def record(cores: list[str]) -> dict:
+def record(cores: list[str], fresh: bool = False) -> dict:
+    """Record this machine under each OpenBLAS core; ``fresh``: drop every other entry, rewrite the reference."""
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=HERE, capture_output=True, text=True).stdout.strip()
     entries = []
     for core in cores:
         plat, dig = digests_in_subprocess({"OPENBLAS_CORETYPE": core})
         if plat["blas_core"] != [core]:
             raise SystemExit(f"OPENBLAS_CORETYPE={core} ran {plat['blas_core']}: not a core this machine runs")
-        entries.append({"platform": plat, "digests": dig})
-    env = {**os.environ, "OPENBLAS_CORETYPE": cores[0]}
-    subprocess.run([sys.executable, str(Path(__file__)), "--reference"], env=env, check=True, cwd=HERE)
-    out = {"commit": commit, "platforms": entries}
-    STORE.write_text(json.dumps(out, indent=1) + "\n")
+        entries.append({"platform": plat, "commit": commit, "digests": dig})
+    if fresh or not REFERENCE.exists():
+        env = {**os.environ, "OPENBLAS_CORETYPE": cores[0]}
+        subprocess.run([sys.executable, str(Path(__file__)), "--reference"], env=env, check=True, cwd=HERE)
+    kept = [] if fresh or not STORE.exists() else recorded()
+    # an entry of another machine stays; one of this platform is replaced; one recorded without some
+    # field of today's platform (an older fingerprint) can never match again and goes
+    kept = [e for e in kept if set(e["platform"]) == set(entries[0]["platform"])
+            and all(e["platform"] != n["platform"] for n in entries)]
+    out = {"platforms": kept + entries}
+    tmp = STORE.with_suffix(".tmp")
+    tmp.write_text(json.dumps(out, indent=1) + "\n")
+    tmp.replace(STORE)
     return out
 
 
@@ -277,10 +321,12 @@ if __name__ == "__main__":
     g.add_argument("--record", nargs="+", metavar="CORE", help="re-record under these OpenBLAS cores")
     g.add_argument("--compute", action="store_true", help="print this process's platform and digests (JSON)")
     g.add_argument("--reference", action="store_true", help="write the tolerance path's reference arrays")
+    ap.add_argument("--fresh", action="store_true",
+                    help="with --record: results changed on purpose; drop other machines, rewrite the reference")
     a = ap.parse_args()
     if a.compute:
         print(json.dumps(compute()))
     elif a.reference:
         write_reference()
     else:
-        print(json.dumps(record(a.record), indent=1))
+        print(json.dumps(record(a.record, a.fresh), indent=1))

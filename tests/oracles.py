@@ -33,9 +33,8 @@ from __future__ import annotations
 import dataclasses
 import math
 
-import numpy as np
-
 import fe_reference
+import numpy as np
 
 
 # ----------------------------------------------------------------------------- the condensed interface

@@ -8,8 +8,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-
 import oracles
+
 from frontpile.engine import layout as L
 from frontpile.engine.exact import run_exact
 from frontpile.engine.geometry import affine, friction

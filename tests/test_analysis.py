@@ -320,7 +320,7 @@ def saw_tooth(draw):
             u_list.append(u_end + hold)
             F_list.append(F_min)
         expect.append(
-            dict(u_peak=u_peak, F_peak=F_peak, drop=drop, stick=(u_peak if first else u_peak - u_stick0))
+            dict(u_peak=u_peak, F_peak=F_peak, drop=drop, stick=(u_peak if first else u_peak - u_stick0))  # noqa: F821 (set at the end of the first pass)
         )
         first = False
         u_stick0 = u_end + hold

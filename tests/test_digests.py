@@ -6,11 +6,12 @@ same trajectories are held to the recorded arrays within round-off. The path tak
 test summary ("frontpile digests: ...").
 """
 
-import numpy as np
-import pytest
+import json
 
 import digests
-from digests import CASES, digest, differences, load_reference, run_case
+import numpy as np
+import pytest
+from digests import CASES, differences, digest, load_reference, run_case
 
 
 @pytest.fixture(scope="session")
@@ -93,11 +94,16 @@ def test_round_off_of_another_core_is_well_inside_the_tolerance():
     """The recorded platforms' trajectories differ by round-off only: the tolerance is not so tight
     that another core would fail it, nor so loose that it is blind (the controls above)."""
     entries = digests.recorded()
-    assert len(entries) >= 2, "record at least two OpenBLAS cores (python tests/digests.py --record A B)"
-    cores = [e["platform"]["blas_core"] for e in entries]
-    assert len({tuple(c) for c in cores}) == len(cores), f"two entries of one core: {cores}"
-    # the two cores give different bits for the same case (else recording per core would be pointless)
-    assert entries[0]["digests"] != entries[1]["digests"]
+    by_cpu: dict[str, list[dict]] = {}
+    for e in entries:
+        by_cpu.setdefault(json.dumps(e["platform"]["cpu"], sort_keys=True), []).append(e)
+    assert any(len(v) >= 2 for v in by_cpu.values()), \
+        "record at least two OpenBLAS cores of one machine (python tests/digests.py --record A B)"
+    for same_cpu in by_cpu.values():
+        plats = [json.dumps(e["platform"], sort_keys=True) for e in same_cpu]
+        assert len(set(plats)) == len(plats), "two entries of one platform"
+        if len(same_cpu) >= 2:  # two cores of one CPU give different bits (else one entry would do)
+            assert same_cpu[0]["digests"] != same_cpu[1]["digests"]
 
 
 def test_forcing_reproduces_a_core_that_this_cpu_runs():
@@ -105,7 +111,10 @@ def test_forcing_reproduces_a_core_that_this_cpu_runs():
     here = digests.platform()
     target = {**here, "blas_core": ["Sandybridge"]}
     env = digests.forcing_env(target, here, {"avx"})
-    assert env == {"OPENBLAS_CORETYPE": "Sandybridge"}
+    assert env == {"OPENBLAS_CORETYPE": "Sandybridge", "OPENBLAS_NUM_THREADS": str(here["blas_threads"][0])}
+    # another CPU (here: other caches) is never forced: its blocking, not only its kernels, differs
+    elsewhere = {**target, "cpu": {**here["cpu"], "caches": ["2 Unified 2048K"]}}
+    assert digests.forcing_env(elsewhere, here, {"avx"}) is None
     assert digests.forcing_env(target, here, {"sse3"}) is None  # the CPU lacks AVX
     assert digests.forcing_env({**target, "blas_core": ["SkylakeX"]}, here, {"avx", "avx2", "fma"}) is None
     other = {**target, "versions": {**here["versions"], "numpy": "0.0"}}

@@ -103,8 +103,14 @@ def test_rigid_translation_loads_nothing(over, tmp_path):
     force-balance error growing with u; a file written with the condensed rb, tu is made
     consistent on load."""
     from frontpile.fe.assemble import assemble_stiffness
-    from frontpile.operator import (build_mesh, coupling_rows, dof_partition, prescribed_dofs,
-                                    schur_complement, translation_consistent)
+    from frontpile.operator import (
+        build_mesh,
+        coupling_rows,
+        dof_partition,
+        prescribed_dofs,
+        schur_complement,
+        translation_consistent,
+    )
 
     p = make_params({**SMALL, **over})
     op = build_operator(p)

@@ -2,12 +2,12 @@
 
 import dataclasses
 
+import fe_reference as ref
 import numpy as np
 import pytest
 from scipy.sparse.linalg import spsolve
 from scipy.stats import linregress
 
-import fe_reference as ref
 from frontpile.fe import (
     ELEMENTS,
     assemble_stiffness,

@@ -16,11 +16,11 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import kinetics_reference as kref
 import numpy as np
 import pytest
 from scipy import stats
 
-import kinetics_reference as kref
 from frontpile import make_params
 from frontpile.params import PARAMETERS
 from frontpile.simulate import Record, simulate
@@ -374,8 +374,8 @@ WINDOW_DRAWS = 40000
 
 def _window_state(kon):
     from frontpile.engine.pack import pack, springs
-    from frontpile.simulate import default_n_updates, initial_inverse, snapshot_grid
     from frontpile.operator import get_operator
+    from frontpile.simulate import default_n_updates, initial_inverse, snapshot_grid
 
     p = make_params({"L": 80, "H": 20, "k_on0": kon})
     op = get_operator(p)

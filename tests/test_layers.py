@@ -120,7 +120,7 @@ def test_row_block_matches_raw_assembly():
         mesh = structured_mesh(L, h, D, refine=refine, element=element)
         K = assemble_stiffness(mesh, E, NU, plane="strain")
         pres, g = prescribed_dofs(mesh, grip)
-        line = lambda nodes: layers.line_free_dofs(nodes, grip)  # noqa: E731
+        line = lambda nodes, grip=grip: layers.line_free_dofs(nodes, grip)  # noqa: E731
         bot, top = line(mesh.bottom), line(mesh.top)
         bot, top = bot[layers._x_first(bot)], top[layers._x_first(top)]
         r = np.concatenate([bot, top])

@@ -15,12 +15,11 @@ The reference for "right" is the independent fresh solve of ``oracles.Interface`
 from __future__ import annotations
 
 import numpy as np
-import pytest
-
 import oracles as O
+import pytest
 import stability_reference as sr
+
 from frontpile import make_params
-from frontpile.engine import layout as L
 from frontpile.operator import build_operator
 from frontpile.simulate import simulate
 

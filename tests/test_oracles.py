@@ -16,9 +16,9 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import oracles as O
 import pytest
 
-import oracles as O
 from frontpile import make_params
 from frontpile.engine import layout as L
 from frontpile.operator import build_operator

@@ -31,8 +31,8 @@ import time
 
 import numpy as np
 import pytest
-
 import stability_reference as sr
+
 from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
 from frontpile.engine.geometry import ext2

@@ -19,9 +19,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
 import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
+from plan import ConfigError, batches, make_plan  # noqa: E402
 
 from frontpile.params import PARAMETERS  # noqa: E402
-from plan import ConfigError, batches, make_plan  # noqa: E402
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 PAPER_FIGURES = {"fig1", "fig2", "fig3", "fig4", "fig5", "ed_fig1", "ed_fig2", "ed_fig3", "ed_fig4", "ed_fig5",

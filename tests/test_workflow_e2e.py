@@ -24,7 +24,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
-import snakemake  # noqa: E402,F401  (a locked dependency: an import error fails, never skips)
+import snakemake as _snakemake_package  # noqa: E402,F401  (locked: an import error fails, never skips)
 
 OUT = "results/quick"
 

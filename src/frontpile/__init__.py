@@ -1,6 +1,7 @@
 """frontpile: adhesive friction with re-attachment, FE + stochastic adhesive springs."""
 
-from importlib.metadata import PackageNotFoundError, version as _version
+from importlib.metadata import PackageNotFoundError
+from importlib.metadata import version as _version
 
 try:
     __version__ = _version("frontpile")

@@ -20,11 +20,15 @@ import json
 import logging
 import time
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import pandas as pd
 
 from . import analysis, make_params
 from .params import PARAMETERS
+
+if TYPE_CHECKING:
+    from .trajectory import Record
 
 __all__ = ["TABLES", "TABLE_SCHEMAS", "run_batch", "run_trajectory", "stats_row", "with_params"]
 

@@ -25,13 +25,20 @@ import scipy.sparse.linalg as spla
 from .engine import layout as L
 from .engine.events import detach
 from .engine.geometry import ext2, friction, most_loaded
-from .engine.kinetics import (at_threshold, attach_gate2, attach_rates, break_rate, has_break_rate, law_code,
-                              pending_avalanche, step_probability)
+from .engine.kinetics import (
+    at_threshold,
+    attach_gate2,
+    attach_rates,
+    break_rate,
+    has_break_rate,
+    law_code,
+    pending_avalanche,
+    step_probability,
+)
 from .engine.pack import constants, springs
 from .engine.records import peak_watch, snapshots
 from .params import ModelStateError, Params
 from .trajectory import Trajectory, energy_cutoff, snapshot_grid, trajectory_seed
-
 
 # attach_rates reads coupling arrays only for dU != spring, which naive refuses
 _NO_CIDX = -np.ones((1, 2, 1), np.int64)

@@ -260,7 +260,8 @@ def make_params(overrides: dict[str, Any] | None = None, base: Params | None = N
         try:
             idx = [int(s) for s in values["defects"].split(",") if s.strip()]
         except ValueError:
-            raise ParameterError(f"parameter defects: expected comma-separated spring indices, got {values['defects']!r}") from None
+            raise ParameterError(
+                f"parameter defects: expected comma-separated spring indices, got {values['defects']!r}") from None
         bad = [i for i in idx if not 0 <= i < n]
         if bad:
             raise ParameterError(f"parameter defects: spring index {bad[0]} outside 0..{n - 1}")

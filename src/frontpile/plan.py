@@ -35,9 +35,9 @@ from pathlib import Path
 import pandas as pd
 
 from . import checks
+from . import solver as _solver
 from .batch import TABLES
 from .params import PARAMETERS, ParameterError, make_params
-from . import solver as _solver
 from .solver import SOLVERS, predicted_memory_mb
 
 __all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES", "operator_memory_mb",

@@ -35,7 +35,7 @@ import os
 from .params import ParameterError, Params
 
 __all__ = ["SOLVERS", "STAGES", "Choice", "choose", "choose_solver", "banded_refusal", "predicted_cost",
-           "predicted_memory_mb", "system_shape", "expected_events", "setup_seconds", "job_seconds",
+           "predicted_memory_mb", "system_shape", "expected_events", "job_setup_seconds", "job_seconds",
            "job_runtime_minutes", "operator_runtime_minutes"]
 
 SOLVERS = ("auto", "dense", "banded")

@@ -9,8 +9,9 @@ the ``plot`` block; any problem raises :class:`StudyError` with one line naming 
 
 The points are expanded, named, validated and batched by the paper's planner
 (:func:`frontpile.plan.make_plan`, the study being one scene), so a point's batch files, its seeds
-(:func:`frontpile.simulate.trajectory_seed`) and its operator are the ones the paper would use. :func:`summary_table` turns the per-point summary rows of the paper's
-aggregation into the study's ``summary.csv`` columns; :func:`plot_study` draws the sweep figure.
+(:func:`frontpile.simulate.trajectory_seed`) and its operator are the ones the paper would use.
+:func:`summary_table` turns the per-point summary rows of the paper's aggregation into the study's
+``summary.csv`` columns; :func:`plot_study` draws the sweep figure.
 
 Run as ``python -m frontpile.study STUDY.yaml`` it validates the file and prints the study's
 output folder (used by ``make study``); a bad file prints one line and exits with status 2.

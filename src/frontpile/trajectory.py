@@ -20,8 +20,7 @@ if TYPE_CHECKING:
     import pandas as pd
 
 from . import __version__
-from .engine.layout import (EF_FA, EF_FB, EF_FMAX, EF_FR, EF_SLOPE, EF_U, EI_KIND, EI_NATT, EI_SITE, EI_SPRING,
-                            EV_ATTACH, EV_BREAK)
+from .engine.layout import EF_FA, EF_FB, EF_FMAX, EF_FR, EF_SLOPE, EF_U, EI_KIND, EI_NATT, EI_SITE, EI_SPRING, EV_ATTACH, EV_BREAK
 from .params import Params
 
 __all__ = ["Record", "Trajectory", "trajectory_seed", "snapshot_grid", "energy_cutoff"]

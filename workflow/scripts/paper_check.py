@@ -10,9 +10,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from common import read_scene_table, setup_logging, write_text  # noqa: E402
-
 import pandas as pd  # noqa: E402
+from common import read_scene_table, setup_logging, write_text  # noqa: E402
 
 from frontpile import checks  # noqa: E402
 

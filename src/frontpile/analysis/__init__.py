@@ -23,8 +23,18 @@ from .bootstrap import METHOD, bootstrap_ci, mean_ci, normal_interval, point_see
 from .fronts import FRONT_COLUMNS, count_fronts, find_fronts, front_decay_length
 from .peaks import PEAK_COLUMNS, default_prominence, find_peaks_F, phase4_peak_summary, shear_off, trajectory_stats
 from .phase4 import mean_over_u, phase4_onset
-from .size_effect import (SLOPE_COLUMNS, SLOPE_STATISTICS, SPLIT, WINDOW_COLUMNS, fit_shear_off_vs_L, fit_window,
-                          in_window, series_groups, slope_table, window_slopes)
+from .size_effect import (
+                          SLOPE_COLUMNS,
+                          SLOPE_STATISTICS,
+                          SPLIT,
+                          WINDOW_COLUMNS,
+                          fit_shear_off_vs_L,
+                          fit_window,
+                          in_window,
+                          series_groups,
+                          slope_table,
+                          window_slopes,
+)
 from .summary import CENSUS_COLUMNS, front_census, fronts_table, summary_table
 from .theory import kendall_force, shear_lag_length
 

@@ -228,9 +228,10 @@ def front_decay_length(x, f, attached=None, f_b: float = 10.0, lo: float = 0.01,
 
     The front is the one of :func:`find_fronts` (``**rule``; its extent traced down to
     ``lo * f_b``) with the largest summed load; pass ``fronts`` if that table of the same arrays
-    (``find_fronts(x, f, attached, f_b, extent_fraction=lo, **rule)``) is already at hand.  Over its springs with load between ``lo * f_b``
-    and ``hi * f_b``, ``ln |f|`` is fitted linearly against the distance from the tip; the result
-    is ``-1 / slope``.  NaN if the profile has no front or fewer than three springs in that band.
+    (``find_fronts(x, f, attached, f_b, extent_fraction=lo, **rule)``) is already at hand.  Over its
+    springs with load between ``lo * f_b`` and ``hi * f_b``, ``ln |f|`` is fitted linearly against the
+    distance from the tip; the result is ``-1 / slope``.  NaN if the profile has no front or fewer
+    than three springs in that band.
     A thin strip's shear-lag front is exponential with the length :func:`shear_lag_length`.
 
     Examples

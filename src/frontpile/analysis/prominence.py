@@ -17,6 +17,7 @@ against scipy on random sequences full of ties and plateaus.
 from __future__ import annotations
 
 import numpy as np
+
 from ..engine.jit import njit
 
 __all__ = ["prominent_peaks"]

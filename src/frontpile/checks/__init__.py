@@ -39,7 +39,21 @@ holds (yes / no / context / n/a / skipped), scenes, note.
 """
 
 from . import rules  # noqa: F401  (registers one rule per kind)
-from .core import (COLUMNS, REGISTRY, Context, Kind, NotEvaluable, evaluate, kind_of, paper_value, register, resolve,
-                   select, skipped_rows, to_markdown)
+from .core import (
+                   COLUMNS,
+                   REGISTRY,
+                   Context,
+                   Kind,
+                   NotEvaluable,
+                   evaluate,
+                   kind_of,
+                   paper_value,
+                   register,
+                   resolve,
+                   select,
+                   skipped_rows,
+                   to_markdown,
+)
 
-__all__ = ["COLUMNS", "kind_of", "Kind", "NotEvaluable", "Context", "REGISTRY", "register", "paper_value", "resolve", "select", "evaluate", "skipped_rows", "to_markdown"]
+__all__ = ["COLUMNS", "kind_of", "Kind", "NotEvaluable", "Context", "REGISTRY", "register", "paper_value",
+           "resolve", "select", "evaluate", "skipped_rows", "to_markdown"]

@@ -9,7 +9,6 @@ from collections.abc import Callable, Mapping
 import numpy as np
 import pandas as pd
 
-
 __all__ = ["COLUMNS", "NotEvaluable", "Context", "REGISTRY", "register", "paper_value", "resolve", "select",
            "evaluate", "skipped_rows", "to_markdown"]
 

@@ -7,8 +7,8 @@ import numpy as np
 import pandas as pd
 
 from .. import analysis
-from .core import (Context, NotEvaluable, _need, _need_defects, _need_k0, _need_kdv, _need_window, _window_text,
-               register)
+from .core import Context, NotEvaluable, _need, _need_defects, _need_k0, _need_kdv, _need_window, _window_text, register
+
 
 # ------------------------------------------------------------------------------------ the rules
 def _ratio_holds(ours, paper, tol) -> bool:

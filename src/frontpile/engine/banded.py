@@ -25,11 +25,19 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from .jit import njit
 
 from .band_lapack import pbtrf
-from .inverse import (ERR_REFACTOR, REFINE_STEPS, RES_TOL, add_spring_terms, backward_error, has_entries, sparse_dot,
-                      zero_where_unloaded)
+from .inverse import (
+    ERR_REFACTOR,
+    REFINE_STEPS,
+    RES_TOL,
+    add_spring_terms,
+    backward_error,
+    has_entries,
+    sparse_dot,
+    zero_where_unloaded,
+)
+from .jit import njit
 from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 

@@ -11,14 +11,33 @@ from __future__ import annotations
 
 import math
 
-from .jit import njit
-
-from .geometry import affine, friction, most_loaded, reaction
 from .banded import change_spring_band, keep_accurate_band
+from .geometry import affine, friction, most_loaded, reaction
 from .inverse import change_spring, keep_accurate
+from .jit import njit
 from .kinetics import at_threshold
-from .layout import (C_D, C_FB, C_K, C_TOL, DETACHED, EF_FMAX, EV_BREAK, F_LAW, F_OFF, F_ROLLER, F_SOLVER, FREE, I_NATT,
-                     I_NBROKEN, I_NEV, I_NORIG, I_WHY, S_UP4, SOLVER_BANDED, WHY_ROLLER)
+from .layout import (
+    C_D,
+    C_FB,
+    C_K,
+    C_TOL,
+    DETACHED,
+    EF_FMAX,
+    EV_BREAK,
+    F_LAW,
+    F_OFF,
+    F_ROLLER,
+    F_SOLVER,
+    FREE,
+    I_NATT,
+    I_NBROKEN,
+    I_NEV,
+    I_NORIG,
+    I_WHY,
+    S_UP4,
+    SOLVER_BANDED,
+    WHY_ROLLER,
+)
 from .records import peak_watch, record
 
 

@@ -24,16 +24,58 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from .jit import njit
 
 from .events import apply_event
 from .geometry import affine, energy_matrix, ext2
-from .kinetics import (at_threshold, attach_gate2, attach_rate, break_rate, break_root, has_break_rate,
-                       pending_avalanche, rate_horizon)
-from .layout import (C_D, C_ECUT, C_FB, C_K, C_KBT, C_KOFF, C_KON, C_TOL, C_V, EV_ATTACH, EV_BREAK,
-                     EV_ROOM_EXTRA, EV_ROOM_PER_SPRING, F_DUMODE, F_LAW, F_MAXPEAKS, F_OFF, I_M, I_NEV, I_NWIN, I_PEAKS,
-                     PF_BOUND, PF_CUM, PF_Q00, PF_Q01, PF_Q11, PI_KIND, PI_NOPEN, PI_SITE, PI_SPRING, S_U, ST_DONE, ST_FULL,
-                     ST_PEAKS, ST_POOL, ST_SINGULAR)
+from .jit import njit
+from .kinetics import (
+    at_threshold,
+    attach_gate2,
+    attach_rate,
+    break_rate,
+    break_root,
+    has_break_rate,
+    pending_avalanche,
+    rate_horizon,
+)
+from .layout import (
+    C_D,
+    C_ECUT,
+    C_FB,
+    C_K,
+    C_KBT,
+    C_KOFF,
+    C_KON,
+    C_TOL,
+    C_V,
+    EV_ATTACH,
+    EV_BREAK,
+    EV_ROOM_EXTRA,
+    EV_ROOM_PER_SPRING,
+    F_DUMODE,
+    F_LAW,
+    F_MAXPEAKS,
+    F_OFF,
+    I_M,
+    I_NEV,
+    I_NWIN,
+    I_PEAKS,
+    PF_BOUND,
+    PF_CUM,
+    PF_Q00,
+    PF_Q01,
+    PF_Q11,
+    PI_KIND,
+    PI_NOPEN,
+    PI_SITE,
+    PI_SPRING,
+    S_U,
+    ST_DONE,
+    ST_FULL,
+    ST_PEAKS,
+    ST_POOL,
+    ST_SINGULAR,
+)
 from .records import snapshots
 
 

@@ -9,9 +9,9 @@ local compliance that sets the attachment energy dU of a detached spring.
 from __future__ import annotations
 
 import numpy as np
-from .jit import njit
 
 from .inverse import sparse_dot
+from .jit import njit
 
 
 @njit(cache=True)

@@ -21,11 +21,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from .jit import njit
 
 from .blas import gemm_strips_upper, spd_inverse, symv_upper, syrk_upper
-from .layout import (C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR,
-                     WHY_ILLCOND)
+from .jit import njit
+from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 # an update's error bound eps / den^2 is accumulated; past this the solution is checked (and refined)
 # at once.  With 1e-11 the force balance reached 1.3e-9 relative on a stress-grid trajectory with stiff

@@ -34,9 +34,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from .jit import njit
 
 from .geometry import energy_matrix, most_loaded
+from .jit import njit
 
 LAW_THRESHOLD = 0  # breaks at f_b (deterministic)
 LAW_BELL = 1  # breaks at rate k_off0 exp(f / f_b) (Bell)

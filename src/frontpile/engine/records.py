@@ -6,9 +6,31 @@ from __future__ import annotations
 import math
 
 from .jit import njit
-
-from .layout import (C_PROM, EF_FA, EF_FB, EF_FR, EF_SLOPE, EF_U, EI_KIND, EI_NATT, EI_SITE, EI_SPRING, I_NEV,
-                     I_PEAKS, I_SLIP, I_SNAP, S_PK, S_TR, S_UP4, S_UPK, SN_ATT, SN_FX, SN_FY, SN_SITE, SNAP_DETACHED)
+from .layout import (
+    C_PROM,
+    EF_FA,
+    EF_FB,
+    EF_FR,
+    EF_SLOPE,
+    EF_U,
+    EI_KIND,
+    EI_NATT,
+    EI_SITE,
+    EI_SPRING,
+    I_NEV,
+    I_PEAKS,
+    I_SLIP,
+    I_SNAP,
+    S_PK,
+    S_TR,
+    S_UP4,
+    S_UPK,
+    SN_ATT,
+    SN_FX,
+    SN_FY,
+    SN_SITE,
+    SNAP_DETACHED,
+)
 
 
 @njit(cache=True)

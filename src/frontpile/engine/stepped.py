@@ -14,15 +14,40 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from .jit import njit
 
 from .events import apply_event
 from .geometry import affine, ext2
-from .kinetics import (at_threshold, attach_gate2, attach_rates, break_rate, has_break_rate, pending_avalanche,
-                       step_probability)
-from .layout import (C_D, C_DT, C_ECUT, C_FB, C_K, C_KBT, C_KOFF, C_KON, C_TOL, C_V, EV_ATTACH, EV_BREAK,
-                     EV_ROOM_EXTRA, EV_ROOM_PER_SPRING, F_DUMODE, F_LAW, F_MAXPEAKS, F_OFF, I_M, I_NEV, I_PEAKS,
-                     RATES_START, S_U, ST_DONE, ST_FULL, ST_PEAKS, ST_SINGULAR)
+from .jit import njit
+from .kinetics import at_threshold, attach_gate2, attach_rates, break_rate, has_break_rate, pending_avalanche, step_probability
+from .layout import (
+    C_D,
+    C_DT,
+    C_ECUT,
+    C_FB,
+    C_K,
+    C_KBT,
+    C_KOFF,
+    C_KON,
+    C_TOL,
+    C_V,
+    EV_ATTACH,
+    EV_BREAK,
+    EV_ROOM_EXTRA,
+    EV_ROOM_PER_SPRING,
+    F_DUMODE,
+    F_LAW,
+    F_MAXPEAKS,
+    F_OFF,
+    I_M,
+    I_NEV,
+    I_PEAKS,
+    RATES_START,
+    S_U,
+    ST_DONE,
+    ST_FULL,
+    ST_PEAKS,
+    ST_SINGULAR,
+)
 from .records import snapshots
 
 
@@ -126,7 +151,8 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
                         plan_i[nb] = i
                         nb += 1
             for b in range(nb):
-                if not apply_event(np.int64(EV_BREAK), plan_i[b], np.int64(0), u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi):
+                if not apply_event(np.int64(EV_BREAK), plan_i[b], np.int64(0), u, opr, spr, inv, aff, cst, flg, stv, sti,
+                                   evf, evi):
                     return ST_SINGULAR
         if thr:
             q = pending_avalanche(att, site, X, wa, wb, d, u, rho2)

@@ -6,11 +6,9 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure, log_axis, profile_panel, shear_off_panel  # noqa: E402
-
 import numpy as np  # noqa: E402
 import seaborn as sns  # noqa: E402
-
+from figlib import Figure, log_axis, profile_panel, shear_off_panel  # noqa: E402
 
 F = Figure(snakemake)  # noqa: F821
 vel, bellE, bellL, bellP = F.scenes

@@ -7,9 +7,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # workflow/scripts
-from common import read_scene_table, read_tables, setup_logging, write_text  # noqa: E402
-
 import matplotlib  # noqa: E402
+from common import read_scene_table, read_tables, setup_logging, write_text  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -11,11 +11,9 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure, curve_panel, kon_dv, log_axis, shear_off_panel  # noqa: E402
-
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-
+from figlib import Figure, curve_panel, kon_dv, log_axis, shear_off_panel  # noqa: E402
 
 F = Figure(snakemake)  # noqa: F821
 curves_scene, kon_scene, *L_scenes = F.scenes

@@ -17,10 +17,9 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure, log_axis  # noqa: E402
-
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from figlib import Figure, log_axis  # noqa: E402
 
 from frontpile.analysis import SLOPE_STATISTICS, fit_window, in_window, window_slopes  # noqa: E402
 

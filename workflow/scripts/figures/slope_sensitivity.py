@@ -18,9 +18,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure  # noqa: E402
-
 import numpy as np  # noqa: E402
+from figlib import Figure  # noqa: E402
 
 from frontpile.analysis import SLOPE_STATISTICS, series_groups, slope_table  # noqa: E402
 

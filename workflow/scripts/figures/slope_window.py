@@ -15,15 +15,14 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from figlib import Figure  # noqa: E402
-
 import matplotlib  # noqa: E402
 import matplotlib.colors as mcolors  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from figlib import Figure  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from frontpile.analysis import fit_window, in_window, window_slopes  # noqa: E402
+from frontpile.analysis import fit_window, window_slopes  # noqa: E402
 
 F = Figure(snakemake)  # noqa: F821
 summ = F.summary()

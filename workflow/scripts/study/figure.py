@@ -4,9 +4,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir).parent))  # noqa: F821  (workflow/scripts)
-from common import setup_logging  # noqa: E402
-
 import pandas as pd  # noqa: E402
+from common import setup_logging  # noqa: E402
 
 from frontpile.study import plot_study  # noqa: E402
 

@@ -8,9 +8,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(snakemake.scriptdir).parent))  # noqa: F821  (workflow/scripts)
-from common import provenance, setup_logging, write_parquet, write_text  # noqa: E402
-
 import pandas as pd  # noqa: E402
+from common import provenance, setup_logging, write_parquet, write_text  # noqa: E402
 
 from frontpile.study import summary_table  # noqa: E402
 
