@@ -39,8 +39,18 @@ def test_trajectory_matches_the_recorded_one(name, digest_check):
         return
     recorded = entry["digests"]
     assert name in recorded, f"{name}: no recorded digest (run python tests/digests.py --record ...)"
-    value = got[name] if path == "bit-for-bit (forced)" else digest(run_case(name))
-    assert value == recorded[name], f"{name} ({path}): trajectory differs from the one recorded"
+    if path == "bit-for-bit (forced)":
+        value = got[name]
+    else:
+        traj = run_case(name)
+        value = digest(traj)
+    if value != recorded[name]:
+        # say whether it is round-off (a platform factor the fingerprint misses) or a real change
+        bad = differences(digests.arrays(run_case(name) if path != "bit-for-bit" else traj),
+                          load_reference()[name])
+        hint = ("; within the tolerance of the reference arrays, so round-off: a factor of this machine "
+                "that digests.platform() does not see" if not bad else "; beyond round-off: " + "; ".join(bad))
+        pytest.fail(f"{name} ({path}): trajectory differs from the one recorded{hint}")
 
 
 def test_digest_sees_a_change():
