@@ -12,12 +12,13 @@
 # in docs/findings.md (generated from the run); the events and cost per event of each store at these
 # sizes are the crossover table of docs/benchmarks.md. The 5000 d points take most of the overlay;
 # config/extended_2core.yaml is the part a 2-core laptop affords.
-# The workflow picks the store per point (`solver: auto`, frontpile.solver) and asks for the memory of
-# that store: auto picks the dense store at 5000 d too (its lower cost per event in the crossover
-# table, and a large operator built once; the solver:model block of docs/benchmarks.md). A results
-# tree whose 5000 d trajectories were built from the banded operator file is run again on the dense
-# one (`solver: banded` in thin_L_extended would keep them, and move its 1000-3000 d points to the
-# banded store as well).
+# The workflow picks the store per point (`solver: auto`, frontpile.solver.choose): the whole
+# predicted cost of each job (operator set-up plus expected events times cost per event, for each
+# store) decides, and the dense store is refused only where its memory would not fit. Each job's log
+# names the store and both predictions; workflow/request_report.py sets the requests against what the
+# jobs took (docs/cluster.md).
+# A results tree whose trajectories were built from the other store's operator file is run again
+# (`solver:` fixed in a scene keeps its points on one store).
 scenes:
   thin_L_long:
     description: "Fig. 1d: the longest interface, thin, k_on0 d/V = 0.6 (config/extended.yaml)"
