@@ -526,6 +526,66 @@ def test_front_at_interface_end():
     assert count_fronts(x, f, att, F_B, ends_detached=False) == 0
 
 
+def test_a_tail_dotted_with_detached_springs_is_one_front():
+    """Re-attachment leaves single detached springs in a front's tail: read across (max_gap), the
+    front keeps its tip and its whole extent; spring by spring (max_gap=0) the tail is cut short."""
+    x, f, att = kendall(l=15.0)
+    clean = find_fronts(x, f, att, F_B).iloc[0]
+    dotted = att.copy()
+    dotted[100 - 2 :: -4] = False  # every fourth spring behind the tip (tip and its neighbour kept)
+    fr = find_fronts(x, f, dotted, F_B)
+    assert len(fr) == 1 and fr["x_tip"].iloc[0] == clean["x_tip"]
+    assert fr["x_first"].iloc[0] == pytest.approx(clean["x_first"], abs=D)
+    assert fr["n_springs"].iloc[0] == dotted[int(fr["i_first"].iloc[0]) : 101].sum()
+    raw = find_fronts(x, f, dotted, F_B, max_gap=0, envelope=0)
+    assert len(raw) == 0 or raw["length"].max() < 0.2 * clean["length"]
+
+
+def test_freshly_attached_springs_in_a_tail_do_not_end_the_front():
+    """Springs that have just re-attached carry little load: the envelope fills such dips (at most
+    ``envelope`` springs wide); without it the extent stops at the first dip."""
+    x, f, att = kendall(l=15.0)
+    clean = find_fronts(x, f, att, F_B).iloc[0]
+    low = f.copy()
+    low[100 - 3 :: -5] = 0.01 * F_B
+    fr = find_fronts(x, low, att, F_B)
+    assert len(fr) == 1 and fr["x_first"].iloc[0] == pytest.approx(clean["x_first"], abs=2 * D)
+    assert fr["force_sum"].iloc[0] < clean["force_sum"]  # the springs' own loads, not the envelope's
+    raw = find_fronts(x, low, att, F_B, envelope=0)  # each dip ends a front: short pieces only
+    assert len(raw) >= 1 and raw["length"].max() <= 5 * D < 0.2 * clean["length"]
+
+
+def test_a_detached_run_longer_than_max_gap_ends_the_tail():
+    x, f, att = kendall(l=15.0)
+    cut = att.copy()
+    cut[100 - 22 : 100 - 19] = False  # three detached springs, 20 to 22 behind the tip
+    assert find_fronts(x, f, cut, F_B)["i_first"].iloc[0] == 100 - 19
+    bridged = find_fronts(x, f, cut, F_B, max_gap=3).iloc[0]
+    assert bridged["i_first"] == find_fronts(x, f, att, F_B)["i_first"].iloc[0]
+
+
+def test_the_envelope_leaves_a_monotone_profile_as_it_is():
+    x, f, att = kendall(l=9.0)
+    pd.testing.assert_frame_equal(find_fronts(x, f, att, F_B), find_fronts(x, f, att, F_B, envelope=0, max_gap=0))
+    x2, f2, att2 = piled([40, 25, 60], [3, 5, 4], [6.0, 4.0, 12.0])
+    pd.testing.assert_frame_equal(find_fronts(x2, f2, att2, F_B), find_fronts(x2, f2, att2, F_B, envelope=0))
+
+
+def test_steep_piled_fronts_read_as_one_through_the_envelope():
+    """The envelope's price: a front whose tail rises over about ``envelope`` springs, piled without a
+    gap against the one behind, fills the notch between them."""
+    x, f, att = piled([6, 6], [0, 10], [3.0, 3.0], tips=[0.8125, 1.0])
+    assert count_fronts(x, f, att, F_B) == 1
+    assert count_fronts(x, f, att, F_B, envelope=0) == 2
+
+
+@pytest.mark.parametrize("bad", [{"max_gap": -1}, {"envelope": 1.5}])
+def test_front_rule_refuses_a_bad_count(bad):
+    x, f, att = kendall()
+    with pytest.raises(ValueError, match=next(iter(bad))):
+        find_fronts(x, f, att, F_B, **bad)
+
+
 @pytest.mark.parametrize("gap", [0, 2])
 @pytest.mark.parametrize("sep", [8, 12, 20, 40, 80])
 def test_two_fronts_at_varying_separation(gap, sep):
@@ -570,7 +630,7 @@ def test_close_tips_without_gap_read_as_one_front_and_merging():
 @given(
     st.lists(
         st.tuples(
-            st.floats(3.0, 15.0),  # decay length l (springs)
+            st.floats(5.0, 15.0),  # decay length l (springs; steeper: test_steep_piled_fronts_...)
             st.integers(0, 4),  # detached gap ahead of the tip
             st.floats(0.8, 1.0),  # tip load / f_b
             st.floats(1.6, 4.0),  # block width / l
@@ -583,6 +643,8 @@ def test_close_tips_without_gap_read_as_one_front_and_merging():
     st.integers(0, 2**16),
 )
 def test_k_separated_fronts_are_counted(spec, noise, mirror, seed):
+    """Fronts piled up (with or without a detached gap) are counted one by one, where the module
+    docstring says they are resolved: tails of at least about 2 envelope springs."""
     ls = [s[0] for s in spec]
     gaps = [s[1] for s in spec]
     tips = [s[2] for s in spec]

@@ -2,20 +2,28 @@
 
 Adhesive fronts, :func:`find_fronts` / :func:`count_fronts`
     The load of spring ``i`` is ``g_i = |f_i|`` if attached, 0 if detached.  Positions are sorted
-    first.  An adhesive front is a crack-like profile: a tip loaded close to ``f_b`` bordering a
-    detached (or unloaded) zone on one side, the *ahead* side, and a loaded tail on the other side
-    in which the force decays away from the tip.  Spring ``i`` with direction ``s = +1`` (detached
-    zone at larger ``x``) or ``s = -1`` is the tip of a front when all of
+    first.  With re-attachment a front's tail is dotted with springs that have just broken or just
+    re-attached (no load or little), so the rule reads the profile as its envelope first: a spring's
+    load is raised to the lower of the largest loads within ``envelope`` springs on either side
+    (default 2: a dip at most that wide is filled; a monotone profile is unchanged), and the
+    *neighbour* of a spring on one side is the next attached spring across at most ``max_gap``
+    detached ones (default 2); a longer run of detached springs is a detached zone.  With both 0 the
+    rule reads the raw profile, spring by spring.  An adhesive front is a crack-like profile: a tip
+    loaded close to ``f_b`` bordering a detached (or unloaded) zone on one side, the *ahead* side,
+    and a loaded tail on the other side in which the force decays away from the tip.  Spring ``i``
+    with direction ``s = +1`` (detached zone at larger ``x``) or ``s = -1`` is the tip of a front
+    when all of
 
     (a) tip: ``i`` is attached and ``g_i >= tip_fraction * f_b`` (default 0.7);
-    (b) sharp edge ahead: the neighbour ``i + s`` is detached, or
-        ``g_i - g_{i+s} >= drop_fraction * f_b`` (default 0.5), or ``i`` is the last spring on that
-        side and ``ends_detached`` (default True: beyond the interface nothing holds);
-    (c) continuous behind: the neighbour ``i - s`` is attached and
-        ``g_i - g_{i-s} < drop_fraction * f_b`` (this also makes a spring the tip of at most one
+    (b) sharp edge ahead: no neighbour on side ``s`` (a detached zone), or the neighbour's load is
+        ``drop_fraction * f_b`` (default 0.5) or more below ``g_i``, or ``i`` is the last attached
+        spring on that side with at most ``max_gap`` springs to the end and ``ends_detached``
+        (default True: beyond the interface nothing holds);
+    (c) continuous behind: ``i`` has a neighbour on side ``-s`` and
+        ``g_i - g_behind < drop_fraction * f_b`` (this also makes a spring the tip of at most one
         front);
-    (d) decaying tail: walk from the tip away from the edge (``i - s, i - 2s, ...``) while the
-        springs are attached, stopping before the next spring that satisfies (a) and (b) for the
+    (d) decaying tail: walk from the tip away from the edge, neighbour after neighbour, stopping
+        at a detached zone, before the next spring that satisfies (a) and (b) for the
         same direction (the tip of the next front behind) or at the end of the interface.  Of this
         run, the contiguous part next to the tip with ``g >= tail_fraction * f_b`` (default 0.2)
         must have at least ``min_springs`` springs (default 3, tip excluded), and the run must decay
@@ -28,13 +36,16 @@ Adhesive fronts, :func:`find_fronts` / :func:`count_fronts`
     rises again).  Tips of the same direction closer than ``min_separation`` (default 0, off) are
     merged into one front (the larger tip is kept and the extents are joined).
 
+    ``n_springs`` counts the attached springs of the extent.
+
     Consequences: a detached profile, a uniformly loaded profile (no decay) and a profile below
     ``tip_fraction * f_b`` have no fronts; a lone loaded spring is no front; small noise (well below
     ``drop_fraction * f_b``) creates no tips.  Two fronts piled up without a detached gap between
     them are resolved when the load just ahead of the rear tip (the far end of the next front's
     tail) is at least ``drop_fraction * f_b`` below it, i.e. for exponential tails of length ``l``
-    when the tips are more than about ``0.7 l + d`` apart; closer tips read as one front with a
-    notch.  With a detached gap between them, the front ahead needs only its own tail: at least
+    when the tips are more than about ``0.7 l + d`` apart and the front ahead rises over more than
+    about ``2 envelope`` springs (``l`` of 5 springs and more with the default); closer or steeper
+    tips read as one front with a notch.  With a detached gap between them, the front ahead needs only its own tail: at least
     ``min_springs`` springs above ``tail_fraction * f_b`` and a decay by ``drop_fraction * f_b``
     (about ``max(min_springs + 1, 0.7 l / d + 1)`` attached springs for an exponential tail).
 """
@@ -44,7 +55,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-__all__ = ["FRONT_COLUMNS", "find_fronts", "count_fronts", "front_decay_length"]
+__all__ = ["FRONT_COLUMNS", "MAX_GAP", "ENVELOPE", "find_fronts", "count_fronts", "front_decay_length"]
+
+#: Default of ``max_gap``: detached springs a front's tail (and its tip's edge test) looks across.
+MAX_GAP = 2
+#: Default of ``envelope``: the load read at a spring is the largest within this many springs of it.
+ENVELOPE = 2
 
 #: Columns of the table returned by :func:`find_fronts` (in this order).
 FRONT_COLUMNS = (
@@ -77,6 +93,8 @@ def find_fronts(
     extent_fraction: float = 0.05,
     min_separation: float = 0.0,
     ends_detached: bool = True,
+    max_gap: int = MAX_GAP,
+    envelope: int = ENVELOPE,
 ) -> pd.DataFrame:
     """Adhesive fronts (crack-like force profiles) in one interface force profile.
 
@@ -91,9 +109,10 @@ def find_fronts(
     f_b : float
         Breaking force, the scale of every threshold.
     tip_fraction, drop_fraction, tail_fraction, min_springs, rise_tolerance, extent_fraction, \
-min_separation, ends_detached
+min_separation, ends_detached, max_gap, envelope
         Thresholds of the rule in the module docstring (defaults 0.7, 0.5, 0.2, 3, 0.1, 0.05, 0,
-        True).  ``min_separation`` is a distance in the units of ``x``.
+        True, :data:`MAX_GAP`, :data:`ENVELOPE`).  ``min_separation`` is a distance in the units of
+        ``x``; ``max_gap`` and ``envelope`` count springs.
 
     Returns
     -------
@@ -130,26 +149,50 @@ min_separation, ends_detached
     rise = rise_tolerance * f_b
     extent_level = extent_fraction * f_b
 
+    for name, v in (("max_gap", max_gap), ("envelope", envelope)):
+        if int(v) != v or v < 0:
+            raise ValueError(f"{name} must be a whole number >= 0, got {v}")
+    load = g  # the springs' own loads (force_sum)
+    if envelope > 0 and n:  # fill dips: a spring reads the lower of the largest loads on its two sides
+        padded = np.concatenate([np.zeros(envelope), g, np.zeros(envelope)])
+        win = np.lib.stride_tricks.sliding_window_view(padded, envelope)
+        left, right = win[:n].max(axis=1), win[envelope + 1 :].max(axis=1)
+        g = np.maximum(g, np.minimum(left, right))
+    # nearest attached spring at a larger / smaller index (-1: none)
+    pos = np.arange(n)
+    att_pos = np.where(att, pos, -1)
+    before = np.concatenate([[-1], np.maximum.accumulate(att_pos)[:-1]]) if n else att_pos
+    att_pos_r = np.where(att, pos, n)
+    after = np.concatenate([np.minimum.accumulate(att_pos_r[::-1])[::-1][1:], [n]]) if n else att_pos_r
+    after = np.where(after >= n, -1, after)
+
+    def _neighbour(i: int, s: int) -> int:
+        """The attached neighbour of i on side s across at most max_gap detached springs (-1: none)."""
+        j = int(after[i] if s > 0 else before[i])
+        return j if j >= 0 and abs(j - i) - 1 <= max_gap else -1
+
     def _is_tip(i: int, s: int) -> bool:
         """Rules (a) and (b): loaded spring with a sharp edge on side s."""
         if not (att[i] and g[i] >= tip_level):
             return False
-        a = i + s
-        if 0 <= a < n:
-            return bool((not att[a]) or (g[i] - g[a] >= drop))
-        return ends_detached
+        a = _neighbour(i, s)
+        if a >= 0:
+            return bool(g[i] - g[a] >= drop)
+        remaining = n - 1 - i if s > 0 else i  # springs between i and the end of the interface
+        further = int(after[i] if s > 0 else before[i]) >= 0
+        return bool(further or remaining > max_gap or ends_detached)
 
     fronts = []
     for i in np.flatnonzero(att & (g >= tip_level)):
         for s in (1, -1):
-            b = i - s  # behind
-            if not _is_tip(i, s) or not (0 <= b < n) or not att[b] or g[i] - g[b] >= drop:
+            b = _neighbour(i, -s)  # behind
+            if not _is_tip(i, s) or b < 0 or g[i] - g[b] >= drop:
                 continue
             run = []
             m = b
-            while 0 <= m < n and att[m] and not _is_tip(m, s):
+            while m >= 0 and not _is_tip(m, s):
                 run.append(m)
-                m -= s
+                m = _neighbour(m, -s)
             if not run:
                 continue
             loads = g[run]
@@ -172,8 +215,8 @@ min_separation, ends_detached
     out["x_first"] = x[out["i_first"]]
     out["x_last"] = x[out["i_last"]]
     out["length"] = (out["x_last"] - out["x_first"]).abs()
-    out["n_springs"] = out["i_last"] - out["i_first"] + 1
-    out["force_sum"] = [g[a : b + 1].sum() for a, b in zip(out["i_first"], out["i_last"])]
+    out["n_springs"] = [int(att[a : b + 1].sum()) for a, b in zip(out["i_first"], out["i_last"])]
+    out["force_sum"] = [load[a : b + 1].sum() for a, b in zip(out["i_first"], out["i_last"])]
     return out[list(FRONT_COLUMNS)].reset_index(drop=True)
 
 
