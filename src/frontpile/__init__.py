@@ -1,11 +1,16 @@
 """frontpile: adhesive friction with re-attachment, FE + stochastic adhesive springs."""
 
-from importlib.metadata import PackageNotFoundError
-from importlib.metadata import version as _version
+from .params import ModelStateError, ParameterError, Params, make_params  # noqa: F401
 
-try:
-    __version__ = _version("frontpile")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree
-    __version__ = "0.1.0"
 
-from .params import ModelStateError, ParameterError, Params, make_params  # noqa: E402,F401
+def __getattr__(name: str):
+    """``frontpile.__version__``, read from the installed metadata when first asked for (importing
+    importlib.metadata costs every process a few tens of milliseconds)."""
+    if name == "__version__":
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            return version("frontpile")
+        except PackageNotFoundError:  # pragma: no cover - running from a source tree
+            return "0.1.0"
+    raise AttributeError(f"module 'frontpile' has no attribute {name!r}")

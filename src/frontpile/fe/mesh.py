@@ -6,7 +6,6 @@ import dataclasses
 import numbers
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .elements import EDGE_NODES, EDGES, check_element
 
@@ -122,7 +121,12 @@ def row_heights(H: float, d: float, refine: int = 1, grading: float = 1.0) -> np
 
     n = int(np.searchsorted(np.cumsum(heights(grading, n)), H * (1 - 1e-12))) + 1
     excess = lambda g: heights(g, n).sum() - H  # noqa: E731
-    g = grading if excess(grading) <= 1e-12 * H else brentq(excess, 1.0, grading, xtol=1e-15, rtol=1e-15)
+    if excess(grading) <= 1e-12 * H:
+        g = grading
+    else:  # scipy.optimize is imported only for a graded mesh (its import is a tenth of a job's start-up)
+        from scipy.optimize import brentq
+
+        g = brentq(excess, 1.0, grading, xtol=1e-15, rtol=1e-15)
     y = np.cumsum(heights(g, n))
     y[-1] = H
     return np.diff(y, prepend=0.0)
