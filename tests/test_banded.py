@@ -185,3 +185,18 @@ def test_cli_solver_option(capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "solver=banded: dU=total" in err[0]
     assert cli.main(["simulate", "--set", "L=300", "--solver", "banded", "--u-max", "100", "--json"]) == 0
+
+
+@pytest.mark.parametrize("element,coupling,grip,refine,grading", [
+    ("Q4", "node", "clamped", 1, 1.0), ("Q4", "patch", "roller", 2, 1.0), ("Q8", "node", "clamped", 2, 1.5),
+    ("Q8", "patch", "clamped", 1, 1.0), ("Q9", "node", "roller", 2, 1.5), ("Q9", "patch", "clamped", 2, 1.0)])
+@pytest.mark.parametrize("H", [100, 1000])
+def test_band_shape_is_the_assembled_systems(element, coupling, grip, refine, grading, H):
+    """The store choice's shape (unknowns, coupled columns, half-bandwidth) read off the mesh alone is
+    the one of the assembled band operator, so a job that loads a cached operator need not assemble."""
+    from frontpile.band_operator import band_shape
+
+    p = make_params({"L": 40, "H": H, "element": element, "coupling": coupling, "grip": grip, "refine": refine,
+                     "grading": grading})
+    bo = build_band_operator(p)
+    assert band_shape(p) == (bo.n_b, len({int(j) for j in bo.cidx[bo.cidx >= 0]}), bo.w)

@@ -161,6 +161,36 @@ def _coupling(rows, pos_f, gval, N):
     return cidx, cval, cp
 
 
+def band_shape(p: Params) -> tuple[int, int, int]:
+    """(n_b, interface columns, w) of :func:`build_band_operator`'s system for ``p``, from the mesh and
+    the couplings alone (no assembly, no scipy.sparse): the unknowns, the free DOFs the springs touch,
+    and the half-bandwidth (every element's DOF span and every spring's coupling span on the free
+    DOFs, as :func:`band_width` reads them off the assembled matrix)."""
+    mesh = build_mesh(p)
+    pres, g = prescribed_dofs(mesh, p.grip)
+    _, rows = coupling_rows(mesh, p)
+    is_p = np.zeros(mesh.n_dof, bool)
+    is_p[pres] = True
+    free = np.flatnonzero(~is_p)
+    pos_f = -np.ones(mesh.n_dof, np.int64)
+    pos_f[free] = np.arange(len(free))
+    gval = np.zeros(mesh.n_dof)
+    gval[pres] = g
+    cidx = _coupling(rows, pos_f, gval, len(rows))[0]
+    conn = np.asarray(mesh.elements)
+    el = pos_f[np.concatenate([2 * conn, 2 * conn + 1], axis=1)]
+    hi = el.max(axis=1)
+    lo = np.where(el >= 0, el, np.iinfo(np.int64).max).min(axis=1)
+    w = int((hi - lo)[hi >= 0].max()) if (hi >= 0).any() else 0
+    for c in range(cidx.shape[1]):
+        ci = cidx[:, c, :]
+        used = ci >= 0
+        span = (np.where(used, ci, -1).max(axis=1) - np.where(used, ci, np.iinfo(np.int64).max).min(axis=1))
+        if used.any():
+            w = max(w, int(span[used.any(axis=1)].max()))
+    return len(free), len({int(j) for j in cidx[cidx >= 0]}), w
+
+
 def build_band_operator(p: Params) -> BandOperator:
     """Mesh and assemble the strip of ``p`` on its free DOFs in band storage (O(N) time and memory)."""
     from .fe import assemble_stiffness

@@ -159,14 +159,13 @@ def banded_refusal(p: Params, engine: str) -> str | None:
 
 @functools.lru_cache(maxsize=64)
 def _per_column(H: float, d: float, refine: int, element: str, grading: float, coupling: str, grip: str):
-    from .band_operator import build_band_operator
+    from .band_operator import band_shape
     from .params import make_params
 
     q = make_params({"L": 4 * d, "H": H, "d": d, "refine": refine, "element": element, "grading": grading,
                      "coupling": coupling, "grip": grip})
-    bo = build_band_operator(q)
-    n_int = int(len({int(j) for j in bo.cidx[bo.cidx >= 0]}))
-    return bo.n_b / 4.0, n_int / 4.0, bo.w
+    n_f, n_int, w = band_shape(q)
+    return n_f / 4.0, n_int / 4.0, w
 
 
 def system_shape(p: Params):

@@ -6,12 +6,14 @@ matrices are scattered with one ``coo_matrix((data, (rows, cols))).tocsr()`` per
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
-import scipy.sparse as sp
 
 from .elements import edge_shape_functions, full_order, gauss_rule, gauss_rule_1d, shape_functions
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 __all__ = [
     "lame_parameters",
@@ -122,6 +124,8 @@ def assemble_stiffness(mesh, E: float, nu: float, plane: str = "stress", thickne
         raise ValueError(f"thickness must be positive, got {thickness!r}")
     n = 2 * mesh.elements.shape[1]
     block = max(1, _BLOCK // n**2)
+    import scipy.sparse as sp  # here, not at import: a job that loads an operator never assembles
+
     K = sp.csr_matrix((mesh.n_dof, mesh.n_dof))
     for start in range(0, mesh.n_elements, block):
         conn = mesh.elements[start : start + block]
