@@ -70,6 +70,8 @@ def _snakemake(work, *args, timeout=600):
 def _quick_overlay(src: str, grids: dict) -> dict:
     """The overlay ``src`` with tiny grids (two trajectories, batches of one or two) over the quick set's L."""
     data = yaml.safe_load((ROOT / src).read_text())
+    for name in QUICK_OWN & set(data["scenes"]):  # the quick set's own version of the scene stays
+        del data["scenes"][name]
     for name, scene in data["scenes"].items():
         scene["grid"] = {**scene["grid"], "L": grids[name]}
         if "dU" in scene["grid"]:
@@ -80,6 +82,8 @@ def _quick_overlay(src: str, grids: dict) -> dict:
 
 
 SENSITIVITY = {"thin_L_dU": [1500, 3000], "thin_L_window": [1500, 3000], "thick_L_dU": [1000, 1500]}
+#: overlay scenes that config/quick.yaml defines itself (a quick version), left out of the quick overlays
+QUICK_OWN = {"thin_L_long", "thick_L_long"}
 EXTENDED = {"thin_L_extended": [1500, 3000], "thin_L_fronts": [1500, 3000], "bell_L_fronts": [1500, 3000],
             "bell_L_extended": [3000]}
 

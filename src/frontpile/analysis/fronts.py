@@ -130,17 +130,9 @@ min_separation, ends_detached, max_gap, envelope
     >>> find_fronts(x, f, x <= 500, 10.0)[["x_tip", "direction", "n_tail"]].values.tolist()
     [[500.0, 1.0, 16.0]]
     """
-    x = np.asarray(x, dtype=float).reshape(-1)
-    g = np.abs(np.asarray(f, dtype=float).reshape(-1))
-    att = np.ones(x.size, bool) if attached is None else np.asarray(attached, bool).reshape(-1)
-    if not (x.size == g.size == att.size):
-        raise ValueError("x, f and attached must have the same length")
-    if not (np.isfinite(x).all() and np.isfinite(g).all()):
-        raise ValueError("x and f must be finite")
+    x, g, att = _sorted_profile(x, f, attached)
     if not (np.isfinite(f_b) and f_b > 0):
         raise ValueError(f"f_b must be positive, got {f_b}")
-    order = np.argsort(x, kind="stable")
-    x, g, att = x[order], g[order], att[order]
     g = np.where(att, g, 0.0)
     n = x.size
     tip_level = tip_fraction * f_b
@@ -149,22 +141,7 @@ min_separation, ends_detached, max_gap, envelope
     rise = rise_tolerance * f_b
     extent_level = extent_fraction * f_b
 
-    for name, v in (("max_gap", max_gap), ("envelope", envelope)):
-        if int(v) != v or v < 0:
-            raise ValueError(f"{name} must be a whole number >= 0, got {v}")
-    load = g  # the springs' own loads (force_sum)
-    if envelope > 0 and n:  # fill dips: a spring reads the lower of the largest loads on its two sides
-        padded = np.concatenate([np.zeros(envelope), g, np.zeros(envelope)])
-        win = np.lib.stride_tricks.sliding_window_view(padded, envelope)
-        left, right = win[:n].max(axis=1), win[envelope + 1 :].max(axis=1)
-        g = np.maximum(g, np.minimum(left, right))
-    # nearest attached spring at a larger / smaller index (-1: none)
-    pos = np.arange(n)
-    att_pos = np.where(att, pos, -1)
-    before = np.concatenate([[-1], np.maximum.accumulate(att_pos)[:-1]]) if n else att_pos
-    att_pos_r = np.where(att, pos, n)
-    after = np.concatenate([np.minimum.accumulate(att_pos_r[::-1])[::-1][1:], [n]]) if n else att_pos_r
-    after = np.where(after >= n, -1, after)
+    load, g, before, after = _read_profile(g, att, max_gap, envelope)
 
     def _neighbour(i: int, s: int) -> int:
         """The attached neighbour of i on side s across at most max_gap detached springs (-1: none)."""
@@ -218,6 +195,40 @@ min_separation, ends_detached, max_gap, envelope
     out["n_springs"] = [int(att[a : b + 1].sum()) for a, b in zip(out["i_first"], out["i_last"])]
     out["force_sum"] = [load[a : b + 1].sum() for a, b in zip(out["i_first"], out["i_last"])]
     return out[list(FRONT_COLUMNS)].reset_index(drop=True)
+
+
+def _sorted_profile(x, f, attached):
+    """(x, |f|, attached) as float, float, bool arrays sorted by x (checked: same length, finite)."""
+    x = np.asarray(x, dtype=float).reshape(-1)
+    g = np.abs(np.asarray(f, dtype=float).reshape(-1))
+    att = np.ones(x.size, bool) if attached is None else np.asarray(attached, bool).reshape(-1)
+    if not (x.size == g.size == att.size):
+        raise ValueError("x, f and attached must have the same length")
+    if not (np.isfinite(x).all() and np.isfinite(g).all()):
+        raise ValueError("x and f must be finite")
+    order = np.argsort(x, kind="stable")
+    return x[order], g[order], att[order]
+
+
+def _read_profile(g: np.ndarray, att: np.ndarray, max_gap: int, envelope: int):
+    """(own loads, loads as the rule reads them, nearest attached spring below / above each index, -1:
+    none) of a sorted profile whose detached springs carry 0 (module docstring: the envelope)."""
+    for name, v in (("max_gap", max_gap), ("envelope", envelope)):
+        if int(v) != v or v < 0:
+            raise ValueError(f"{name} must be a whole number >= 0, got {v}")
+    n = g.size
+    load = g
+    if envelope > 0 and n:  # fill dips: a spring reads the lower of the largest loads on its two sides
+        padded = np.concatenate([np.zeros(envelope), g, np.zeros(envelope)])
+        win = np.lib.stride_tricks.sliding_window_view(padded, envelope)
+        left, right = win[:n].max(axis=1), win[envelope + 1 :].max(axis=1)
+        g = np.maximum(g, np.minimum(left, right))
+    pos = np.arange(n)
+    att_pos = np.where(att, pos, -1)
+    before = np.concatenate([[-1], np.maximum.accumulate(att_pos)[:-1]]) if n else att_pos
+    att_pos_r = np.where(att, pos, n)
+    after = np.concatenate([np.minimum.accumulate(att_pos_r[::-1])[::-1][1:], [n]]) if n else att_pos_r
+    return load, g, before, np.where(after >= n, -1, after)
 
 
 def _merge_close(fronts: list[dict], min_separation: float) -> list[dict]:
@@ -284,11 +295,7 @@ def front_decay_length(x, f, attached=None, f_b: float = 10.0, lo: float = 0.01,
     >>> round(front_decay_length(x, f, x <= 1500, 10.0), 6)
     130.0
     """
-    x = np.asarray(x, dtype=float).reshape(-1)
-    g = np.abs(np.asarray(f, dtype=float).reshape(-1))
-    att = np.ones(x.size, bool) if attached is None else np.asarray(attached, bool).reshape(-1)
-    order = np.argsort(x, kind="stable")
-    x, g, att = x[order], g[order], att[order]
+    x, g, att = _sorted_profile(x, f, attached)
     fr = find_fronts(x, g, att, f_b, **{"extent_fraction": lo, **rule}) if fronts is None else fronts
     if fr.empty:
         return float("nan")
