@@ -72,7 +72,7 @@ SHUFFLE ?=
 SHUFFLE_ARGS := $(if $(SHUFFLE),$(if $(filter 1,$(SHUFFLE)),,--randomly-seed=$(SHUFFLE)),-p no:randomly)
 test: $(STAMP)  ## lint (ruff, pyproject.toml) and run the test suite (fails if no test ran; SHUFFLE=1: in a random order)
 	$(VENV)/bin/ruff check --quiet .
-	$(PY) -m pytest -q -rs $(SHUFFLE_ARGS)
+	$(PY) -m pytest -q -rs --durations=15 $(SHUFFLE_ARGS)
 
 lint: $(STAMP)  ## ruff alone (pyflakes, pycodestyle, import order, bugbear: pyproject.toml [tool.ruff])
 	$(VENV)/bin/ruff check .

@@ -81,7 +81,30 @@ def provenance(results: Path, summary: pd.DataFrame, metas: list[dict]) -> str:
             f"{when:%Y-%m-%d %H:%M} UTC, is the modification time of `results/paper_check.csv` (the tables "
             f"record no date). The run holds {int(summary['n_run'].sum())} trajectories in "
             f"{summary['scene'].nunique()} scenes ({len(summary)} points); their trajectories took "
-            f"{summary['wall_s'].sum():.0f} core-seconds (column `wall_s` of `results/data/summary`).")
+            f"{summary['wall_s'].sum():.0f} core-seconds (column `wall_s` of `results/data/summary`). "
+            f"{_overlays_line(results)}")
+
+
+def _overlays_line(results: Path) -> str:
+    """The overlays the tree holds (its ``overlays.txt``, written by each overlay target)."""
+    from frontpile import overlays
+
+    names = overlays.read(results, check=False)
+    if not names:
+        return "The tree holds no overlay: these are `make paper`'s scenes alone."
+    held = ", ".join(f"`{n}`" for n in names)
+    return f"The tree also holds the overlays {held} (its `overlays.txt`): the run is `make paper` plus these."
+
+
+def _cost(summary: pd.DataFrame) -> str:
+    """Where the run's time went: core-seconds of the trajectories per scene, largest first."""
+    g = summary.groupby("scene").agg(points=("wall_s", "size"), trajectories=("n_run", "sum"),
+                                     core_s=("wall_s", "sum")).sort_values("core_s", ascending=False)
+    total = float(g["core_s"].sum()) or 1.0
+    lines = ["| scene | points | trajectories | core-s of trajectories | share |", "|---" * 5 + "|"]
+    lines += [f"| {sc} | {int(r['points'])} | {int(r['trajectories'])} | {r['core_s']:.0f} | {r['core_s'] / total:.0%} |"
+              for sc, r in g.iterrows()]
+    return "\n".join(lines)
 
 
 def _num(v) -> str:
@@ -179,22 +202,29 @@ def _sensitivity(results: Path) -> str:
         + "\n".join(lines)
 
 
+#: the checks fitted under the window rule (their notes give the slope over the other windows)
+WINDOW_CHECKS = ("slope_thin", "slope_thick")
+
+
 def blocks(results: Path) -> dict[str, str]:
     """Block name -> Markdown, for docs/findings.md (and ``findings:tally_short`` for the README)."""
     results = Path(results)
     checks = read_checks(results)
     summary, metas = read_summaries(results)
     held, stated, missed = _tally(checks)
-    miss = ", ".join(f"`{c}`" for c in missed) or "none"
+    miss = ", ".join(f"`{c}`" for c in missed)
     return {
         "findings:run": provenance(results, summary, metas),
-        "findings:tally": f"**{held} of {stated}** stated checks hold; the ones that do not: {miss}."
-                          f"{_dependent(checks)} "
+        "findings:tally": f"**{held} of {stated}** stated checks hold"
+                          + (f"; the ones that do not: {miss}." if miss else ": every one.")
+                          + f"{_dependent(checks)} "
                           f"{int((checks['holds'] == 'context').sum())} context rows add another reading.",
         "findings:tally_short": f"In the last run documented, **{held} of {stated}** of the paper's stated "
-                                f"checks hold (not: {miss}).{_dependent(checks)}",
+                                f"checks hold{f' (not: {miss})' if miss else ''}.{_dependent(checks)}",
         "findings:checks": _checks_table(checks),
         "findings:misses": _notes(checks, ("no", "n/a")),
+        "findings:windows": _notes(checks[checks["check"].isin(WINDOW_CHECKS)], ("yes", "no", "n/a")),
+        "findings:cost": _cost(summary),
         "findings:context": _notes(checks, ("context",)),
         "findings:shear_off": _shear_off(checks, summary),
         "findings:sensitivity": _sensitivity(results),

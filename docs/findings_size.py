@@ -82,7 +82,7 @@ def size_law(results: Path, summary: pd.DataFrame, metas: list[dict] | None = No
     return "\n".join(out)
 
 
-def fronts(results: Path) -> str:
+def fronts(results: Path, metas: list[dict] | None = None) -> str:
     """Fronts per length and force per front in Phase 4, threshold against Bell breaking
     (``figures/fronts_L.csv``, which must exist; :func:`frontpile.analysis.front_census`)."""
     path = Path(results) / "figures" / "fronts_L.csv"
@@ -95,8 +95,8 @@ def fronts(results: Path) -> str:
                      f"{_num(r['F_over_F0T'], 3)} | {_num(r['fronts_per_profile'], 3)} | "
                      f"{_num(r['fronts_per_1000d'], 3)} | {_num(r['force_per_front_over_F0T'], 3)} | "
                      f"{_num(r['share_in_fronts'], 2)} | {_num(r['front_length_d'], 3)} |")
-    return ("Phase-4 force profiles (`results/figures/fronts_L.csv`; fronts as `frontpile.analysis.fronts` "
-            "finds them):\n\n" + "\n".join(lines))
+    return (_provenance(path, metas or []) + " Phase-4 force profiles (`results/figures/fronts_L.csv`; fronts "
+            "as `frontpile.analysis.fronts` finds them):\n\n" + "\n".join(lines))
 
 
 def external(path: Path = EXTERNAL, summary: pd.DataFrame | None = None) -> str:
@@ -131,5 +131,5 @@ def blocks(results: Path, summary: pd.DataFrame, metas: list[dict] | None = None
     if (Path(results) / "figures" / "size_law.csv").exists():
         out["findings:size_law"] = size_law(results, summary, metas)
     if (Path(results) / "figures" / "fronts_L.csv").exists():
-        out["findings:fronts"] = fronts(results)
+        out["findings:fronts"] = fronts(results, metas)
     return out

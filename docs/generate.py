@@ -89,6 +89,8 @@ PAPER_CONFIG = ROOT / "config" / "config.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
 FIGURE_WIDTH_PX = 900
+#: the paper run's slope-against-window figure, for docs/findings.md's window section
+WINDOW_FIGURE = ("figures/slope_window.png", HERE / "img" / "slope_window.png")
 _BLOCK = re.compile(r"<!-- (?P<name>[a-z_]+:[a-z_0-9]+) -->\n(?P<body>.*?)<!-- /(?P=name) -->", re.S)
 
 
@@ -349,8 +351,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"docs: {a.results}/paper_check.csv not found: findings blocks and picture left as they are "
                   + (f"except the size-law blocks (from {', '.join(only)})" if only else
                      "(give --results DIR of a `make paper` run)"), file=sys.stderr)
-        elif not a.check and copy_figure(a.results) is None:
-            print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
+        elif not a.check:
+            if copy_figure(a.results) is None:
+                print(f"docs: {a.results}/{FIGURE[0]} not found: picture left as it is", file=sys.stderr)
+            copy_figure(a.results, figure=WINDOW_FIGURE)
         changed = regenerate(a.results, check=a.check)
     except (ValueError, KeyError, OSError) as exc:
         print(f"docs: error: {exc}", file=sys.stderr)

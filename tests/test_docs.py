@@ -28,7 +28,8 @@ README = ROOT / "README.md"
 PAGES = [README, *sorted(DOCS.glob("*.md"))]
 README_LIMIT = 16_000
 BENCHMARKS_LIMIT = 25_000  # bytes of docs/benchmarks.md
-FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:checks", "findings:misses", "findings:context",
+FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:checks", "findings:misses", "findings:windows",
+                   "findings:cost", "findings:context",
                    "findings:shear_off", "findings:sensitivity", "findings:size_law", "findings:fronts",
                    "findings:external"}
 
@@ -293,6 +294,11 @@ def test_findings_from_a_run(tmp_path):
     assert "0.002 (0.001 to 0.003)" in b["findings:checks"] and "| 0.27 |" in b["findings:checks"]
     assert "`slope_thin`" in b["findings:misses"] and "`kendall`" not in b["findings:misses"]
     assert "context_slope_F_s_thin" in b["findings:context"]
+    assert "`slope_thin`" in b["findings:windows"] and "`velocity`" not in b["findings:windows"]
+    assert "| thin_L | 2 | 130 | 30 | 100% |" in b["findings:cost"]
+    assert "no overlay" in b["findings:run"]
+    (tmp_path / "results" / "overlays.txt").write_text("# overlays\nconfig/sensitivity.yaml\n")
+    assert "`config/sensitivity.yaml`" in findings.blocks(tmp_path / "results")["findings:run"]
     assert b["findings:shear_off"].count("| `slope_thin` | thin_L |") == 2
     assert "make sensitivity" in b["findings:sensitivity"]  # no sensitivity.csv in this run
     # no `make extended` figures in this run: their blocks are left as an earlier extended run wrote them
