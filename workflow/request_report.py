@@ -74,6 +74,7 @@ def report(workdir: Path, outdir: str, configfiles: list[str]) -> pd.DataFrame:
     from frontpile.solver import RUNTIME_FLOOR_MIN, job_seconds
 
     cfg = load_config(workdir, configfiles, outdir)
+    cfg["outdir"] = outdir  # the tree asked for, whatever the config files name
     cwd = os.getcwd()
     os.chdir(workdir)  # the plan looks for the tree's operator files from the workflow's directory
     try:
