@@ -40,7 +40,10 @@ CASES = {
 WORKER = r"""
 import json, sys, time
 from frontpile import make_params
-from frontpile.operator import get_operator
+try:
+    from frontpile.operators.store import get_operator
+except ImportError:  # a tree from before frontpile.operators
+    from frontpile.operator import get_operator
 from frontpile.simulate import simulate
 over, kw = json.loads(sys.argv[1])
 p = make_params(over)

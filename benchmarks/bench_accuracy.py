@@ -90,7 +90,7 @@ def run_accuracy(cfg: dict, model: dict | None = None) -> pd.DataFrame:
     """Measure every case: one row per case (tidy)."""
     from frontpile import make_params
     from frontpile.fe.mesh import row_heights
-    from frontpile.operator import build_operator
+    from frontpile.operators.condensed import build_operator
     from frontpile.simulate import simulate
 
     model = dict(model or {})

@@ -193,17 +193,18 @@ def trajectory_state(p, engine, u_max):
 
     from frontpile import simulate as S
     from frontpile.engine import layout as L
+    from frontpile.engine.initial import initial_inverse
     from frontpile.engine.pack import pack, springs
     from frontpile.engine.stepped import seed_rng
-    from frontpile.operator import get_operator
+    from frontpile.operators.store import default_check_every, default_n_updates, get_operator
 
     op = get_operator(p)
     spr = springs(p, u_max)
-    P0 = S.initial_inverse(op, p, spr.exists)
+    P0 = initial_inverse(op, p, spr.exists)
     dt = None if engine == "exact" else S.default_dt(p)
     snap_u, _ = S.snapshot_grid(p, S.Record(), u_max)
-    st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=S.default_n_updates(op.n_b),
-              check_every=S.default_check_every(op.n_b), refactor_every=20000, snap_u=snap_u)
+    st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=default_n_updates(op.n_b),
+              check_every=default_check_every(op.n_b), refactor_every=20000, snap_u=snap_u)
     seed_rng(S.trajectory_seed(p, 0))
     loop = S.run_exact if engine == "exact" else S.run_stepped
     calls = [0]

@@ -38,11 +38,11 @@ def worker(L_d: int, solver: str, u_max: float, u_lo: float) -> dict:
     p = make_params({"L": 10.0 * L_d, "H": 100, "k_on0": 3.0})
     c0, w0 = time.process_time(), time.perf_counter()
     if solver == "dense":
-        from frontpile.operator import build_operator
+        from frontpile.operators.condensed import build_operator
 
         op = build_operator(p)
     else:
-        from frontpile.band_operator import build_band_operator
+        from frontpile.operators.band import build_band_operator
 
         op = build_band_operator(p)
     build_cpu, build_wall = time.process_time() - c0, time.perf_counter() - w0

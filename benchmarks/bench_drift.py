@@ -56,6 +56,7 @@ def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) 
     from frontpile import make_params
     from frontpile import simulate as S
     from frontpile.engine import layout as L
+    from frontpile.operators.store import band_operator, get_operator
 
     p = make_params(PARAMS)
     kept = {}
@@ -66,7 +67,7 @@ def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) 
         return drive(loop, p_, u_max_, progress, st)
 
     S._drive = keep
-    op = S.band_operator(p) if solver == "banded" else S.get_operator(p)
+    op = band_operator(p) if solver == "banded" else get_operator(p)
     S.simulate(p, seed=seed, operator=op, solver=solver, u_max=5 * p.d)  # compile, factorise
     c0 = time.process_time()
     t = S.simulate(p, seed=seed, operator=op, solver=solver, u_max=u_max, refactor_every=refactor_every)

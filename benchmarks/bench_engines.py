@@ -42,7 +42,7 @@ def _stats(tr, p):
 def run_engines(cfg: dict, model: dict | None = None) -> pd.DataFrame:
     """One row per trajectory: engine, dt, seed, wall and CPU time, events and the statistics."""
     from frontpile import make_params
-    from frontpile.operator import get_operator
+    from frontpile.operators.store import get_operator
     from frontpile.simulate import simulate
 
     p = make_params({**(model or {}), **cfg["params"]})
@@ -107,7 +107,7 @@ def fold_cost(n: int, repeats: int = 3) -> float:
 
     from frontpile.engine.inverse import fold
     from frontpile.engine.layout import I_M
-    from frontpile.simulate import default_n_updates
+    from frontpile.operators.store import default_n_updates
 
     m = default_n_updates(n)
     rng = np.random.default_rng(0)
@@ -130,7 +130,7 @@ def run_scaling(cfg: dict, model: dict | None = None) -> pd.DataFrame:
     """One row per trajectory: H, L, N, interface DOFs, operator build and factorisation time,
     events, wall and CPU time and the CPU cost per event (exact engine, stopped early)."""
     from frontpile import make_params
-    from frontpile.operator import build_operator
+    from frontpile.operators.condensed import build_operator
     from frontpile.simulate import simulate
 
     simulate(make_params({**(model or {}), "L": 300, "H": 100}), u_max=50)  # compile

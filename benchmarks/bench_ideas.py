@@ -68,7 +68,7 @@ def measure_events(seeds: int) -> list[dict]:
     from benchlib import log
 
     from frontpile import make_params
-    from frontpile.operator import get_operator
+    from frontpile.operators.store import get_operator
     from frontpile.simulate import simulate
 
     rows = []
@@ -93,16 +93,16 @@ def measure_reach() -> list[dict]:
     from threadpoolctl import threadpool_limits
 
     from frontpile import make_params
-    from frontpile import simulate as S
+    from frontpile.engine.initial import initial_inverse
     from frontpile.engine.pack import springs
-    from frontpile.operator import get_operator
+    from frontpile.operators.store import get_operator
 
     rows = []
     for label, over in REACH_CASES:
         p = make_params(over)
         op = get_operator(p)
         with threadpool_limits(1):
-            P0 = S.initial_inverse(op, p, springs(p, 1.4 * p.L).exists)
+            P0 = initial_inverse(op, p, springs(p, 1.4 * p.L).exists)
         P = np.triu(P0) + np.triu(P0, 1).T  # the store keeps the upper triangle
         n = P.shape[0]
         share = row_reach(P) / n

@@ -12,7 +12,7 @@
 # in docs/findings.md (generated from the run); the events and cost per event of each store at these
 # sizes are the crossover table of docs/benchmarks.md. The 5000 d points take most of the overlay;
 # config/extended_2core.yaml is the part a 2-core laptop affords.
-# The workflow picks the store per point (`solver: auto`, frontpile.solver) and asks for the memory of
+# The workflow picks the store per point (`solver: auto`, frontpile.operators.solver) and asks for the memory of
 # that store: auto picks the dense store at 5000 d too (its lower cost per event in the crossover
 # table, and a large operator built once; the solver:model block of docs/benchmarks.md). A results
 # tree whose 5000 d trajectories were built from the banded operator file is run again on the dense

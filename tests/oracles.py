@@ -4,7 +4,7 @@
 The engines (exact, stepped, naive) all call the same avalanche rule, threshold root, attachment
 energy and affine state, so comparing them with each other cannot catch an error in those.  The
 references here take only the inputs the engines are built from (the condensed operator of
-``frontpile.operator``, the mesh of ``frontpile.fe``, the parameters) and work everything else out
+``frontpile.operators.condensed``, the mesh of ``frontpile.fe``, the parameters) and work everything else out
 in plain numpy, one fresh linear solve per state:
 
 :class:`Interface`

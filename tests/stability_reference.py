@@ -12,8 +12,8 @@ import oracles
 
 from frontpile.engine import layout as L
 from frontpile.engine.exact import run_exact
-from frontpile.engine.geometry import affine, friction
 from frontpile.engine.inverse import system_matrix
+from frontpile.engine.state_of_u import affine, friction
 from frontpile.engine.stepped import run_stepped, seed_rng
 
 EPS = np.finfo(float).eps
@@ -250,7 +250,7 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
     import traceback
 
     from frontpile import ModelStateError, ParameterError, make_params
-    from frontpile.operator import build_operator
+    from frontpile.operators.condensed import build_operator
     from frontpile.params import geometry_key
     from frontpile.simulate import simulate
 
@@ -390,6 +390,7 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
 
     from frontpile import simulate as sim
     from frontpile.engine.pack import pack, springs
+    from frontpile.operators.store import default_check_every
 
     spr = springs(p, u_max, att=att, site=site)
     att, site = spr.att, spr.site
@@ -401,7 +402,7 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     if engine != "exact" and dt is None:
         dt = sim.default_dt(p)
     st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=48,
-              check_every=sim.default_check_every(op.n_b) if check_every is None else int(check_every),
+              check_every=default_check_every(op.n_b) if check_every is None else int(check_every),
               refactor_every=refactor_every, u0=float(u0))
     z, wa, wb, stv, sti = st.z, st.wa, st.wb, st.stv, st.sti
     affine(z, op.cidx, op.cval, op.cp, wa, wb)

@@ -1,4 +1,4 @@
-"""The banded store (frontpile.band_operator, frontpile.engine.banded) against the dense one.
+"""The banded store (frontpile.operators.band, frontpile.engine.banded) against the dense one.
 
 Same trajectories as the dense engine (deterministic curve to 1e-9, the same event sequence for the
 same seed), the dense path's invariants after every event (force balance, no spring above f_b after
@@ -10,17 +10,18 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from operator_reference import band_dense
 
 from frontpile import make_params
-from frontpile.band_operator import band_dense, build_band_operator
 from frontpile.engine import layout as L
 from frontpile.engine.band_lapack import pbtrf
 from frontpile.engine.banded import band_apply_K, band_cholesky, band_solve, band_system
 from frontpile.engine.inverse import system_matrix
-from frontpile.operator import build_operator
+from frontpile.operators.band import build_band_operator
+from frontpile.operators.condensed import build_operator
+from frontpile.operators.solver import choose_solver
 from frontpile.params import ParameterError
 from frontpile.simulate import simulate
-from frontpile.solver import choose_solver
 
 
 @pytest.mark.parametrize("over", [{}, {"coupling": "patch"}, {"element": "Q9", "grip": "roller"},
@@ -167,8 +168,8 @@ def test_refusals_and_choice(monkeypatch):
 
 
 def test_flag_marks_the_store():
+    from frontpile.engine.initial import initial_factor
     from frontpile.engine.pack import pack, springs
-    from frontpile.simulate import initial_factor
 
     p = make_params({"L": 200, "H": 50})
     bo = build_band_operator(p)

@@ -59,8 +59,8 @@ import json, sys
 sys.path.insert(0, sys.argv[3])  # workflow/scripts, as the simulate rule's script has it
 import common  # noqa: F401  (what workflow/scripts/simulate.py imports, in its order)
 from frontpile import make_params
+from frontpile.batch import TABLES, run_batch  # noqa: F401
 from frontpile.band_operator import load_band_operator  # noqa: F401
-from frontpile.batch import run_batch
 from frontpile.operator import load_operator
 spec = json.loads(sys.argv[2])
 tables, meta = run_batch(spec, operator=load_operator(sys.argv[1], make_params(spec["params"])))
@@ -77,7 +77,7 @@ def test_a_dense_simulate_job_does_not_import_scipy_sparse(tmp_path):
     import sys
     from pathlib import Path
 
-    from frontpile.operator import build_operator
+    from frontpile.operators.condensed import build_operator
 
     s = spec(last=0)
     path = tmp_path / "op.npz"

@@ -327,7 +327,7 @@ def test_every_writer_gives_ordinary_permissions(tmp_path):
 
     from frontpile import make_params
     from frontpile.io import atomic_path
-    from frontpile.operator import build_operator
+    from frontpile.operators.condensed import build_operator
 
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
     import bench_plots

@@ -11,11 +11,12 @@ import pytest
 from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
 from frontpile.engine.blas import spd_inverse
-from frontpile.engine.geometry import affine
 from frontpile.engine.inverse import GEMM_FOLD_MAX_N, apply_P, apply_P2, fold, system_matrix, zero_where_unloaded
-from frontpile.naive import FullSolver
-from frontpile.operator import build_operator, load_operator
-from frontpile.simulate import LARGE_N, Record, default_check_every, simulate, simulate_batch, trajectory_seed
+from frontpile.engine.naive import FullSolver
+from frontpile.engine.state_of_u import affine
+from frontpile.operators.condensed import build_operator, load_operator
+from frontpile.operators.store import LARGE_N, default_check_every
+from frontpile.simulate import Record, simulate, simulate_batch, trajectory_seed
 
 SMALL = {"L": 300, "H": 100, "k_on0": 0}  # 31 springs, thin
 
@@ -102,15 +103,11 @@ def test_rigid_translation_loads_nothing(over, tmp_path):
     (checked here against schur_complement's direct route), which the reaction turns into a
     force-balance error growing with u; a file written with the condensed rb, tu is made
     consistent on load."""
+    from operator_reference import schur_complement
+
     from frontpile.fe.assemble import assemble_stiffness
-    from frontpile.operator import (
-        build_mesh,
-        coupling_rows,
-        dof_partition,
-        prescribed_dofs,
-        schur_complement,
-        translation_consistent,
-    )
+    from frontpile.operators.condensed import translation_consistent
+    from frontpile.operators.coupling import build_mesh, coupling_rows, dof_partition, prescribed_dofs
 
     p = make_params({**SMALL, **over})
     op = build_operator(p)
@@ -210,8 +207,8 @@ def test_lowrank_updates_do_not_drift(long_run):
 
 @pytest.mark.parametrize("H", [100, 1000])
 def test_large_interface_check_interval_keeps_the_invariants(H):
-    """From simulate.LARGE_N interface DOFs up the residual check runs less often
-    (simulate.default_check_every):
+    """From store.LARGE_N interface DOFs up the residual check runs less often
+    (store.default_check_every):
     force balance to 1e-9 of max(|F|, f_b) after every event, no spring above f_b after an
     avalanche, and no drift against fresh solves, at L = 500 d (n = 1000, the smallest interface
     that uses it).
@@ -354,7 +351,7 @@ def test_dU_choices_order_rates():
     """relaxed < total < spring energy for every pair (strictly, as quadratic forms on a real state), so
     more attachments: the mean count over 8 seeds is ordered by more than two standard errors of the
     paired differences.  Fails if dU were ignored (equal forms, equal counts: same stream)."""
-    from frontpile.engine.geometry import energy_matrix
+    from frontpile.engine.state_of_u import energy_matrix
 
     base = {"L": 400, "H": 100}
     p = make_params(base)

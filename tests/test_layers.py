@@ -9,11 +9,12 @@ import time
 
 import numpy as np
 import pytest
+from operator_reference import schur_complement
 
-from frontpile import layers
 from frontpile.fe import assemble_stiffness, row_heights, structured_mesh
-from frontpile.layers import condense_to, layered_condensation
-from frontpile.operator import coupling_rows, dof_partition, prescribed_dofs, schur_complement
+from frontpile.operators import layers
+from frontpile.operators.coupling import coupling_rows, dof_partition, prescribed_dofs
+from frontpile.operators.layers import condense_to, layered_condensation
 from frontpile.params import make_params
 
 D = 10.0
@@ -27,7 +28,7 @@ def free_bottom_dofs(mesh, pres):
 
 
 def reference(L, H, d, refine, element, grading, E, nu, plane, grip, b=None):
-    """operator.schur_complement on the full mesh with b = the free bottom DOFs (or the given b)."""
+    """operator_reference.schur_complement on the full mesh with b = the free bottom DOFs (or the given b)."""
     mesh = structured_mesh(L, H, d, refine=refine, element=element, grading=grading)
     K = assemble_stiffness(mesh, E, nu, plane=plane)
     pres, g = prescribed_dofs(mesh, grip)

@@ -20,7 +20,7 @@ import pytest
 import stability_reference as sr
 
 from frontpile import make_params
-from frontpile.operator import build_operator
+from frontpile.operators.condensed import build_operator
 from frontpile.simulate import simulate
 
 CASE = {"L": 200.0, "H": 50.0, "k_on0": 1e4}  # 21 springs, fast re-attachment: many events per nm
@@ -76,7 +76,8 @@ def test_drift_reports_a_perturbed_band_factor():
     """The banded store: its band Cholesky factor scaled by (1 + 1e-6) (the inverse then off by ~2e-6)
     is reported by the drift at the first checkpoint (after 20 events: the store rebuilds its factor for
     room every 24, which would wipe the error out unmeasured); the unperturbed factor gives round-off."""
-    from frontpile.simulate import band_operator, initial_factor
+    from frontpile.engine.initial import initial_factor
+    from frontpile.operators.store import band_operator
 
     p = make_params(CASE)
     bop = band_operator(p)

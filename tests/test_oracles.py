@@ -21,7 +21,7 @@ import pytest
 
 from frontpile import make_params
 from frontpile.engine import layout as L
-from frontpile.operator import build_operator
+from frontpile.operators.condensed import build_operator
 from frontpile.simulate import simulate
 
 # deterministic cases, thin (H = 10 d) and thick (H = 100 d), a patch-coupled one and one with defects
@@ -146,8 +146,8 @@ def _engine_midrun(mode):
     """An exact-engine state of ``ENERGY`` (dU = mode) after the breaks of DETACH at u = 5 nm, applied by
     the engine's own apply_event: the inverse store then holds Sherman-Morrison terms."""
     from frontpile.engine.events import apply_event
+    from frontpile.engine.initial import initial_inverse
     from frontpile.engine.pack import pack, springs
-    from frontpile.simulate import initial_inverse
 
     p = make_params({**ENERGY, "dU": mode})
     op = build_operator(p)
@@ -164,7 +164,7 @@ def _engine_midrun(mode):
 
 
 def _engine_Q(st, i, mode):
-    from frontpile.engine.geometry import energy_matrix
+    from frontpile.engine.state_of_u import energy_matrix
 
     q00, q01, q11 = energy_matrix(np.int64(i), np.int64(L.DU_MODES[mode]), st.cst[L.C_K], st.opr[3], st.opr[4],
                                   st.P0, st.Xs, st.gam, st.sti[L.I_M])
@@ -208,7 +208,7 @@ def test_engine_energy_forms_match_the_definitions(mode):
     att, site = st.spr.att.copy(), st.spr.site.copy()
     ref = O.Interface(op, p.k, p.d, att, site)
     opr, sp, inv, aff, cst, flg, stv, sti, rec, (pool_f, pool_i) = st.args()
-    from frontpile.engine.geometry import affine
+    from frontpile.engine.state_of_u import affine
 
     affine(st.z, op.cidx, op.cval, op.cp, st.wa, st.wb)
     n, _ = attachment_pool(u, u + 1.0, opr, sp, inv, aff, cst, flg, sti, pool_f, pool_i)

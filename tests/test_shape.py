@@ -2,8 +2,10 @@
 
 Symptoms, not the goal (the goal is that a newcomer finds the room for a change in minutes), but each
 is cheap to check: a module of src/frontpile over 500 lines, a function over 120 lines, a workflow
-script over 120 lines, a README over 16,000 characters, or two frontpile modules importing each other
-(directly or through others, at the top or inside a function) fails here.
+script over 120 lines, a README over 16,000 characters,
+two frontpile modules importing each other (directly or through others, at the top or inside a
+function), or a floor importing one above it (fe/ discretises < operators/ condenses or bands <
+engine/ evolves < simulate; none of them imports the trajectory, the analysis or the batch) fails here.
 """
 
 from __future__ import annotations
@@ -135,3 +137,20 @@ def test_the_cycle_finder_sees_a_circle():
     assert find_cycle({"a": {"b", "c"}, "b": {"c"}, "c": set()}) is None
     g = import_graph()
     assert "frontpile.engine.layout" in g["frontpile.trajectory"]  # relative imports are resolved
+
+
+#: package -> the frontpile modules or packages it must not import (anywhere in its body)
+FLOORS = {
+    "frontpile.fe": ("frontpile.operators", "frontpile.engine", "frontpile.simulate", "frontpile.analysis"),
+    "frontpile.operators": ("frontpile.engine", "frontpile.simulate", "frontpile.trajectory", "frontpile.analysis",
+                            "frontpile.batch"),
+    "frontpile.engine": ("frontpile.simulate", "frontpile.trajectory", "frontpile.analysis", "frontpile.batch"),
+}
+
+
+@pytest.mark.parametrize("package", sorted(FLOORS))
+def test_no_import_runs_up_a_floor(package):
+    g = import_graph()
+    bad = sorted((m, d) for m, deps in g.items() if m == package or m.startswith(package + ".")
+                 for d in deps if any(d == f or d.startswith(f + ".") for f in FLOORS[package]))
+    assert not bad, f"{package} imports from a floor above it: {bad}"

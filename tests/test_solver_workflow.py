@@ -1,5 +1,5 @@
 """The exact engine's store in the workflow: config key `solver`, the plan's per-point choice, the
-operator file of each store, the memory requests (frontpile.solver.predicted_memory_mb), and one
+operator file of each store, the memory requests (frontpile.operators.solver.predicted_memory_mb), and one
 tiny real Snakemake run with a scene forced to banded against the same scene on dense.
 """
 
@@ -20,8 +20,8 @@ sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
 from plan import ConfigError, make_plan, operator_memory_mb, simulate_memory_mb  # noqa: E402
 
+from frontpile.operators.solver import STAGES, predicted_memory_mb  # noqa: E402
 from frontpile.params import make_params  # noqa: E402
-from frontpile.solver import STAGES, predicted_memory_mb  # noqa: E402
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 THIN = {"H": 100, "d": 10}
@@ -147,8 +147,8 @@ def test_plan_memory_requests_use_the_points_store():
 
 # ------------------------------------------------------------------------------ operator files
 def test_band_operator_file_round_trip_and_kinds_are_told_apart(tmp_path):
-    from frontpile.band_operator import build_band_operator, load_band_operator
-    from frontpile.operator import build_operator, load_operator
+    from frontpile.operators.band import build_band_operator, load_band_operator
+    from frontpile.operators.condensed import build_operator, load_operator
 
     p = thin(30)
     bo = build_band_operator(p)
@@ -260,7 +260,7 @@ def _merged(*files) -> dict:
 
 def _per_event_choice(p) -> str:
     """auto as it chose before the whole cost: the memory cap, then the cheaper store per event."""
-    from frontpile import solver
+    from frontpile.operators import solver
 
     if solver.banded_refusal(p, "exact") is not None:
         return "dense"
@@ -287,7 +287,7 @@ def test_the_whole_cost_keeps_every_configured_point_on_its_store(files, monkeyp
 
 
 def test_long_thin_strip_from_scratch_runs_banded_and_says_why(monkeypatch):
-    from frontpile import solver
+    from frontpile.operators import solver
 
     monkeypatch.setenv("FRONTPILE_MEM_BYTES", str(24 * 2**30))
     p = make_params({"L": 50000, **THIN})  # 5000 d thin: dense is cheaper per event ...
@@ -324,7 +324,7 @@ def test_the_cli_logs_the_store_and_its_reason(capsys):
 def test_runtime_requests_come_from_the_cost_model_and_grow_with_the_attempt():
     from plan import operator_runtime_minutes, runtime_minutes
 
-    from frontpile import solver
+    from frontpile.operators import solver
 
     cfg = config(s={"params": THIN, "grid": {"L": [1500, 10000, 30000]}, "trajectories": 10, "batch_size": 5})
     plan = make_plan(cfg)

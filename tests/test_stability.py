@@ -35,9 +35,9 @@ import stability_reference as sr
 
 from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
-from frontpile.engine.geometry import ext2
 from frontpile.engine.kinetics import attach_rates
-from frontpile.operator import build_operator
+from frontpile.engine.state_of_u import ext2
+from frontpile.operators.condensed import build_operator
 from frontpile.params import Params
 from frontpile.simulate import simulate
 
@@ -475,7 +475,7 @@ ONE_SITE_SITE = np.array([1, -1, -1, 3, 4])
 
 @pytest.mark.parametrize("engine", ["exact", "stepped"])
 def test_detached_springs_competing_for_one_site(engine):
-    from frontpile.trajectory import energy_cutoff
+    from frontpile.engine.kinetics import energy_cutoff
 
     p = make_params(ONE_SITE)
     op = build_operator(p)

@@ -201,7 +201,7 @@ def test_slurm_profile_plans_the_study_alone(work):
     """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
     import snakemake_executor_plugin_slurm  # noqa: F401  (locked: requirements/lock.in)
 
-    from frontpile.solver import RUNTIME_FLOOR_MIN
+    from frontpile.operators.solver import RUNTIME_FLOOR_MIN
 
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",

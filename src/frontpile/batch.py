@@ -144,9 +144,9 @@ def process_age_s() -> float:
 
 
 def _store_line(p, spec: Mapping, operator, u_max: float, n_traj: int) -> str:
-    """The store the batch runs on and why: the spec's (the plan's choice, :func:`frontpile.solver.choose`
+    """The store the batch runs on and why: the spec's (the plan's choice, :func:`frontpile.operators.solver.choose`
     over the point's whole run) or, when the spec names none, auto's choice for this batch alone."""
-    from .solver import choose
+    from .operators.solver import choose
 
     store = _store_name(spec, operator)
     if store == "auto":
@@ -166,7 +166,7 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     ----------
     spec : mapping
         The batch spec (module docstring).
-    operator : frontpile.operator.Operator or frontpile.band_operator.BandOperator, optional
+    operator : frontpile.operators.condensed.Operator or frontpile.operators.band.BandOperator, optional
         The point's operator, dense or banded (when None, built for the spec's ``solver``).
     log : logging.Logger
         Progress, one line per trajectory.

@@ -162,7 +162,7 @@ def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
     out = _output_path("--out", args.out, OUT_SUFFIXES)
     plot = _output_path("--plot", args.plot, PLOT_SUFFIXES)
     if args.solver == "banded":
-        from .solver import choose_solver
+        from .operators.solver import choose_solver
 
         choose_solver(params, args.engine, "banded")  # refuses, naming the culprit, before any work
     return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), args.solver)
@@ -238,7 +238,7 @@ def run_simulate(req: SimulateRequest) -> int:
 
     store, choice = {}, None
     if req.engine == "exact":  # the store and why: a log line on stderr once the run has succeeded
-        from .solver import choose
+        from .operators.solver import choose
 
         choice = choose(req.params, req.engine, req.solver, u_max=req.u_max)
         store = {"solver": choice.store}

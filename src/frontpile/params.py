@@ -117,7 +117,7 @@ class Params:
     @property
     def F0T(self) -> float:
         """Kendall's prediction f_b sqrt(E H b / (k d)), b = 1 nm."""
-        return kendall_force(self)
+        return kendall_force(self.f_b, self.E, self.H, self.k, self.d)
 
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -154,8 +154,18 @@ def _canon_value(v, kind):
     return str(v)
 
 
-def kendall_force(p: Params, b: float = 1.0) -> float:
-    return p.f_b * math.sqrt(p.E * p.H * b / (p.k * p.d))
+def kendall_force(f_b: float, E: float, H: float, k: float, d: float, b: float = 1.0) -> float:
+    """Kendall's force ``F_0T = f_b sqrt(E H b / (k d))`` (pN for pN, MPa, nm, pN/nm, nm).
+
+    The load of a shear-lag front whose tip spring is at ``f_b``: ``f_b l / d`` with ``l``
+    the shear-lag length (:func:`frontpile.analysis.shear_lag_length`, for ``l >> d``).
+
+    Examples
+    --------
+    >>> round(kendall_force(10.0, 5.0, 100.0, 0.3, 10.0), 1)   # the thin default
+    129.1
+    """
+    return f_b * math.sqrt(E * H * b / (k * d))
 
 
 def _coerce(spec: Spec, value: Any):

@@ -1,6 +1,6 @@
 """One trajectory of the model: engines ``exact`` (default), ``stepped`` and ``naive``.
 
-The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.solver`): ``dense`` (the
+The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.store`): ``dense`` (the
 condensed interface inverse, :mod:`frontpile.engine.inverse`) or ``banded`` (a band Cholesky factor
 of the full strip, :mod:`frontpile.engine.banded`); ``solver="auto"`` picks by a cost model.  The
 store changes no random draw and no recorded column.
@@ -18,24 +18,22 @@ import functools
 import math
 import time
 
-import numpy as np
 from threadpoolctl import ThreadpoolController
 
+from .engine import ENGINES
 from .engine import layout as L
-from .engine.blas import spd_inverse
 from .engine.exact import run_exact
-from .engine.geometry import affine, friction
-from .engine.inverse import system_matrix
+from .engine.initial import initial_factor, initial_inverse
 from .engine.pack import EngineState, pack, springs
+from .engine.state_of_u import affine, friction
 from .engine.stepped import run_stepped, seed_rng
-from .operator import Operator, get_operator
+from .operators.condensed import Operator
+from .operators.store import LARGE_N, default_band_updates, default_check_every, default_n_updates, store_for
 from .params import ModelStateError, ParameterError, Params
-from .solver import choose_solver
 from .trajectory import Record, Trajectory, snapshot_grid, trajectory_seed
 
 __all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_seed", "default_dt", "ENGINES"]
 
-ENGINES = ("exact", "stepped", "naive")
 MAX_STEPS = 5e7  # stepped/naive: refuse a dt that could not finish
 # Event budget. Up front, runs whose estimated event count (estimated_events) exceeds it are refused;
 # while running, a trajectory stops with ModelStateError once it has recorded this many events
@@ -47,78 +45,6 @@ N_CHUNKS = 50  # the compiled loop returns to Python (progress, buffers) at 50 f
 def default_dt(p: Params) -> float:
     """Stepped/naive default: the grip moves d/100 per step."""
     return 0.01 * p.d / p.V
-
-
-# ----------------------------------------------------------------------------- set-up
-_P_CACHE: dict = {}
-
-
-def initial_inverse(op: Operator, p: Params, exists: np.ndarray) -> np.ndarray:
-    """The inverse of K_A with every existing spring attached to its own site (cached per geometry)."""
-    if p.grip == "roller" and not exists.any():
-        raise ModelStateError("state not solvable: grip=roller with no spring at all (every spring is a defect)")
-    key = (op.key, p.k, tuple(np.flatnonzero(~exists).tolist()))
-    P = _P_CACHE.get(key)
-    if P is None:
-        P = system_matrix(op.Sc, op.cidx, op.cval, exists, p.k)
-        ok = spd_inverse(P)  # Cholesky inverse in place (LAPACK dpotrf + dpotri)
-        if not ok:
-            raise ModelStateError(
-                "state not solvable: the interface system is singular at u = 0 "
-                f"(grip={p.grip}, {int(exists.sum())} springs attached)"
-            )
-        if len(_P_CACHE) > 4:
-            _P_CACHE.clear()
-        _P_CACHE[key] = P
-    return P.copy()
-
-
-_BAND_CACHE: dict = {}
-
-
-def band_operator(p: Params):
-    """The banded operator of p's geometry (built in O(N); the last few kept in memory)."""
-    from .band_operator import build_band_operator
-    from .params import geometry_key
-
-    key = geometry_key(p)
-    op = _BAND_CACHE.get(key)
-    if op is None:
-        op = build_band_operator(p)
-        if len(_BAND_CACHE) > 2:
-            _BAND_CACHE.clear()
-        _BAND_CACHE[key] = op
-    return op
-
-
-def initial_factor(op, p: Params, exists: np.ndarray) -> np.ndarray:
-    """The band Cholesky factor of K_A with every existing spring on its own site (banded store)."""
-    from .engine.band_lapack import pbtrf
-    from .engine.banded import band_system
-
-    if p.grip == "roller" and not exists.any():
-        raise ModelStateError("state not solvable: grip=roller with no spring at all (every spring is a defect)")
-    A = band_system(op.Sc, op.cidx, op.cval, exists, p.k)
-    if not pbtrf(A):
-        raise ModelStateError(
-            "state not solvable: the strip system is singular at u = 0 "
-            f"(grip={p.grip}, {int(exists.sum())} springs attached)"
-        )
-    return A
-
-
-def _store(p: Params, engine: str, solver: str, operator):
-    """(operator, 'dense' | 'banded') for the run: a given operator decides under solver='auto'."""
-    if operator is not None:
-        kind = "banded" if getattr(operator, "banded", False) else "dense"
-        if solver == "auto":
-            choose_solver(p, engine, kind)  # refuses a banded operator where banded cannot run
-            return operator, kind
-        if choose_solver(p, engine, solver) != kind:
-            raise ParameterError(f"solver={solver}: the operator given is a {kind} one")
-        return operator, kind
-    kind = choose_solver(p, engine, solver)
-    return (band_operator(p) if kind == "banded" else get_operator(p)), kind
 
 
 def _validate_run(p: Params, engine: str, dt, u_max, seed):
@@ -147,29 +73,6 @@ def estimated_events(p: Params, u_max: float) -> float:
     ordinary = N * (1.0 + (2.0 * u_max * p.k / p.f_b if p.k_on0 > 0 else 0.0))
     storm = math.exp(-min(p.f_b**2 / (8.0 * p.k * p.kBT), 700.0))
     return ordinary + N * p.k_on0 * (u_max / p.V) * storm
-
-
-#: interface DOFs from which the exact engine's batch sizes switch to their large-interface values
-LARGE_N = 1000
-
-
-def default_n_updates(n: int) -> int:
-    """Stored update terms before a fold, for n interface DOFs. A fold costs ~n^2 per term whatever
-    the batch; bigger batches run BLAS faster (markedly so from 48 to 128 terms at n >= 1000),
-    while each new term costs O(n m) to form, which only matters for small n."""
-    return 48 if n < LARGE_N else 128
-
-
-def default_band_updates(n: int, w: int) -> int:
-    """Stored terms before the band factor is rebuilt (banded store): a rebuild costs ~n w^2 / 2,
-    each stored term ~n per later event, so the cheapest batch grows like w (measured best near 2 w)."""
-    return max(8, 2 * w)
-
-
-def default_check_every(n: int) -> int:
-    """Events between the periodic residual checks, for n interface DOFs (see frontpile.engine.inverse):
-    each check is two O(n^2) passes over the dense Sc, so large interfaces check less often."""
-    return 64 if n < LARGE_N else 256
 
 
 @functools.cache
@@ -215,10 +118,11 @@ def simulate(
     operator : a condensed operator for p's geometry (default: built or loaded from the cache)
     refactor_every : events between drift checkpoints (a fresh inverse compared with the updated one)
     n_updates : Sherman-Morrison terms stored before they are folded into the inverse (default
-        :func:`default_n_updates`, larger for large interfaces where BLAS runs faster on more terms;
-        banded store: before the factor is rebuilt, default :func:`default_band_updates`)
-    solver : "auto" (cost model, :func:`frontpile.solver.choose_solver`), "dense" or "banded": the
-        exact engine's store of K_A^-1; it changes no draw and no recorded column
+        :func:`~frontpile.operators.store.default_n_updates`, larger for large interfaces where BLAS
+        runs faster on more terms; banded store: before the factor is rebuilt, default
+        :func:`~frontpile.operators.store.default_band_updates`)
+    solver : "auto" (cost model, :func:`frontpile.operators.solver.choose_solver`), "dense" or
+        "banded": the exact engine's store of K_A^-1; it changes no draw and no recorded column
     """
     _validate_run(p, engine, dt, u_max, seed)
     u_max = 1.4 * p.L if u_max is None else float(u_max)
@@ -240,10 +144,8 @@ def simulate(
         prominence = 0.1 * p.F0T
     t0 = time.perf_counter()
     if engine == "naive":
-        from .naive import run_naive
-
-        return run_naive(p, dt, seed, u_max, record, stop_after_peaks, progress, prominence)
-    op, kind = _store(p, engine, solver, operator)
+        return _simulate_naive(p, dt, seed, u_max, record, stop_after_peaks, progress, prominence)
+    op, kind = store_for(p, engine, solver, operator)
     spr = springs(p, u_max)
     if kind == "banded":
         P0 = initial_factor(op, p, spr.exists)
@@ -272,6 +174,22 @@ def simulate(
         F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(stv[L.S_UP4]), n_original=int(spr.orig.sum()),
         drift=float(stv[L.S_DRIFT]) if sti[L.I_NCHK] else float("nan"),
         n_refactor=int(sti[L.I_NREF]), setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
+    )
+
+
+def _simulate_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, prominence) -> Trajectory:
+    from .engine.naive import run_naive
+
+    t1 = time.perf_counter()
+    snap_u, snap_label = snapshot_grid(p, record, u_max)
+    run, setup_s = run_naive(p, dt, trajectory_seed(p, seed), u_max, snap_u, stop_after_peaks, progress, prominence)
+    F0, slope0, n0 = run.F0
+    return Trajectory.from_record(
+        run.evf, run.evi, int(run.sti[L.I_NEV]), snap_u, snap_label, run.snap, int(run.sti[L.I_SNAP]),
+        params=p, engine="naive", seed=int(seed), dt=dt, u_max=u_max, u_end=float(run.u),
+        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(run.stv[L.S_UP4]),
+        n_original=int(run.spr.orig.sum()), drift=0.0, n_refactor=0, setup_s=setup_s,
+        wall_s=time.perf_counter() - t1 - setup_s, stop_reason=run.stop_reason,
     )
 
 
@@ -335,6 +253,6 @@ def _raise_singular(p: Params, st: EngineState):
 def simulate_batch(p: Params, seeds, operator: Operator | None = None, **kw) -> list[Trajectory]:
     """Trajectories ``seeds`` of point p, sharing one operator; trajectory i is the same in any batch."""
     if operator is None:
-        operator = _store(p, kw.get("engine", "exact"), kw.get("solver", "auto"), None)[0]
+        operator = store_for(p, kw.get("engine", "exact"), kw.get("solver", "auto"), None)[0]
     op = operator
     return [simulate(p, seed=int(i), operator=op, **kw) for i in seeds]

@@ -3,15 +3,13 @@
 :class:`Trajectory` is the result of every engine (``exact``, ``stepped``, ``naive``); it is built
 from the engines' event record (columns named in :mod:`frontpile.engine.layout`) by
 :meth:`Trajectory.from_record`.  :func:`trajectory_seed` is the random stream of trajectory i of a
-parameter point, :func:`snapshot_grid` the u values at which a :class:`Record` asks for profiles,
-:func:`energy_cutoff` the attachment energy beyond which candidates are dropped.
+parameter point, :func:`snapshot_grid` the u values at which a :class:`Record` asks for profiles.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import hashlib
-import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -23,7 +21,7 @@ from . import __version__
 from .engine.layout import EF_FA, EF_FB, EF_FMAX, EF_FR, EF_SLOPE, EF_U, EI_KIND, EI_NATT, EI_SITE, EI_SPRING, EV_ATTACH, EV_BREAK
 from .params import Params
 
-__all__ = ["Record", "Trajectory", "trajectory_seed", "snapshot_grid", "energy_cutoff"]
+__all__ = ["Record", "Trajectory", "trajectory_seed", "snapshot_grid"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -201,11 +199,6 @@ class Trajectory:
         md.update(engine=self.engine, seed=str(self.seed), dt=str(self.dt), u_max=str(self.u_max),
                   version=__version__, rng_seed=str(trajectory_seed(self.params, self.seed)))
         return md
-
-
-def energy_cutoff(p: Params) -> float:
-    """Attachment energy beyond which a candidate's rate is below ``rate_cutoff`` k_on0: kBT ln(1/rate_cutoff)."""
-    return p.kBT * math.log(1.0 / p.rate_cutoff)
 
 
 def snapshot_grid(p: Params, record: Record, u_max: float):

@@ -1,4 +1,5 @@
-"""Closed forms of the model: Kendall's peel force and the shear-lag length of a thin strip.
+"""Closed forms of the model: Kendall's peel force (:func:`frontpile.params.kendall_force`, which
+``Params.F0T`` is) and the shear-lag length of a thin strip.
 
 Both are for a membrane strip (no shear, no bending) of axial stiffness ``E H b`` on a bed of
 springs of stiffness ``k`` every ``d``; the finite-element solid approaches them as ``H / l -> 0``.
@@ -8,21 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..params import kendall_force
+
 __all__ = ["kendall_force", "shear_lag_length"]
-
-
-def kendall_force(f_b: float, E: float, H: float, k: float, d: float, b: float = 1.0) -> float:
-    """Kendall's force ``F_0T = f_b sqrt(E H b / (k d))`` (pN for pN, MPa, nm, pN/nm, nm).
-
-    The load of a shear-lag front whose tip spring is at ``f_b``: ``f_b l / d`` with ``l``
-    the :func:`shear_lag_length` (for ``l >> d``).
-
-    Examples
-    --------
-    >>> round(kendall_force(10.0, 5.0, 100.0, 0.3, 10.0), 1)   # the thin default
-    129.1
-    """
-    return float(f_b * np.sqrt(E * H * b / (k * d)))
 
 
 def shear_lag_length(E: float, H: float, d: float, k: float, b: float = 1.0) -> float:

@@ -8,7 +8,8 @@ Module map (each module one idea; nothing here is imported by this ``__init__``,
 ``pack``      the one set-up of the state arrays, shared by exact, stepped and naive
 ``blas``      BLAS / LAPACK symbols callable from numba (dsyrk, Cholesky inverse), interpreted stand-ins
 ``inverse``   the inverse store: Sherman-Morrison terms, fold, rebuild, refinement, residual check
-``geometry``  the state as a function of u: spring displacements, friction, reaction, dU matrix
+``state_of_u`` the state as a function of u: spring extensions, friction, reaction, dU matrix
+``naive``     the full-FE reference engine (pure Python, a sparse solve per state; the kernels' decisions)
 ``kinetics``  the attachment law and the breaking laws (the only place they are written)
 ``records``   event rows, force profiles, the online Phase-4 peak count
 ``events``    one break or attachment applied to the state (then the threshold avalanche)
@@ -24,3 +25,6 @@ A constant argument of a call between compiled functions is written ``np.int64(0
 a function once more for every literal or omitted argument, which made the first compilation of a
 clean clone much longer (tests/test_engine.py checks that each function has one signature).
 """
+
+#: the engines :func:`frontpile.simulate.simulate` runs (the command line's ``--engine`` choices)
+ENGINES = ("exact", "stepped", "naive")

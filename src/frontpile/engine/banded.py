@@ -1,6 +1,6 @@
 """The banded factor store: K_A^-1 applied through a band Cholesky factor plus Sherman-Morrison terms.
 
-The banded path (``flg[F_SOLVER] == SOLVER_BANDED``, operator from :mod:`frontpile.band_operator`)
+The banded path (``flg[F_SOLVER] == SOLVER_BANDED``, operator from :mod:`frontpile.operators.band`)
 keeps the same groups as the dense store (:mod:`frontpile.engine.inverse`), with other contents:
 ``opr[0]`` is the lower band of the free-DOF stiffness ``K_ff`` (n x (w + 1)) instead of the dense
 condensed ``Sc``, and ``inv[0]`` the lower band Cholesky factor ``L`` of ``K_A`` at the last rebuild

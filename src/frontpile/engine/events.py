@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 
 from .banded import change_spring_band, keep_accurate_band
-from .geometry import affine, friction, most_loaded, reaction
 from .inverse import change_spring, keep_accurate
 from .jit import njit
 from .kinetics import at_threshold
@@ -39,6 +38,7 @@ from .layout import (
     WHY_ROLLER,
 )
 from .records import peak_watch, record
+from .state_of_u import affine, friction, most_loaded, reaction
 
 
 @njit(cache=True)

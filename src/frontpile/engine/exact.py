@@ -1,6 +1,6 @@
 """The ``exact`` engine: the event-driven loop in continuous grip displacement u (resumable).
 
-Between events the state is affine in u (:mod:`frontpile.engine.geometry`), so each pass of the loop
+Between events the state is affine in u (:mod:`frontpile.engine.state_of_u`), so each pass of the loop
 is a few named steps:
 
 1. :func:`next_break`: the u of the next deterministic break (threshold laws: the first attached
@@ -26,7 +26,6 @@ import math
 import numpy as np
 
 from .events import apply_event
-from .geometry import affine, energy_matrix, ext2
 from .jit import njit
 from .kinetics import (
     at_threshold,
@@ -77,6 +76,7 @@ from .layout import (
     ST_SINGULAR,
 )
 from .records import snapshots
+from .state_of_u import affine, energy_matrix, ext2, extension
 
 
 @njit(cache=True)
@@ -89,8 +89,7 @@ def next_break(law, u, rho, att, exists, site, X, wa, wb, d):
     emax = 0.0
     for i in range(att.shape[0]):
         if att[i]:
-            ecx = X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u
-            ecy = wa[i, 1] + wb[i, 1] * u
+            ecx, ecy = extension(i, site[i], X, wa, wb, d, u)
             ebx = wb[i, 0]
             eby = wb[i, 1]
             a = ebx * ebx + eby * eby

@@ -33,7 +33,7 @@ from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NR
 # trajectory passes with either value; at default stiffness the bound stays near 1e-13 between the
 # periodic checks, so the tighter value rarely acts
 ERR_REFACTOR = 1e-12
-# every flg[F_CHECK] events (frontpile.simulate.default_check_every: fewer checks on large interfaces,
+# every flg[F_CHECK] events (frontpile.operators.store.default_check_every: fewer checks on large interfaces,
 # where each check's two passes over the dense Sc weigh more) the relative backward error of the
 # updated solution is measured; above RES_TOL the solution gets up to REFINE_STEPS steps of iterative
 # refinement, and if it is still above, the inverse is rebuilt
@@ -180,7 +180,7 @@ def fold(P0, Xs, gam, sti):
 
     The strict lower triangle is not mirrored (that copy cost as much as the two updates at n = 2000):
     after a fold only the upper triangle of P0 is current, and every reader takes P0 from it
-    (:func:`add_P0_row`, :func:`refine` by dsymv, :func:`frontpile.engine.geometry.compliance_block`)."""
+    (:func:`add_P0_row`, :func:`refine` by dsymv, :func:`frontpile.engine.state_of_u.compliance_block`)."""
     m = sti[I_M]
     if m == 0:
         return

@@ -1,9 +1,9 @@
 """Kinetics: the attachment law and every breaking law, each written here and nowhere else.
 
 Attachment.  A detached spring attaches to an open site at rate ``k_on0 exp(-dU / kBT)``
-(:func:`attach_rate`), dU the energy the attachment stores (``frontpile.engine.geometry.energy_matrix``:
-spring, relaxed or total); pairs with dU above the cut-off ``E_cut`` (``frontpile.trajectory.energy_cutoff``)
-are dropped.  :func:`attach_rates` lists one spring's candidates at one u (stepped, naive); the exact
+(:func:`attach_rate`), dU the energy the attachment stores (``frontpile.engine.state_of_u.energy_matrix``:
+spring, relaxed or total); pairs with dU above the cut-off ``E_cut`` (:func:`energy_cutoff`) are
+dropped.  :func:`attach_rates` lists one spring's candidates at one u (stepped, naive); the exact
 engine bounds the same law over a window of u (``frontpile.engine.exact``).
 
 Breaking laws.  A law is chosen by its code ``flg[F_LAW]`` (:data:`LAWS` maps ``Params.breaking`` to
@@ -35,8 +35,8 @@ import math
 
 import numpy as np
 
-from .geometry import energy_matrix, most_loaded
 from .jit import njit
+from .state_of_u import energy_matrix, most_loaded
 
 LAW_THRESHOLD = 0  # breaks at f_b (deterministic)
 LAW_BELL = 1  # breaks at rate k_off0 exp(f / f_b) (Bell)
@@ -52,6 +52,11 @@ def law_code(name: str) -> int:
 
 
 # ----------------------------------------------------------------------------- attachment law
+def energy_cutoff(p) -> float:
+    """Attachment energy beyond which a candidate's rate is below ``rate_cutoff`` k_on0: kBT ln(1/rate_cutoff)."""
+    return p.kBT * math.log(1.0 / p.rate_cutoff)
+
+
 @njit(cache=True, inline="always")
 def attach_rate(kon, dU, kBT):
     """Attachment rate of a pair storing energy dU: k_on0 exp(-dU / kBT)."""

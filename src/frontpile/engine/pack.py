@@ -15,9 +15,8 @@ import math
 import numpy as np
 
 from ..params import Params
-from ..trajectory import energy_cutoff
 from . import layout as L
-from .kinetics import law_code
+from .kinetics import energy_cutoff, law_code
 
 
 @dataclasses.dataclass
@@ -157,7 +156,7 @@ def pack(p: Params, op, P0: np.ndarray, spr: Springs, *, u_max: float, dt, promi
     """The state of a compiled run of p on operator op from the attached set ``spr`` at u0, inverse P0.
 
     ``P0`` (the inverse of K_A for ``spr.att``; for a banded operator, see
-    :mod:`frontpile.band_operator`, the band Cholesky factor of K_A) is used in place; ``snap_u`` the
+    :mod:`frontpile.operators.band`, the band Cholesky factor of K_A) is used in place; ``snap_u`` the
     snapshot grid.
     """
     N = p.n_springs

@@ -31,6 +31,7 @@ from .layout import (
     SN_SITE,
     SNAP_DETACHED,
 )
+from .state_of_u import extension
 
 
 @njit(cache=True)
@@ -57,8 +58,9 @@ def snapshots(u_to, snap_u, snap, sti, att, site, X, wa, wb, d, k, inclusive):
         us = snap_u[s]
         for i in range(att.shape[0]):
             if att[i]:
-                snap[s, i, SN_FX] = -k * (X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * us)  # force on the body
-                snap[s, i, SN_FY] = -k * (wa[i, 1] + wb[i, 1] * us)
+                ex, ey = extension(i, site[i], X, wa, wb, d, us)
+                snap[s, i, SN_FX] = -k * ex  # force on the body
+                snap[s, i, SN_FY] = -k * ey
                 snap[s, i, SN_ATT] = 1.0
                 snap[s, i, SN_SITE] = site[i]
             else:

@@ -16,7 +16,6 @@ import math
 import numpy as np
 
 from .events import apply_event
-from .geometry import affine, ext2
 from .jit import njit
 from .kinetics import at_threshold, attach_gate2, attach_rates, break_rate, has_break_rate, pending_avalanche, step_probability
 from .layout import (
@@ -49,6 +48,7 @@ from .layout import (
     ST_SINGULAR,
 )
 from .records import snapshots
+from .state_of_u import affine, ext2
 
 
 @njit(cache=True)

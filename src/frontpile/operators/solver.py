@@ -32,7 +32,7 @@ import functools
 import math
 import os
 
-from .params import ParameterError, Params
+from ..params import ParameterError, Params
 
 __all__ = ["SOLVERS", "STAGES", "Choice", "choose", "choose_solver", "banded_refusal", "predicted_cost",
            "predicted_memory_mb", "system_shape", "expected_events", "job_setup_seconds", "job_seconds",
@@ -159,8 +159,8 @@ def banded_refusal(p: Params, engine: str) -> str | None:
 
 @functools.lru_cache(maxsize=64)
 def _per_column(H: float, d: float, refine: int, element: str, grading: float, coupling: str, grip: str):
-    from .band_operator import build_band_operator
-    from .params import make_params
+    from ..params import make_params
+    from .band import build_band_operator
 
     q = make_params({"L": 4 * d, "H": H, "d": d, "refine": refine, "element": element, "grading": grading,
                      "coupling": coupling, "grip": grip})
@@ -281,7 +281,7 @@ def choose(p: Params, engine: str, solver: str, u_max: float | None = None, n_tr
 
     ``auto`` compares the whole predicted cost of the run: ``n_traj`` trajectories up to ``u_max`` nm
     (default 1.4 L) in ``n_jobs`` jobs, each store's operator built once, except a ``cached`` dense
-    operator (None: look in the operator cache, :func:`frontpile.operator.get_operator`'s), which saves
+    operator (None: look in the operator cache, :func:`frontpile.operators.store.get_operator`'s), which saves
     the condensation but not the initial inverse nor the dense store's memory.  The dense store is
     refused when its memory would exceed :func:`available_bytes`."""
     if solver not in SOLVERS:
@@ -323,12 +323,11 @@ def choose_solver(p: Params, engine: str, solver: str, **run) -> str:
 
 
 def dense_operator_cached(p: Params) -> bool:
-    """Whether the operator cache (:func:`frontpile.operator.get_operator`) holds ``p``'s condensed operator."""
-    from .operator import default_cache_dir
-    from .params import geometry_key
+    """Whether the operator cache (:func:`frontpile.operators.store.get_operator`) holds ``p``'s condensed operator."""
+    from .condensed import cache_file
 
     try:
-        return (default_cache_dir() / f"operator-{geometry_key(p)}.npz").is_file()
+        return cache_file(p).is_file()
     except OSError:
         return False
 

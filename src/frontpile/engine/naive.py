@@ -22,23 +22,23 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .engine import layout as L
-from .engine.events import detach
-from .engine.geometry import ext2, friction, most_loaded
-from .engine.kinetics import (
+from ..params import ModelStateError, Params
+from . import layout as L
+from .events import detach
+from .kinetics import (
     at_threshold,
     attach_gate2,
     attach_rates,
     break_rate,
+    energy_cutoff,
     has_break_rate,
     law_code,
     pending_avalanche,
     step_probability,
 )
-from .engine.pack import constants, springs
-from .engine.records import peak_watch, snapshots
-from .params import ModelStateError, Params
-from .trajectory import Trajectory, energy_cutoff, snapshot_grid, trajectory_seed
+from .pack import constants, event_capacity, springs
+from .records import peak_watch, record, snapshots
+from .state_of_u import ext2, friction, most_loaded
 
 # attach_rates reads coupling arrays only for dU != spring, which naive refuses
 _NO_CIDX = -np.ones((1, 2, 1), np.int64)
@@ -51,8 +51,8 @@ class FullSolver:
     """Spring-loaded strip, solved on the full mesh for a given attached set."""
 
     def __init__(self, p: Params):
-        from .fe import assemble_stiffness
-        from .operator import build_mesh, coupling_rows, prescribed_dofs
+        from ..fe import assemble_stiffness
+        from ..operators.coupling import build_mesh, coupling_rows, prescribed_dofs
 
         mesh = build_mesh(p)
         self.p = p
@@ -117,21 +117,23 @@ class FullSolver:
 class NaiveRun:
     """One naive trajectory: the stepped scheme's decisions on :class:`FullSolver`'s displacements."""
 
-    def __init__(self, p: Params, dt, seed, u_max, record, prominence):
+    def __init__(self, p: Params, dt, stream_seed, u_max, snap_u, prominence):
         self.p, self.dt, self.u_max = p, dt, u_max
         self.S = FullSolver(p)
         self.spr = springs(p, u_max)
-        self.rng = np.random.RandomState(trajectory_seed(p, seed))
+        self.rng = np.random.RandomState(stream_seed)
         self.law = law_code(p.breaking)
         self.rho2 = (p.f_b / p.k) ** 2 * (1.0 - L.BREAK_TOL)
-        self.snap_u, self.snap_label = snapshot_grid(p, record, u_max)
+        self.snap_u = snap_u
         self.snap = np.zeros((len(self.snap_u), p.n_springs, L.N_SNAP))
         # the online peak count, the snapshots and the break bookkeeping share the compiled rules
         # (peak_watch, snapshots, detach) and their state slots
         self.cst, _, self.stv, self.sti = constants(p, self.spr, u_max=u_max, dt=dt, prominence=prominence)
         self.js = np.empty(L.RATES_START, np.int64)
         self.rs = np.empty(L.RATES_START)
-        self.ev = []  # (u, kind, i, j, Fb, Fa, slope, FR, n, f_max)
+        cap = event_capacity(p.n_springs)  # the event record, as the compiled engines keep it
+        self.evf = np.zeros((cap, L.N_EVF))
+        self.evi = np.zeros((cap, L.N_EVI), np.int64)
         self.wa, self.wb, self.R0, self.R1 = self.S.solve(self.spr.att, self.spr.site)
 
     def friction(self, u):
@@ -154,7 +156,11 @@ class NaiveRun:
             self.wa, self.wb, self.R0, self.R1 = self.S.solve(spr.att, spr.site)
             Fa, sa, na = self.friction(u)
             q, vmax = most_loaded(spr.att, spr.site, X, self.wa, self.wb, d, u)
-            self.ev.append((u, kind, i, j, Fb, Fa, sa, self.R0 + self.R1 * u, na, k * math.sqrt(vmax)))
+            if self.sti[L.I_NEV] == len(self.evf):
+                self.evf = np.concatenate([self.evf, np.zeros_like(self.evf)])
+                self.evi = np.concatenate([self.evi, np.zeros_like(self.evi)])
+            record(self.evf, self.evi, self.sti, u, kind, i, j, Fb, Fa, sa, self.R0 + self.R1 * u, na)
+            self.evf[self.sti[L.I_NEV] - 1, L.EF_FMAX] = k * math.sqrt(vmax)  # largest attached force after
             peak_watch(self.stv, self.sti, self.cst, u, Fb, Fa)
             if not at_threshold(self.law):
                 return
@@ -242,23 +248,15 @@ class NaiveRun:
                 last_report = time.perf_counter()
 
 
-def run_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, prominence):
-    """A naive trajectory (see the module docstring)."""
+def run_naive(p: Params, dt, stream_seed, u_max, snap_u, stop_after_peaks, progress, prominence):
+    """A naive trajectory (see the module docstring): the finished :class:`NaiveRun` (its record
+    ``evf``, ``evi`` with ``sti[I_NEV]`` rows, snapshots ``snap``, ``F0`` at u = 0, end ``u``,
+    ``stop_reason``) and its set-up seconds."""
     t0 = time.perf_counter()
-    run = NaiveRun(p, dt, seed, u_max, record, prominence)
+    run = NaiveRun(p, dt, stream_seed, u_max, snap_u, prominence)
     setup_s = time.perf_counter() - t0
-    t1 = time.perf_counter()
-    F0, slope0, n0 = run.friction(0.0)
-    stop_reason = run.run(stop_after_peaks, progress)
+    run.F0 = run.friction(0.0)  # (F, slope, n attached) at u = 0
+    run.stop_reason = run.run(stop_after_peaks, progress)
     if progress is not None:
         progress(1.0)
-    ev = np.array(run.ev, dtype=float).reshape(-1, 10)
-    evf = np.column_stack([ev[:, 0], ev[:, 4], ev[:, 5], ev[:, 6], ev[:, 7], ev[:, 9]])  # EF_* columns
-    evi = ev[:, [1, 2, 3, 8]].astype(np.int64)  # EI_* columns
-    return Trajectory.from_record(
-        evf, evi, len(ev), run.snap_u, run.snap_label, run.snap, int(run.sti[L.I_SNAP]),
-        params=p, engine="naive", seed=int(seed), dt=dt, u_max=u_max, u_end=float(run.u),
-        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(run.stv[L.S_UP4]),
-        n_original=int(run.spr.orig.sum()), drift=0.0, n_refactor=0, setup_s=setup_s,
-        wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
-    )
+    return run, setup_s

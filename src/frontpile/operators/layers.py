@@ -31,7 +31,8 @@ The result, on the free bottom DOFs ``b`` (grip prescribed with u = 0 except thr
     rb = -(K_bp - K_bi K_ii^-1 K_ip) g
     tu = g^T (K_pp - K_pi K_ii^-1 K_ip) g
 
-is exactly that of :func:`frontpile.operator.schur_complement` with ``b`` all free bottom DOFs.
+is exactly the direct Schur complement (sparse LU of the interior; the test reference
+``tests/references.py``) with ``b`` all free bottom DOFs.
 Cost: about ``1.6 n^3`` flops per doubling and ``2.3 n^3`` per one-sided stack, for ``n`` free DOFs
 per line; their number grows like log2(rows) (100 uniform rows: 6 doublings + 3 stacks).
 Memory: a few dense n x n arrays.
@@ -237,7 +238,7 @@ def _x_first(dofs: np.ndarray) -> np.ndarray:
 
 def _row_block(L, h, d, refine, element, E, nu, plane, grip) -> _Block:
     """Mirror-symmetric two-sided block (bottom line, top line, u) of one element row of height h."""
-    from .fe import assemble_stiffness, structured_mesh
+    from ..fe import assemble_stiffness, structured_mesh
 
     h0 = d / refine
     m = structured_mesh(L, h0, d, refine=refine, element=element)
@@ -325,9 +326,9 @@ def layered_condensation(L, H, d, refine=1, element="Q4", grading=1.0, E=5.0, nu
     ``structured_mesh(L, H, d, refine=refine, element=element, grading=grading)``) of the free
     bottom-edge DOFs in increasing order, the dense symmetric Schur complement ``S`` on them, the load
     ``rb`` on them per unit grip displacement and the grip self-stiffness ``tu`` with them held fixed;
-    the same as :func:`frontpile.operator.schur_complement` with ``b`` = those DOFs.
+    the same as the direct Schur complement (``tests/references.py``) with ``b`` = those DOFs.
     """
-    from .fe import row_heights, structured_mesh
+    from ..fe import row_heights, structured_mesh
 
     if grip not in ("clamped", "roller"):
         raise ValueError(f"grip must be 'clamped' or 'roller', got {grip!r}")

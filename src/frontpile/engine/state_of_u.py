@@ -1,9 +1,10 @@
 """The state as a function of the grip displacement u, for a fixed attached set.
 
 Every spring point moves affinely, w_i(u) = wa_i + wb_i u (from u_b = z0 + z1 u); from that follow
-the spring extensions, the friction force (sum of the attached springs), the grip reaction (from the
-condensed operator, an independent check of the force balance), the most loaded spring, and the
-local compliance that sets the attachment energy dU of a detached spring.
+the spring extensions (:func:`extension`: the point against its site's position, :func:`site_x`),
+the friction force (sum of the attached springs), the grip reaction (from the condensed operator,
+an independent check of the force balance), the most loaded spring, and the local compliance that
+sets the attachment energy dU of a detached spring.
 """
 
 from __future__ import annotations
@@ -12,6 +13,18 @@ import numpy as np
 
 from .inverse import sparse_dot
 from .jit import njit
+
+
+@njit(cache=True, inline="always")
+def site_x(j, d):
+    """x of substrate site j: a flat substrate (y = 0) with a site every d."""
+    return j * d
+
+
+@njit(cache=True, inline="always")
+def extension(i, j, X, wa, wb, d, u):
+    """Extension (ex, ey) at u of spring i on site j: its point's position minus the site's."""
+    return X[i] - site_x(j, d) + wa[i, 0] + wb[i, 0] * u, wa[i, 1] + wb[i, 1] * u
 
 
 @njit(cache=True)
@@ -59,7 +72,7 @@ def friction(att, site, X, wa, wb, d, k, u):
     n = 0
     for i in range(att.shape[0]):
         if att[i]:
-            F += X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u
+            F += extension(i, site[i], X, wa, wb, d, u)[0]
             s += wb[i, 0]
             n += 1
     return k * F, k * s, n
@@ -73,15 +86,14 @@ def reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u):
         F -= rb[t] * (z[0, t] + z[1, t] * u)
     for i in range(att.shape[0]):
         if att[i] and cp[i, 0] != 0.0:
-            F += k * cp[i, 0] * (X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u)
+            F += k * cp[i, 0] * extension(i, site[i], X, wa, wb, d, u)[0]
     return F
 
 
 @njit(cache=True)
 def ext2(i, att, site, X, wa, wb, d, u):
     """Squared extension of spring i at u (attached to site[i])."""
-    ex = X[i] - site[i] * d + wa[i, 0] + wb[i, 0] * u
-    ey = wa[i, 1] + wb[i, 1] * u
+    ex, ey = extension(i, site[i], X, wa, wb, d, u)
     return ex * ex + ey * ey
 
 

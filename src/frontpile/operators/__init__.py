@@ -1,0 +1,9 @@
+"""The strip's linear systems: the condensed operator and the banded one, and the store a run uses.
+
+Three floors: :mod:`frontpile.fe` discretises the strip, this package condenses it onto the springs
+(:mod:`.condensed`, by :mod:`.layers`) or keeps it banded (:mod:`.band`), both coupled to the springs
+by :mod:`.coupling`; :mod:`frontpile.engine` evolves the state.  :mod:`.solver` chooses a run's store
+by its cost model, :mod:`.store` sets it up (the operator cache, the initial inverse or factor).
+
+Nothing is imported here, so loading a saved operator does not load scipy.
+"""
