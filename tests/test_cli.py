@@ -30,6 +30,7 @@ import pytest
 
 import frontpile
 from frontpile import cli
+from frontpile.cli import ProgressBar, progress_wanted
 from frontpile.io import (
     METADATA_KEY,
     read_parquet_metadata,
@@ -38,7 +39,6 @@ from frontpile.io import (
     write_text_atomic,
 )
 from frontpile.params import PARAMETERS, ModelStateError, make_params
-from frontpile.progress import ProgressBar, progress_wanted
 
 ROOT = Path(__file__).resolve().parents[1]
 CURVE_COLUMNS = ["u_nm", "t_s", "F_pN", "A_nm", "n_attached"]

@@ -1,4 +1,4 @@
-"""frontpile.provenance: the commit, the lock's hash and the version a result records."""
+"""frontpile.io: the commit, the lock's hash and the version a result records."""
 
 import hashlib
 import os
@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 import frontpile
-from frontpile.provenance import git_commit, lock_sha256, provenance, source_root
+from frontpile.io import git_commit, lock_sha256, provenance, source_root
 
 ROOT = Path(__file__).resolve().parents[1]
 IN_CI = os.environ.get("CI", "").lower() in ("1", "true", "yes")
@@ -82,7 +82,7 @@ def test_this_checkout():
 
 def test_table_metadata_carries_lock_and_commit():
     """What every result table records: the tables' keys plus the lock hash, same as provenance()."""
-    from frontpile.provenance import table_metadata
+    from frontpile.io import table_metadata
 
     md = table_metadata(scene="x")
     p = provenance()

@@ -2,7 +2,7 @@
 
 Symptoms, not the goal (the goal is that a newcomer finds the room for a change in minutes), but each
 is cheap to check: a module of src/frontpile over 500 lines, a function over 120 lines, a workflow
-script over 120 lines, a README over 16,000 characters,
+script over 120 lines, a README over 16,000 characters, more than 12 modules at the package's root,
 two frontpile modules importing each other (directly or through others, at the top or inside a
 function), or a floor importing one above it (fe/ discretises < operators/ condenses or bands <
 engine/ evolves < simulate; none of them imports the trajectory, the analysis or the batch) fails here.
@@ -21,6 +21,7 @@ MAX_MODULE_LINES = 500
 MAX_FUNCTION_LINES = 120
 MAX_SCRIPT_LINES = 120
 MAX_README_CHARS = 16000
+MAX_ROOT_MODULES = 12
 
 
 
@@ -64,6 +65,11 @@ def test_workflow_script_is_thin(path):
 def test_readme_is_a_front_door():
     n = len((ROOT / "README.md").read_text())
     assert n <= MAX_README_CHARS, f"README.md: {n} characters (limit {MAX_README_CHARS})"
+
+
+def test_package_root_is_small():
+    root = sorted(f.name for f in PKG.glob("*.py"))
+    assert len(root) <= MAX_ROOT_MODULES, f"src/frontpile/: {len(root)} modules at the root (limit {MAX_ROOT_MODULES}): {root}"
 
 
 def _module_name(path: Path) -> str:

@@ -18,10 +18,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
 import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
-from plan import ConfigError, make_plan, operator_memory_mb, simulate_memory_mb  # noqa: E402
 
 from frontpile.operators.solver import STAGES, predicted_memory_mb  # noqa: E402
 from frontpile.params import make_params  # noqa: E402
+from frontpile.plan import ConfigError, make_plan, operator_memory_mb, simulate_memory_mb  # noqa: E402
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 THIN = {"H": 100, "d": 10}
@@ -322,9 +322,8 @@ def test_the_cli_logs_the_store_and_its_reason(capsys):
 
 # ------------------------------------------------------------------ runtime requests
 def test_runtime_requests_come_from_the_cost_model_and_grow_with_the_attempt():
-    from plan import operator_runtime_minutes, runtime_minutes
-
     from frontpile.operators import solver
+    from frontpile.plan import operator_runtime_minutes, runtime_minutes
 
     cfg = config(s={"params": THIN, "grid": {"L": [1500, 10000, 30000]}, "trajectories": 10, "batch_size": 5})
     plan = make_plan(cfg)

@@ -1,6 +1,6 @@
 """The paper workflow's plan and config checks (fast: no simulation).
 
-The planning code (frontpile.plan, imported as workflow/scripts/plan.py) is tested directly; the
+The planning code (frontpile.plan) is tested directly; the
 config checks are tested through real Snakemake, which must stop while parsing, before any job, naming the bad key.
 """
 
@@ -19,9 +19,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
 import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
-from plan import ConfigError, batches, make_plan  # noqa: E402
 
 from frontpile.params import PARAMETERS  # noqa: E402
+from frontpile.plan import ConfigError, batches, make_plan  # noqa: E402
 
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 PAPER_FIGURES = {"fig1", "fig2", "fig3", "fig4", "fig5", "ed_fig1", "ed_fig2", "ed_fig3", "ed_fig4", "ed_fig5",
@@ -58,6 +58,29 @@ def test_schema_knows_exactly_the_simulator_parameters():
     for name, spec in PARAMETERS.items():
         default = schema["properties"]["model"]["properties"][name]["default"]
         assert default == spec.default, name
+
+
+def test_schema_value_checks_are_the_simulators():
+    """Each parameter's value block of the schema ($defs) is params.value_schema of its Spec, and
+    make_params accepts exactly the values the schema does at and beyond every bound."""
+    from frontpile.params import CHECK_BOUNDS, ParameterError, make_params, value_schema
+
+    defs = yaml.safe_load(SCHEMA.read_text())["$defs"]
+    for name, spec in PARAMETERS.items():
+        block = {k: v for k, v in defs[name].items() if k != "description"}
+        assert block == value_schema(spec), name
+    geometry_free = {"k", "f_b", "k_on0", "k_off0", "V", "kBT", "defect_fraction", "defect_seed", "rate_cutoff"}
+    for name in geometry_free & set(PARAMETERS):
+        spec = PARAMETERS[name]
+        for key, bound in CHECK_BOUNDS[spec.check].items():
+            step = 1 if spec.kind is int else 1e-6
+            inside = {"minimum": bound, "maximum": bound, "exclusiveMinimum": bound + step,
+                      "exclusiveMaximum": bound - step}[key]
+            outside = {"minimum": bound - step, "maximum": bound + step, "exclusiveMinimum": bound,
+                       "exclusiveMaximum": bound}[key]
+            make_params({name: spec.kind(inside)})
+            with pytest.raises(ParameterError):
+                make_params({name: spec.kind(outside)})
 
 
 def test_config_model_block_is_the_simulators_defaults():

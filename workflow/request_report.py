@@ -68,7 +68,6 @@ def load_config(workdir: Path, configfiles: list[str], outdir: str) -> dict:
 
 def report(workdir: Path, outdir: str, configfiles: list[str]) -> pd.DataFrame:
     """One row per simulate job of the plan that has a log and a stats table in the tree."""
-    sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
     from frontpile import make_params
     from frontpile.operators.solver import RUNTIME_FLOOR_MIN, job_seconds
     from frontpile.plan import make_plan, runtime_minutes

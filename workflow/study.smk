@@ -14,11 +14,9 @@ import sys
 import types
 from pathlib import Path
 
-from snakemake.exceptions import WorkflowError
-
 from frontpile.batch import TABLES
-from frontpile.plan import operator_memory_mb, operator_runtime_minutes, runtime_minutes, simulate_memory_mb
-from frontpile.provenance import provenance
+from frontpile.io import provenance
+from frontpile.plan import runtime_minutes, simulate_memory_mb
 from frontpile.study import StudyError, load_study
 
 
@@ -43,6 +41,7 @@ config["provenance"] = provenance()  # the report's front page; read by no rule'
 S = f"{R}/studies/{STUDY.name}"
 SPEC = STUDY.spec
 PLAN = types.SimpleNamespace(geometries=STUDY.geometries)  # what rules/operators.smk reads
+DATA = S + "/data"  # Hive-partitioned, as the paper's (rules/shared.smk: batch_file)
 
 
 wildcard_constraints:
@@ -51,34 +50,16 @@ wildcard_constraints:
     geometry="[^/]+",
 
 
-def batch_file(table, point, trajs):
-    """Hive-partitioned, as the paper's: data/<table>/scene=<study>/point=<point>/trajs=<a>-<b>.parquet."""
-    return f"{S}/data/{table}/scene={STUDY.name}/point={point}/trajs={trajs}.parquet"
+include: "rules/shared.smk"  # batch_file, batch_spec, operator_runtime, operator_mem_mb, check_cluster_cores
 
 
 def point_batch_files(table, point):
-    return [batch_file(table, point, trajs) for trajs in STUDY.point(point).batches]
+    return [batch_file(table, STUDY.name, point, trajs) for trajs in STUDY.point(point).batches]
 
 
 def simulate_spec(wildcards):
-    """The batch spec (frontpile.batch): everything a batch depends on, nothing else."""
-    p = STUDY.point(wildcards.point)
-    first, last = (int(x) for x in wildcards.trajs.split("-"))
-    return {
-        "scene": STUDY.name, "point": p.point, "params": p.params, "first": first, "last": last,
-        "engine": SPEC["engine"], "u_max": SPEC["u_max"], "stop_after_peaks": SPEC["stop_after_peaks"],
-        "min_phase4_peaks": SPEC["min_phase4_peaks"], "record": SPEC["record"],
-        "prominence": config["analysis"]["prominence"],
-        **({"solver": p.solver} if p.solver != "dense" else {}),  # banded points only, as the paper's
-    }
-
-
-def operator_mem_mb(wildcards):
-    return operator_memory_mb(PLAN.geometries[wildcards.geometry])  # frontpile.solver.predicted_memory_mb
-
-
-def operator_runtime(wildcards, attempt):
-    return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)  # frontpile.solver
+    """The batch spec of a study job (rules/shared.smk: batch_spec), the study's settings."""
+    return batch_spec(STUDY.name, STUDY.point(wildcards.point), wildcards.trajs, SPEC["engine"], SPEC)
 
 
 include: "rules/operators.smk"  # rule `operator`: <outdir>/operators/<geometry>.npz, shared with the paper
@@ -98,7 +79,7 @@ rule study_simulate:
     input:
         operator=lambda wc: f"{R}/operators/{STUDY.point(wc.point).geometry}.npz",
     output:
-        **{t: batch_file(t, "{point}", "{trajs}") for t in TABLES},
+        **{t: batch_file(t, STUDY.name, "{point}", "{trajs}") for t in TABLES},
     log:
         S + "/logs/simulate/point={point}/trajs={trajs}.log",
     params:
@@ -185,12 +166,6 @@ rule study_figure:
         "scripts/study/figure.py"
 
 
-# On a cluster, as the paper's workflow (rules/common.smk: check_cluster_cores): the SLURM plugin
-# runs a group's jobs one after another, so groups must be sized for one core.
+# On a cluster, as the paper's workflow: groups sized for one core (rules/shared.smk).
 onstart:
-    _plugin = getattr(workflow.executor_plugin, "name", "") or ""
-    _cores = workflow.global_resources.get("_cores")
-    _cores = getattr(_cores, "value", _cores)
-    if _plugin.endswith("slurm") and _cores not in (None, 1):
-        raise WorkflowError(f"--executor slurm with cores={_cores}: run with `--profile profiles/slurm "
-                            "--workflow-profile none` (profiles/default sets cores: all) or pass --cores 1.")
+    check_cluster_cores()

@@ -203,6 +203,29 @@ def _coerce(spec: Spec, value: Any):
     return v
 
 
+#: each check's bounds as JSON Schema writes them (the config schema's per-parameter value blocks,
+#: ``$defs`` of workflow/schemas/config.schema.yaml, are tested equal to :func:`value_schema`)
+CHECK_BOUNDS: dict[str, dict[str, float]] = {
+    "": {},
+    "pos": {"exclusiveMinimum": 0},
+    "nonneg": {"minimum": 0},
+    "nu": {"exclusiveMinimum": -1, "exclusiveMaximum": 0.5},
+    "int>=1": {"minimum": 1},
+    "int>=0": {"minimum": 0},
+    "grading": {"minimum": 1, "maximum": 2},
+    "fraction": {"minimum": 0, "exclusiveMaximum": 1},
+    "cutoff": {"exclusiveMinimum": 0, "exclusiveMaximum": 1},
+}
+_JSON_TYPES = {float: "number", int: "integer", str: "string"}
+
+
+def value_schema(spec: Spec) -> dict[str, Any]:
+    """The JSON Schema of one value of parameter ``spec``: its choices, or its type and bounds."""
+    if spec.choices:
+        return {"enum": list(spec.choices)}
+    return {"type": _JSON_TYPES[spec.kind], **CHECK_BOUNDS[spec.check]}
+
+
 def _check(spec: Spec, v):
     name, c = spec.name, spec.check
     if c == "pos" and not v > 0:

@@ -1,7 +1,7 @@
 """The workflow's plan: from the validated config to parameter points, batches and geometries.
 
 Plain Python (snakemake only for its ``Paramspace`` naming, when installed), used by
-``workflow/rules/common.smk`` (through the shim ``workflow/scripts/plan.py``) and by the tests.
+``workflow/rules/common.smk``, ``workflow/rules/shared.smk`` and by the tests.
 
 A *scene* is a set of parameter *points*: the Cartesian product of its ``grid`` plus its explicit
 ``points``, each on top of ``model`` and the scene's ``params``.  A point is named by the values of

@@ -5,6 +5,8 @@
 # must equal bench.PARTS, tests/test_bench.py checks it); workflow/scripts/bench/ only calls it.
 # A smoke run: add `--configfile config/bench_quick.yaml` (outputs in results/bench_quick/).
 
+import sys  # benchmarks/ is not a package: its directory goes on the path
+
 BENCH = config["bench"]
 BR = BENCH["outdir"].rstrip("/")
 _BENCH_CODE = Path(workflow.basedir) / "benchmarks"  # the measuring code (a copy of the paper

@@ -1,25 +1,15 @@
-# What every rule shares: the checked config, the plan (scenes -> points -> batches, geometries),
-# path builders, input functions and wildcard constraints.
+# What every rule of the paper's workflow shares: the checked config, the plan (scenes -> points ->
+# batches, geometries), path builders, input functions and wildcard constraints; what a user study
+# shares with it is in rules/shared.smk.
 import fnmatch
-import sys
 from pathlib import Path
 
-from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
-sys.path.insert(0, str(WORKFLOW_DIR / "scripts"))
+from frontpile.io import provenance
+from frontpile.plan import TABLES, ConfigError, make_plan, runtime_minutes, simulate_memory_mb
 
-from plan import (  # noqa: E402  (workflow/scripts/plan.py)
-    TABLES,
-    ConfigError,
-    make_plan,
-    operator_memory_mb,
-    operator_runtime_minutes,
-    runtime_minutes,
-    simulate_memory_mb,
-)
-from frontpile.provenance import provenance  # noqa: E402
+WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
 
 
 # ------------------------------------------------------------------ config: schema, then meaning
@@ -32,6 +22,7 @@ PLAN = make_plan(config, WORKFLOW_DIR)
 # validation and read by no rule's params, so a new commit or lock reruns nothing.
 config["provenance"] = provenance()
 R = config["outdir"].rstrip("/")
+DATA = R + "/data"  # the Hive-partitioned tables (rules/shared.smk: batch_file)
 SCENES = config["scenes"]
 FIGURES = PLAN.figures  # the registry, each figure's optional_scenes resolved against this config
 
@@ -45,14 +36,12 @@ wildcard_constraints:
     figure="[a-z][a-z0-9_]*",
 
 
+include: "shared.smk"  # batch_file, batch_spec, operator_runtime, operator_mem_mb, check_cluster_cores
+
+
 # --------------------------------------------------------------------------------- paths
 def operator_file(geometry):
     return f"{R}/operators/{geometry}.npz"
-
-
-def batch_file(table, scene, point, trajs):
-    """Hive-partitioned batch table: <table>/scene=<scene>/point=<point>/trajs=<a>-<b>.parquet."""
-    return f"{R}/data/{table}/scene={scene}/point={point}/trajs={trajs}.parquet"
 
 
 def scene_batch_files(table, scene):
@@ -96,34 +85,18 @@ def operator_of_point(wildcards):
 
 
 def simulate_spec(wildcards):
-    """Everything a batch job depends on (and nothing else: a figure setting must not rerun it)."""
+    """The batch spec of a simulate job (rules/shared.smk: batch_spec), the scene's settings."""
     p = point_of(wildcards)
-    scene = SCENES[wildcards.scene]
-    first, last = (int(x) for x in wildcards.trajs.split("-"))
-    return {
-        "scene": p.scene,
-        "point": p.point,
-        "params": p.params,
-        "first": first,
-        "last": last,
-        "engine": config["engine"],
-        "u_max": scene["u_max"],
-        "stop_after_peaks": scene["stop_after_peaks"],
-        "min_phase4_peaks": scene["min_phase4_peaks"],
-        "record": scene["record"],
-        "prominence": config["analysis"]["prominence"],
-        # banded points only: a dense point's spec stays the former one, so nothing of it reruns
-        **({"solver": p.solver} if p.solver != "dense" else {}),
-    }
+    return batch_spec(p.scene, p, wildcards.trajs, config["engine"], SCENES[wildcards.scene])
 
 
 def simulate_runtime(wildcards, attempt):
-    """Minutes of a batch: the engine's cost model (frontpile.solver.job_runtime_minutes) x the attempt."""
+    """Minutes of a batch: the engine's cost model (frontpile.operators.solver.job_runtime_minutes) x the attempt."""
     return runtime_minutes(point_of(wildcards), wildcards.trajs, attempt)
 
 
 def simulate_mem_mb(wildcards):
-    """Memory of a batch on its point's store (frontpile.solver.predicted_memory_mb, measured peaks)."""
+    """Memory of a batch on its point's store (frontpile.operators.solver.predicted_memory_mb, measured peaks)."""
     return simulate_memory_mb(point_of(wildcards))
 
 
@@ -161,16 +134,6 @@ if FAIL_ONCE and not any(
                      "(pattern over <scene>/<point>/<trajs>, e.g. thin_kon/k_on0~3/0-5)")
 
 
-def operator_runtime(wildcards, attempt):
-    """Minutes of an operator build (frontpile.solver.operator_runtime_minutes) x the attempt."""
-    return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)
-
-
-def operator_mem_mb(wildcards):
-    """Memory of an operator build, dense or banded (frontpile.solver.predicted_memory_mb)."""
-    return operator_memory_mb(PLAN.geometries[wildcards.geometry])
-
-
 def scene_inputs(scenes, tables=("summary", "fronts")):
     """Named inputs of a figure / check: per table the files of every listed scene."""
     out = {}
@@ -187,25 +150,6 @@ def scene_inputs(scenes, tables=("summary", "fronts")):
     return out
 
 
-# ------------------------------------------------------------ cluster runs: groups on one core
-# The SLURM plugin runs the jobs of a group one after another (profiles/slurm, `cores`), so a
-# group must be sized for one core: then it asks for 1 CPU and the sum of its jobs' runtimes.
-# `snakemake --profile profiles/slurm` also applies profiles/default (snakemake uses a workflow's
-# profiles/default implicitly, and it wins over --profile), whose `cores: all` would size groups
-# for all of this host's cores, with a --time too short for their jobs. Stop before submitting.
-def check_cluster_cores():
-    plugin = workflow.executor_plugin
-    name = getattr(plugin, "name", "") or ""
-    cores = workflow.global_resources.get("_cores")
-    cores = getattr(cores, "value", cores)  # a snakemake Resource in 9.x, a plain int before
-    if name.endswith("slurm") and cores not in (None, 1):
-        raise WorkflowError(
-            f"--executor slurm with cores={cores}: the SLURM plugin runs a group's jobs one after "
-            "another, so groups must be sized for one core. Run with "
-            "`--profile profiles/slurm --workflow-profile none` (profiles/default, the local "
-            "profile, sets cores: all and is applied implicitly) or pass --cores 1."
-        )
-
-
+# On a cluster: groups sized for one core (rules/shared.smk).
 onstart:
     check_cluster_cores()

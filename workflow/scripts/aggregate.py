@@ -5,15 +5,12 @@ interval is the one bootstrap of frontpile.analysis.bootstrap at config analysis
 each row seeded by its own scene and point.
 """
 
-import sys
-from pathlib import Path
+from frontpile.analysis import fronts_table, summary_table
+from frontpile.io import job_logging, read_tables
+from frontpile.io import table_metadata as provenance
+from frontpile.io import write_parquet_atomic as write_parquet
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-from common import provenance, read_tables, setup_logging, write_parquet  # noqa: E402
-
-from frontpile.analysis import fronts_table, summary_table  # noqa: E402
-
-log = setup_logging(snakemake)  # noqa: F821
+log = job_logging(snakemake)  # noqa: F821
 inp, out, par = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 st, pk, pr = read_tables(inp.stats), read_tables(inp.peaks), read_tables(inp.profiles)
 log.info("scene %s: %d trajectories, %d peaks, %d profile rows", par.scene, len(st), len(pk), len(pr))

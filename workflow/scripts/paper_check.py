@@ -6,16 +6,13 @@ Checks skipped while the config was read are listed with the reason; a check tha
 the job.
 """
 
-import sys
-from pathlib import Path
+import pandas as pd
 
-sys.path.insert(0, str(Path(snakemake.scriptdir)))  # noqa: F821
-import pandas as pd  # noqa: E402
-from common import read_scene_table, setup_logging, write_text  # noqa: E402
+from frontpile import checks
+from frontpile.io import job_logging, read_scene_table
+from frontpile.io import write_text_atomic as write_text
 
-from frontpile import checks  # noqa: E402
-
-log = setup_logging(snakemake)  # noqa: F821
+log = job_logging(snakemake)  # noqa: F821
 par, out = snakemake.params, snakemake.output  # noqa: F821
 summary = read_scene_table(snakemake.input.summary)  # noqa: F821
 fronts = read_scene_table(snakemake.input.fronts)  # noqa: F821

@@ -3,12 +3,8 @@
 from __future__ import annotations
 
 import string
-import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # workflow/scripts
-import matplotlib  # noqa: E402
-from common import read_scene_table, read_tables, setup_logging, write_text  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -16,7 +12,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 
-from frontpile.io import atomic_path  # noqa: E402
+from frontpile.io import atomic_path, job_logging, read_scene_table, read_tables  # noqa: E402
+from frontpile.io import write_text_atomic as write_text  # noqa: E402
 
 __all__ = ["Figure", "kon_dv", "fmt_num", "curve_panel", "select", "profile_panel", "shear_off_panel", "log_axis"]
 
@@ -35,7 +32,7 @@ class Figure:
 
     def __init__(self, snakemake):
         self.sm = snakemake
-        self.log = setup_logging(snakemake)
+        self.log = job_logging(snakemake)
         self.spec = snakemake.params.figure
         self.plot = snakemake.params.plot
         self.scenes = list(self.spec["scenes"])

@@ -1,15 +1,11 @@
 """Rule `study_figure`: summary.parquet -> the sweep figure (frontpile.study.plot_study), PNG + PDF."""
 
-import sys
-from pathlib import Path
+import pandas as pd
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parent))  # noqa: F821  (workflow/scripts)
-import pandas as pd  # noqa: E402
-from common import setup_logging  # noqa: E402
+from frontpile.io import job_logging
+from frontpile.study import plot_study
 
-from frontpile.study import plot_study  # noqa: E402
-
-log = setup_logging(snakemake)  # noqa: F821
+log = job_logging(snakemake)  # noqa: F821
 par, out = snakemake.params, snakemake.output  # noqa: F821
 summary = pd.read_parquet(snakemake.input.summary)  # noqa: F821
 plot_study(summary, dict(par.plot), out.png, out.pdf, style=dict(par.style), title=par.title)

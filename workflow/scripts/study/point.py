@@ -5,15 +5,12 @@ same statistics and the same bootstrap, seeded by (study, point, statistic), so 
 not depend on the study's other points.
 """
 
-import sys
-from pathlib import Path
+from frontpile.analysis import fronts_table, summary_table
+from frontpile.io import job_logging, read_tables
+from frontpile.io import table_metadata as provenance
+from frontpile.io import write_parquet_atomic as write_parquet
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parent))  # noqa: F821  (workflow/scripts)
-from common import provenance, read_tables, setup_logging, write_parquet  # noqa: E402
-
-from frontpile.analysis import fronts_table, summary_table  # noqa: E402
-
-log = setup_logging(snakemake)  # noqa: F821
+log = job_logging(snakemake)  # noqa: F821
 inp, out, par = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 st, pk, pr = read_tables(inp.stats), read_tables(inp.peaks), read_tables(inp.profiles)
 point = str(st["point"].iloc[0])

@@ -4,16 +4,15 @@ Columns: frontpile.study.summary_table (docs/study.md). Rows are copied, never r
 adding a point leaves every other row bit-identical.
 """
 
-import sys
-from pathlib import Path
+import pandas as pd
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parent))  # noqa: F821  (workflow/scripts)
-import pandas as pd  # noqa: E402
-from common import provenance, setup_logging, write_parquet, write_text  # noqa: E402
+from frontpile.io import job_logging
+from frontpile.io import table_metadata as provenance
+from frontpile.io import write_parquet_atomic as write_parquet
+from frontpile.io import write_text_atomic as write_text
+from frontpile.study import summary_table
 
-from frontpile.study import summary_table  # noqa: E402
-
-log = setup_logging(snakemake)  # noqa: F821
+log = job_logging(snakemake)  # noqa: F821
 inp, out, par = snakemake.input, snakemake.output, snakemake.params  # noqa: F821
 summary = summary_table([pd.read_parquet(f) for f in inp.summary], list(par.varied))
 fronts = pd.concat([pd.read_parquet(f) for f in inp.fronts], ignore_index=True)

@@ -1,0 +1,64 @@
+# What the paper's workflow (Snakefile, via rules/common.smk) and a user study (workflow/study.smk)
+# share: the batch file layout, the batch spec, the operator jobs' requests and the cluster check.
+# The including file sets DATA (the root of the Hive-partitioned tables) and PLAN (its geometries)
+# first.
+from snakemake.exceptions import WorkflowError
+
+from frontpile.plan import operator_memory_mb, operator_runtime_minutes
+
+
+def batch_file(table, scene, point, trajs):
+    """Hive-partitioned batch table: <table>/scene=<scene>/point=<point>/trajs=<a>-<b>.parquet."""
+    return f"{DATA}/{table}/scene={scene}/point={point}/trajs={trajs}.parquet"
+
+
+def batch_spec(scene, point, trajs, engine, run):
+    """The batch spec (frontpile.batch) of ``point``'s trajectories ``trajs`` ("a-b"): everything a
+    batch job depends on, and nothing else (a figure setting must not rerun it).  ``run`` holds the
+    scene's (or study's) u_max, stop_after_peaks, min_phase4_peaks and record."""
+    first, last = (int(x) for x in trajs.split("-"))
+    return {
+        "scene": scene,
+        "point": point.point,
+        "params": point.params,
+        "first": first,
+        "last": last,
+        "engine": engine,
+        "u_max": run["u_max"],
+        "stop_after_peaks": run["stop_after_peaks"],
+        "min_phase4_peaks": run["min_phase4_peaks"],
+        "record": run["record"],
+        "prominence": config["analysis"]["prominence"],
+        # banded points only: a dense point's spec stays the former one, so nothing of it reruns
+        **({"solver": point.solver} if point.solver != "dense" else {}),
+    }
+
+
+def operator_runtime(wildcards, attempt):
+    """Minutes of an operator build (frontpile.operators.solver.operator_runtime_minutes) x the attempt."""
+    return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)
+
+
+def operator_mem_mb(wildcards):
+    """Memory of an operator build, dense or banded (frontpile.operators.solver.predicted_memory_mb)."""
+    return operator_memory_mb(PLAN.geometries[wildcards.geometry])
+
+
+# ------------------------------------------------------------ cluster runs: groups on one core
+# The SLURM plugin runs the jobs of a group one after another (profiles/slurm, `cores`), so a
+# group must be sized for one core: then it asks for 1 CPU and the sum of its jobs' runtimes.
+# `snakemake --profile profiles/slurm` also applies profiles/default (snakemake uses a workflow's
+# profiles/default implicitly, and it wins over --profile), whose `cores: all` would size groups
+# for all of this host's cores, with a --time too short for their jobs. Stop before submitting.
+def check_cluster_cores():
+    plugin = workflow.executor_plugin
+    name = getattr(plugin, "name", "") or ""
+    cores = workflow.global_resources.get("_cores")
+    cores = getattr(cores, "value", cores)  # a snakemake Resource in 9.x, a plain int before
+    if name.endswith("slurm") and cores not in (None, 1):
+        raise WorkflowError(
+            f"--executor slurm with cores={cores}: the SLURM plugin runs a group's jobs one after "
+            "another, so groups must be sized for one core. Run with "
+            "`--profile profiles/slurm --workflow-profile none` (profiles/default, the local "
+            "profile, sets cores: all and is applied implicitly) or pass --cores 1."
+        )
