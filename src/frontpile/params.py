@@ -117,7 +117,7 @@ class Params:
     @property
     def F0T(self) -> float:
         """Kendall's prediction f_b sqrt(E H b / (k d)), b = 1 nm."""
-        return kendall_force(self)
+        return kendall_force(self.f_b, self.E, self.H, self.k, self.d)
 
     def as_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -154,8 +154,18 @@ def _canon_value(v, kind):
     return str(v)
 
 
-def kendall_force(p: Params, b: float = 1.0) -> float:
-    return p.f_b * math.sqrt(p.E * p.H * b / (p.k * p.d))
+def kendall_force(f_b: float, E: float, H: float, k: float, d: float, b: float = 1.0) -> float:
+    """Kendall's force ``F_0T = f_b sqrt(E H b / (k d))`` (pN for pN, MPa, nm, pN/nm, nm).
+
+    The load of a shear-lag front whose tip spring is at ``f_b``: ``f_b l / d`` with ``l``
+    the shear-lag length (:func:`frontpile.analysis.shear_lag_length`, for ``l >> d``).
+
+    Examples
+    --------
+    >>> round(kendall_force(10.0, 5.0, 100.0, 0.3, 10.0), 1)   # the thin default
+    129.1
+    """
+    return f_b * math.sqrt(E * H * b / (k * d))
 
 
 def _coerce(spec: Spec, value: Any):
@@ -191,6 +201,29 @@ def _coerce(spec: Spec, value: Any):
     if spec.choices and v not in spec.choices:
         raise ParameterError(f"parameter {name}: expected one of {', '.join(spec.choices)}, got {value!r}")
     return v
+
+
+#: each check's bounds as JSON Schema writes them (the config schema's per-parameter value blocks,
+#: ``$defs`` of workflow/schemas/config.schema.yaml, are tested equal to :func:`value_schema`)
+CHECK_BOUNDS: dict[str, dict[str, float]] = {
+    "": {},
+    "pos": {"exclusiveMinimum": 0},
+    "nonneg": {"minimum": 0},
+    "nu": {"exclusiveMinimum": -1, "exclusiveMaximum": 0.5},
+    "int>=1": {"minimum": 1},
+    "int>=0": {"minimum": 0},
+    "grading": {"minimum": 1, "maximum": 2},
+    "fraction": {"minimum": 0, "exclusiveMaximum": 1},
+    "cutoff": {"exclusiveMinimum": 0, "exclusiveMaximum": 1},
+}
+_JSON_TYPES = {float: "number", int: "integer", str: "string"}
+
+
+def value_schema(spec: Spec) -> dict[str, Any]:
+    """The JSON Schema of one value of parameter ``spec``: its choices, or its type and bounds."""
+    if spec.choices:
+        return {"enum": list(spec.choices)}
+    return {"type": _JSON_TYPES[spec.kind], **CHECK_BOUNDS[spec.check]}
 
 
 def _check(spec: Spec, v):
