@@ -98,11 +98,9 @@ def _jobs(res) -> list[str]:
 @pytest.mark.slow
 def test_overlays_add_up_on_a_real_tree(quick_local_run, tmp_path):
     import pyarrow.dataset as ds
+    from snakemake.utils import update_config, validate  # locked: a missing Snakemake fails, never skips
 
     from frontpile.plan import make_plan
-
-    pytest.importorskip("snakemake")
-    from snakemake.utils import update_config, validate
 
     work = tmp_path / "tree"
     shutil.copytree(quick_local_run.work, work, symlinks=True, ignore=shutil.ignore_patterns("locks", "incomplete"))
