@@ -184,7 +184,16 @@ def work(tmp_path_factory):
     return work
 
 
-def test_bad_study_starts_no_job(work):
+@pytest.fixture
+def fresh_work(tmp_path):
+    """A working directory of its own, with nothing built in it (the module's ``work`` holds the tiny
+    run's results once a test has asked for it, whatever the order the tests run in)."""
+    shutil.copytree(ROOT / "config", tmp_path / "config")
+    return tmp_path
+
+
+def test_bad_study_starts_no_job(fresh_work):
+    work = fresh_work
     bad = write_study(work, base(grid={"kon": [1, 3]}), "bad.yaml")
     res = snakemake(work, bad.name)
     assert res.returncode != 0
@@ -197,11 +206,13 @@ def test_bad_study_starts_no_job(work):
     assert res.returncode == 2 and res.stderr.strip() == lines[-1] and not res.stdout
 
 
-def test_slurm_profile_plans_the_study_alone(work):
+def test_slurm_profile_plans_the_study_alone(fresh_work):
     """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
     import snakemake_executor_plugin_slurm  # noqa: F401  (locked: requirements/lock.in)
 
     from frontpile.operators.solver import RUNTIME_FLOOR_MIN
+
+    work = fresh_work
 
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
