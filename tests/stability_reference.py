@@ -237,7 +237,7 @@ def u_max_rule(p):
 FB_FLOOR = 1e3  # force balance: allowed |F - F_reaction| floor, in units of eps |tu u| (see reaction_floor)
 
 
-def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples=8, seed=1, _ops={}):  # noqa: B006 (_ops: per-process operator cache)
+def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples=8, seed=1, fb_rel=1e-9, _ops={}):  # noqa: B006 (_ops: per-process operator cache)
     """One stress case; never raises.  Returns a dict: status passed | refused | failed | crash, and details.
 
     refused: make_params or simulate raised ParameterError, or the run raised ModelStateError; the
@@ -286,8 +286,8 @@ def run_case(over, engines=("exact", "stepped"), u_max=None, steps=2000, samples
             except ParameterError as exc:  # refused before any work, e.g. the event budget
                 return _refused(out, exc, f"{eng} set-up")
             out[f"{eng}_s"] = time.perf_counter() - t
-            strict, bad = invariants(p, tr, op)
-            loose, bad_loose = invariants(p, tr, op, floor_factor=FB_FLOOR)
+            strict, bad = invariants(p, tr, op, fb_rel=fb_rel)
+            loose, bad_loose = invariants(p, tr, op, fb_rel=fb_rel, floor_factor=FB_FLOOR)
             if bad and not bad_loose:
                 out["loosened"] = True  # force balance holds only with the round-off floor of the reaction
             for v in bad_loose:

@@ -153,13 +153,38 @@ def test_overlays_add_up_on_a_real_tree(quick_local_run, tmp_path):
 
 
 @pytest.mark.slow
-def test_request_report_puts_every_request_above_its_job(quick_local_run):
-    """workflow/request_report.py over the quick run: every job's request is above its measured job
-    time (start-up included); the range of request / measured is printed."""
-    cmd = [sys.executable, str(ROOT / "workflow" / "request_report.py"), "--directory", str(quick_local_run.work),
-           "--outdir", OUT, "--configfile", "config/quick.yaml"]
-    res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert res.returncode == 0, res.stdout[-3000:] + res.stderr[-3000:]
-    last = res.stdout.strip().splitlines()[-1]
-    assert "0 below 1" in last, last
-    print(f"[request_report] {last}")
+def test_request_report_sets_each_request_against_its_job(quick_local_run, tmp_path):
+    """workflow/request_report.py over the quick run: one row per simulate job with a log, its request
+    the plan's, its measured time the log's span (start-up included) and at least the time spent in
+    its trajectories; the exit status says whether a request is below its job. Whether the quick
+    run's jobs fit their requests is the machine's speed, not the code's, so the negative control
+    is a copy of the tree with one job's log stretched past its request."""
+    import pandas as pd
+
+    from frontpile.operators.solver import RUNTIME_FLOOR_MIN
+
+    def report(work):
+        csv = tmp_path / f"{work.name}.csv"
+        cmd = [sys.executable, str(ROOT / "workflow" / "request_report.py"), "--directory", str(work),
+               "--outdir", OUT, "--configfile", "config/quick.yaml", "--csv", str(csv)]
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        assert res.returncode in (0, 1), res.stdout[-3000:] + res.stderr[-3000:]
+        return res, pd.read_csv(csv)
+
+    res, df = report(quick_local_run.work)
+    logs = sorted((quick_local_run.work / OUT / "logs" / "simulate").rglob("*.log"))
+    assert len(df) == len(logs) > 0
+    assert (df.request_min >= RUNTIME_FLOOR_MIN).all() and (df.measured_s > 0).all()
+    assert (df.trajectories_s <= df.measured_s + 0.01).all()  # trajectories run inside their job
+    assert (res.returncode == 1) == bool((df.ratio < 1).any())
+    print(f"[request_report] {res.stdout.strip().splitlines()[-1]}")
+
+    work = tmp_path / "stretched"
+    shutil.copytree(quick_local_run.work, work, symlinks=True, ignore=shutil.ignore_patterns("locks", "incomplete"))
+    row = df.iloc[0]
+    log = work / OUT / "logs" / "simulate" / f"scene={row.scene}" / f"point={row.point}" / f"trajs={row.trajs}.log"
+    log.write_text("2000-01-01 00:00:00,000 INFO stretched: the job began long before its request\n" + log.read_text())
+    res2, df2 = report(work)
+    assert res2.returncode == 1, res2.stdout[-2000:]
+    stretched = df2[(df2.scene == row.scene) & (df2.point == row.point) & (df2.trajs == row.trajs)]
+    assert (stretched.ratio < 1).all() and len(stretched) == 1
