@@ -52,19 +52,27 @@ PYTEST = "python -m pytest -x -q -p no:randomly -p no:cacheprovider"
 KERNELS_BEFORE = "tests/test_kinetics.py tests/test_oracles.py -k 'contract or engine_energy_forms'"
 KERNELS_AFTER = ("tests/test_kernels.py tests/test_kinetics.py tests/test_oracles.py "
                  "-k 'test_kernels or contract or engine_energy_forms'")
+
+
+def _analysis(files: str, select: str) -> dict:
+    """An analysis module's test sets: the tests of ``files`` that ``select`` names (before), and the
+    same with the mutation tests of the analysis (after)."""
+    return {"before": f"{files} -k '{select}'",
+            "after": f"{files} tests/test_analysis_mutants.py -k '{select} or test_analysis_mutants'"}
+
+
 #: module -> (path, NUMBA_DISABLE_JIT, {test set: pytest arguments})
 MODULES = {
     "kinetics": ("src/frontpile/engine/kinetics.py", True,
                  {"before": KERNELS_BEFORE, "after": KERNELS_AFTER}),
     "events": ("src/frontpile/engine/events.py", True,
                {"before": KERNELS_BEFORE, "after": KERNELS_AFTER}),
-    "peaks": ("src/frontpile/analysis/peaks.py", False,
-              {"before": "tests/test_analysis.py", "after": "tests/test_analysis.py tests/test_analysis_mutants.py"}),
-    "phase4": ("src/frontpile/analysis/phase4.py", False,
-               {"before": "tests/test_analysis.py", "after": "tests/test_analysis.py tests/test_analysis_mutants.py"}),
-    "size_effect": ("src/frontpile/analysis/size_effect.py", False,
-                    {"before": "tests/test_analysis.py tests/test_checks.py",
-                     "after": "tests/test_analysis.py tests/test_checks.py tests/test_analysis_mutants.py"}),
+    "peaks": ("src/frontpile/analysis/peaks.py", False, _analysis(
+        "tests/test_analysis.py", "peaks or trajectory_stats or shear_off or summary or default_prominence")),
+    "phase4": ("src/frontpile/analysis/phase4.py", False, _analysis(
+        "tests/test_analysis.py", "mean_over_u or phase4 or trajectory_stats or find_peaks or summary")),
+    "size_effect": ("src/frontpile/analysis/size_effect.py", False, _analysis(
+        "tests/test_analysis.py tests/test_checks.py", "fit or window or slope or front_size")),
 }
 #: operators not run (see the module docstring)
 SKIP_OPERATORS = ("core/RemoveDecorator",)

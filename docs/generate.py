@@ -23,6 +23,9 @@ parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``notes:*``               benchmarks/design_measurements.md
 ``setup:costs``           benchmarks/costs.json (written by             README.md
                           ``python benchmarks/bench_costs.py -- CMD``)
+``mutation:score``,       benchmarks/mutation.json (written by          docs/testing.md
+``mutation:equivalent``   ``python benchmarks/mutation.py``) and
+                          benchmarks/mutation_equivalent.yaml
 ``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
                           paper_check.csv, data/summary, figures/     README.md (tally)
 docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
@@ -53,7 +56,7 @@ sys.path.insert(0, str(HERE))
 import findings  # noqa: E402
 import findings_size  # noqa: E402
 
-__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "costs_block", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
+__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "costs_block", "mutation_blocks", "replace_block", "read_blocks", "parameter_block", "bench_blocks",
            "expected", "regenerate", "copy_figure", "main"]
 
 #: bench block name -> the start of its section heading in benchmarks/bench_results.md
@@ -199,9 +202,18 @@ def costs_block(path: Path = COSTS) -> str:
     return "\n".join(lines)
 
 
+def mutation_blocks() -> dict[str, str]:
+    """docs/testing.md's mutation score per module and its equivalent mutants (``benchmarks/mutation.py``)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import mutation
+
+    return {"mutation:score": mutation.markdown(), "mutation:equivalent": mutation.equivalent_block()}
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
     pages = {ROOT / "README.md": {"parameters": parameter_block(), "setup:costs": costs_block()},
+             HERE / "testing.md": mutation_blocks(),
              HERE / "benchmarks.md": {**bench_blocks(), "solver:model": solver_model_block()},
              HERE / "design-notes.md": {**bench_blocks(BENCH_RESULTS, NOTES_SECTIONS),
                                         **bench_blocks(DESIGN_RESULTS, DESIGN_SECTIONS)}}
