@@ -357,3 +357,50 @@ def test_roller_grip_refuses_to_drop_its_last_spring():
     n0 = int(st.sti[L.I_NEV])
     assert not _apply(st, L.EV_BREAK, keep, 0, 0.0)
     assert st.sti[L.I_WHY] == L.WHY_ROLLER and sp.att[keep] and st.sti[L.I_NEV] == n0  # nothing changed
+
+
+def test_a_clamped_grip_lets_the_last_spring_go():
+    p, op, st = _state()
+    for i in range(p.n_springs):
+        assert _apply(st, L.EV_BREAK, i, 0, 0.0)
+    assert st.sti[L.I_NATT] == 0 and not st.spr.att.any() and st.sti[L.I_WHY] == 0
+    evf, evi = _events(st)
+    assert len(evf) == p.n_springs and evi[:, L.EI_NATT].tolist() == list(range(p.n_springs - 1, -1, -1))
+    assert np.allclose(evf[-1, [L.EF_FA, L.EF_FMAX]], 0.0, atol=1e-12)
+
+
+def test_a_full_event_buffer_pauses_the_avalanche():
+    """Room for two events: the avalanche stops after the second (the caller grows the buffer and
+    resumes), with the state of the events recorded."""
+    p, op, st = _state()
+    sp = st.spr
+    u = 50.0
+    want = _reference_avalanche(op, p, sp.att, sp.site, u, int(np.argmax(O.Interface(op, p.k, p.d, sp.att,
+                                                                                        sp.site).forces(u))))
+    assert len(want) > 2
+    st.evf, st.evi = st.evf[:2].copy(), st.evi[:2].copy()
+    assert _apply(st, L.EV_BREAK, want[0][0], 0, u)
+    assert st.sti[L.I_NEV] == 2 and st.evi[:, L.EI_SPRING].tolist() == [want[0][0], want[1][0]]
+    assert sp.att.sum() == p.n_springs - 2
+
+
+def test_the_avalanche_threshold_is_f_b_within_its_tolerance():
+    """A spring loaded just below f_b, inside the relative tolerance on the squared extension, breaks in
+    the avalanche; with that tolerance zero it does not."""
+    p, op, st0 = _state()
+    sp = st0.spr
+    # the u at which the most loaded spring is at f_b (1 - tol / 4) after the first break
+    first = p.n_springs - 1
+    att, site = sp.att.copy(), sp.site.copy()
+    att[first], site[first] = False, -1
+    after = O.Interface(op, p.k, p.d, att, site)
+    tol = float(st0.cst[L.C_TOL])
+    assert 0 < tol < 1e-3
+    u_c, i, _ = O.crossing(after, 0.0, p.f_b / p.k * math.sqrt(1 - tol / 4))
+    for t, breaks in ((tol, True), (0.0, False)):
+        _, _, st = _state()
+        st.cst[L.C_TOL] = t
+        assert _apply(st, L.EV_BREAK, first, 0, u_c)
+        assert (st.sti[L.I_NEV] >= 2) == breaks, t
+        if breaks:
+            assert st.evi[1, L.EI_SPRING] == i
