@@ -23,9 +23,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import oracles as O
 import pytest
 
-import oracles as O
 from frontpile import make_params
 from frontpile.engine import kinetics as kn
 from frontpile.engine import layout as L
