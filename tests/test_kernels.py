@@ -404,3 +404,54 @@ def test_the_avalanche_threshold_is_f_b_within_its_tolerance():
         assert (st.sti[L.I_NEV] >= 2) == breaks, t
         if breaks:
             assert st.evi[1, L.EI_SPRING] == i
+
+
+# ----------------------------------------------------------------------------- 2b. attach_rates by hand
+def _by_hand(x, y, k, Ecut, occ, off, js_len=64, gate=math.inf, kon=3.0, kBT=4.14, d=1.0, u=2.0):
+    """attach_rates of spring 1 (spring energy, Q = k I) at gap (x - j d, y) to site j, every array
+    built here: X, wa, wb put the spring at (x, y) at u."""
+    X = np.array([0.0, x - 0.25 * u])
+    wa = np.array([[0.0, 0.0], [0.0, y]])
+    wb = np.array([[0.0, 0.0], [0.25, 0.0]])
+    dummy = np.zeros(1)
+    js, rs = np.zeros(js_len, np.int64), np.zeros(js_len)
+    n = kn.attach_rates(1, u, L.DU_MODES["spring"], k, kBT, kon, Ecut, d, off, X, wa, wb, occ,
+                        np.zeros((1, 1), np.int64), np.zeros((1, 1)), dummy, dummy, dummy, 0, js, rs, gate)
+    return n, js[: max(n, 0)].tolist(), rs[: max(n, 0)].tolist()
+
+
+def test_attach_rates_by_hand_keeps_the_cutoff_and_drops_the_gate_boundary():
+    """Spring energy dU = k/2 |g|^2 at gap g = (11 - j, 1), k = 2: dU = (11 - j)^2 + 1, exact in
+    floating point.  E_cut = 5 keeps j = 9..13 (dU = 5 at both ends: at the cut-off is kept); a gate
+    on |g|^2 drops the sites at and beyond it; rates k_on0 e^(-dU / kBT)."""
+    occ = np.full(40, L.FREE, np.int64)
+    off = 10
+    n, js, rs = _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)
+    assert js == [9, 10, 11, 12, 13]
+    for j, r in zip(js, rs):
+        assert r == pytest.approx(3.0 * math.exp(-((11 - j) ** 2 + 1) / 4.14), rel=1e-14)
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, gate=5.0)[1] == [10, 11, 12]  # |g|^2 = 5 is at the gate
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, gate=2.0)[1] == [11]
+    assert _by_hand(11.0, 1.0, 2.0, 5.0 - 1e-12, occ, off)[1] == [10, 11, 12]  # just below: the ends go
+    # the scan covers exactly the sites that can be within the cut-off: a buffer of exactly that many
+    # is enough, one fewer is not
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, js_len=5)[0] == 5
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, js_len=4)[0] == -1
+    # off the lattice (y = 0, a wide cut-off): candidates up to |gx| = 6, the buffer exactly their count
+    n, js, _ = _by_hand(11.5, 0.0, 2.0, 36.0, occ, off, js_len=12)
+    assert n == 12 and js == list(range(6, 18))
+
+
+def test_attach_rates_by_hand_skips_occupied_sites_and_the_lattice_ends():
+    """Sites occupied by springs 0 and 3 are no candidates; a lattice covering exactly j = 9..13
+    (site 9 its first entry, 13 its last) keeps both ends and reads nothing beyond."""
+    off = -9
+    occ = np.full(5, L.FREE, np.int64)
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 10, 11, 12, 13]
+    occ[12 + off], occ[10 + off] = 0, 3
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 11, 13]
+    # a wider cut-off reaches past both ends: still only the lattice's sites
+    assert _by_hand(11.0, 1.0, 2.0, 50.0, occ, off)[1] == [9, 11, 13]
+    # the lattice shifted right by two: sites 7, 8 would be in reach but are off its left end
+    occ2 = np.full(5, L.FREE, np.int64)
+    assert _by_hand(11.0, 1.0, 2.0, 50.0, occ2, -7)[1] == [7, 8, 9, 10, 11]

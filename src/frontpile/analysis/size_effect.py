@@ -71,7 +71,10 @@ WINDOW_COLUMNS = ("first_d", "last_d", "n_sizes", "n", "slope", "stderr", "inter
 
 
 def in_window(x, window_d) -> np.ndarray:
-    """Mask of sizes ``x`` (L / d) inside ``window_d = (first, last)``, inclusive; ``None`` is open."""
+    """Mask of sizes ``x`` (L / d) inside ``window_d = (first, last)``, inclusive; ``None`` is open.
+
+    Inclusive within ``1e-9 max(1, |x|)``, so that a size computed as ``L / d`` lands in the window
+    its round value names."""
     x = np.asarray(x, dtype=float)
     lo, hi = (window_d or (None, None))
     lo = -np.inf if lo is None else float(lo)
