@@ -440,6 +440,10 @@ def test_attach_rates_by_hand_keeps_the_cutoff_and_drops_the_gate_boundary():
     # off the lattice (y = 0, a wide cut-off): candidates up to |gx| = 6, the buffer exactly their count
     n, js, _ = _by_hand(11.5, 0.0, 2.0, 36.0, occ, off, js_len=12)
     assert n == 12 and js == list(range(6, 18))
+    # a soft spring (k = 1/2 < 1): dU = |g|^2 / 4 <= 4.5 reaches |gx| = sqrt(18), sites 8..15
+    n, js, rs = _by_hand(11.5, 0.0, 0.5, 4.5, occ, off, js_len=8)
+    assert n == 8 and js == list(range(8, 16))
+    assert rs[0] == pytest.approx(3.0 * math.exp(-0.25 * 3.5**2 / 4.14), rel=1e-14)
 
 
 def test_attach_rates_by_hand_skips_occupied_sites_and_the_lattice_ends():
@@ -452,6 +456,7 @@ def test_attach_rates_by_hand_skips_occupied_sites_and_the_lattice_ends():
     assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 11, 13]
     # a wider cut-off reaches past both ends: still only the lattice's sites
     assert _by_hand(11.0, 1.0, 2.0, 50.0, occ, off)[1] == [9, 11, 13]
-    # the lattice shifted right by two: sites 7, 8 would be in reach but are off its left end
+    # a lattice covering j = 7..11: the sites in reach beyond either end are no candidates
     occ2 = np.full(5, L.FREE, np.int64)
     assert _by_hand(11.0, 1.0, 2.0, 50.0, occ2, -7)[1] == [7, 8, 9, 10, 11]
+
