@@ -339,5 +339,7 @@ def test_series_groups_and_slope_table_by_definition():
     assert np.isnan(t.iloc[0]["paper_slope"]) and np.isnan(t.iloc[0]["ours_over_paper"])
     assert t.iloc[0]["H_d"] == 5.0
     assert t.iloc[3]["slope"] == pytest.approx(0.001, rel=1e-9)
+    two = slope_table(series_groups(s[s["L"] != 3000.0], {"run": ["a"]}))  # two L: a fit
+    assert two["statistic"].tolist() == ["F_S", "F_s"] and two["n_L"].tolist() == [2, 2]
     one = s[s["L"] == 500.0]  # a single L per series: no fit, no row
     assert len(slope_table(series_groups(one, {"run": ["a"]}))) == 0
