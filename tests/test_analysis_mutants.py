@@ -257,7 +257,9 @@ def test_fit_shear_off_vs_L_is_least_squares_of_the_normalised_points():
     assert fit["pvalue"] == pytest.approx(2 * sps.t.sf(abs(t), 3), rel=1e-9)
     flat = fit_shear_off_vs_L([300.0, 600.0, 900.0], [260.0, 260.0, 260.0], 130.0, 10.0)
     assert flat["slope"] == 0.0 and flat["front_size_d"] == math.inf and flat["intercept"] == 2.0
-    # two rows at each of two sizes fit; one size (however many rows) does not
+    falling = fit_shear_off_vs_L([300.0, 600.0], [2.0, 1.0], 1.0, 10.0)  # a negative slope: its inverse
+    assert falling["slope"] == pytest.approx(-1 / 30) and falling["front_size_d"] == pytest.approx(-30.0)
+    # three rows at two sizes fit; one finite size does not
     assert fit_shear_off_vs_L([300.0, 300.0, 600.0], [1.0, 3.0, 4.0], 1.0, 10.0)["slope"] == pytest.approx(2 / 30)
     with pytest.raises(ValueError, match="two distinct"):
         fit_shear_off_vs_L([300.0, 600.0, 900.0], [1.0, np.nan, np.nan], 1.0, 10.0)
@@ -272,6 +274,8 @@ def test_in_window_is_inclusive_within_a_relative_tolerance():
         assert in_window(x, (edge, None)).tolist() == [False, True, True, True, True], edge
         assert in_window(x, (None, edge)).tolist() == [True, True, True, True, False], edge
         assert in_window(x, (edge, edge)).tolist() == [False, True, True, True, False], edge
+    # exactly at the tolerance (|x| < 1: 1e-9) is inside
+    assert in_window([0.5 - 1e-9, 0.5 + 1e-9], (0.5, 0.5)).tolist() == [True, True]
     assert in_window([-1e9, 0.0, 1e9], None).all() and in_window([-1e9, 1e9], (None, None)).all()
     assert in_window([1.0, 2.0, 3.0], (2, 2)).tolist() == [False, True, False]
 
