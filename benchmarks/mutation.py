@@ -56,9 +56,10 @@ KERNELS_AFTER = ("tests/test_kernels.py tests/test_kinetics.py tests/test_oracle
 
 def _analysis(files: str, select: str) -> dict:
     """An analysis module's test sets: the tests of ``files`` that ``select`` names (before), and the
-    same with the mutation tests of the analysis (after)."""
+    same with the mutation tests of the analysis (after), those first: with ``-x`` a mutant they kill
+    stops there, and the before tests have already let every re-run mutant through."""
     return {"before": f"{files} -k '{select}'",
-            "after": f"{files} tests/test_analysis_mutants.py -k '{select} or test_analysis_mutants'"}
+            "after": f"tests/test_analysis_mutants.py {files} -k '{select} or test_analysis_mutants'"}
 
 
 #: module -> (path, NUMBA_DISABLE_JIT, {test set: pytest arguments})
