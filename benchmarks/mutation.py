@@ -188,13 +188,34 @@ def save(data: dict) -> None:
     RESULTS.write_text(json.dumps(data, indent=1, sort_keys=True) + "\n", encoding="utf-8")
 
 
-def measure(module: str, tests: str, sample: int, seed: int, timeout: float) -> dict:
+def rerun(module: str, tests: str, sample: int, seed: int, timeout: float, only: list[str], jobs: int) -> dict:
+    """:func:`run_module` on exactly the mutants ``only``, split over ``jobs`` copies of the checkout
+    run at once; the parts' counts summed."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    parts = [p for p in (only[i::max(jobs, 1)] for i in range(max(jobs, 1))) if p]
+    if len(parts) <= 1:
+        return run_module(module, tests, sample, seed, timeout, only=only)
+    with ThreadPoolExecutor(len(parts)) as pool:
+        done = list(pool.map(lambda p: run_module(module, tests, sample, seed, timeout, only=p), parts))
+    entry = dict(done[0])
+    for key_ in ("run", "killed"):
+        entry[key_] = sum(e[key_] for e in done)
+    for key_ in ("errors", "survivors"):
+        entry[key_] = sorted(k for e in done for k in e[key_])
+    entry["diffs"] = {k: v for e in done for k, v in e["diffs"].items()}
+    entry["wall_s"] = max(e["wall_s"] for e in done)
+    return entry
+
+
+def measure(module: str, tests: str, sample: int, seed: int, timeout: float, jobs: int = 1) -> dict:
     """One module and test set.  ``after`` re-runs only the survivors of the recorded ``before`` run of
-    the same sample (the after tests contain the before tests, so what those killed stays killed)."""
+    the same sample (the after tests contain the before tests, so what those killed stays killed),
+    ``jobs`` of them at once."""
     data = load()
     before = data.get(f"{module}:before")
     if tests == "after" and before and before.get("sample_seed") in (seed, None):
-        entry = run_module(module, tests, sample, seed, timeout, only=before["survivors"])
+        entry = rerun(module, tests, sample, seed, timeout, before["survivors"], jobs)
         entry.update({"run": before["run"], "killed": before["killed"] + entry["killed"],
                       "errors": before["errors"] + entry["errors"], "sampled": before["sampled"],
                       "sample_seed": before["sample_seed"], "rerun_of_before_survivors": True})
@@ -258,6 +279,7 @@ def main(argv=None) -> int:
     ap.add_argument("--sample", type=int, default=SAMPLE, help=f"mutants run per module at most (default {SAMPLE})")
     ap.add_argument("--seed", type=int, default=SEED, help="seed of the sample")
     ap.add_argument("--timeout", type=float, default=TIMEOUT_S, help="seconds per mutant (over: killed)")
+    ap.add_argument("--jobs", type=int, default=1, help="after: survivors re-run this many at once (default 1)")
     ap.add_argument("--md", action="store_true", help="print the table of benchmarks/mutation.json and exit")
     a = ap.parse_args(argv)
     if a.md:
@@ -270,7 +292,7 @@ def main(argv=None) -> int:
         ap.error(f"--sample must be at least 1, got {a.sample}")
     for module in modules:
         for tests in (("before", "after") if a.tests == "both" else (a.tests,)):
-            e = measure(module, tests, a.sample, a.seed, a.timeout)
+            e = measure(module, tests, a.sample, a.seed, a.timeout, a.jobs)
             print(f"mutation: {module} {tests}: {e['killed']} of {e['run']} killed, {len(e['equivalent'])} equivalent, "
                   f"score {e['score']}, survivors {e['live_survivors']} ({e['wall_s']} s)", flush=True)
     return 0
