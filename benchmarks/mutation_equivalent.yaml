@@ -7,3 +7,9 @@ phase4:
     why: '`reshape(~1)` is `reshape(-2)`: numpy (2.x) reads any negative size as the one unknown dimension, like -1'
   - mutant: ReplaceUnaryOperator_USub_Invert#3@80:54
     why: 'the same `reshape(-2)` for `original`'
+kinetics:
+  - mutant: ReplaceTrueWithFalse#7@104:12
+    why: '`@njit(cache=False)` on attach_gate2: the on-disk cache only keeps the compiled code between processes; the function computes the same'
+events:
+  - mutant: ReplaceTrueWithFalse#0@44:12
+    why: '`@njit(cache=False)` on detach: the on-disk cache only keeps the compiled code between processes; the function computes the same'

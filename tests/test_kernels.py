@@ -105,7 +105,7 @@ def test_law_dispatchers():
 
 
 # ----------------------------------------------------------------------------- states
-def _state(over=None, solver="dense", detached=(), u=0.0):
+def _state(over=None, solver="dense", detached=(), u=0.0, refactor_every=10**6, check_every=10**6):
     """A packed engine state of CASE (+ over), springs ``detached`` broken at u by apply_event, the
     affine state up to date; and the dense operator (the reference's input)."""
     p = make_params({**CASE, **(over or {})})
@@ -116,8 +116,8 @@ def _state(over=None, solver="dense", detached=(), u=0.0):
         P0 = initial_factor(bop, p, spr.exists)
     else:
         bop, P0 = op, initial_inverse(op, p, spr.exists)
-    st = pack(p, bop, P0, spr, u_max=100.0, dt=None, prominence=1.0, n_updates=48, check_every=10**6,
-              refactor_every=10**6)
+    st = pack(p, bop, P0, spr, u_max=100.0, dt=None, prominence=1.0, n_updates=48, check_every=check_every,
+              refactor_every=refactor_every)
     assert st.flg[L.F_SOLVER] == (L.SOLVER_BANDED if solver == "banded" else L.SOLVER_DENSE)
     affine(st.z, bop.cidx, bop.cval, bop.cp, st.wa, st.wb)
     for i in detached:
@@ -460,3 +460,31 @@ def test_attach_rates_by_hand_skips_occupied_sites_and_the_lattice_ends():
     occ2 = np.full(5, L.FREE, np.int64)
     assert _by_hand(11.0, 1.0, 2.0, 50.0, occ2, -7)[1] == [7, 8, 9, 10, 11]
 
+
+
+@pytest.mark.parametrize("solver", ["dense", "banded"])
+@pytest.mark.parametrize("every", ["refactor", "check"])
+def test_the_accuracy_upkeep_after_each_event_is_the_stores_own(solver, every):
+    """A rebuild (or a residual check) after every event, on either store: the avalanche and an
+    attachment still give the reference's forces, and every event was followed by its upkeep."""
+    kw = {"refactor_every": 1} if every == "refactor" else {"check_every": 1}
+    p, op, st = _state(solver=solver, **kw)
+    sp = st.spr
+    u = 50.0
+    first = int(np.argmax(O.Interface(op, p.k, p.d, sp.att, sp.site).forces(u)))
+    want = _reference_avalanche(op, p, sp.att, sp.site, u, first)
+    nref0 = int(st.sti[L.I_NREF])
+    assert _apply(st, L.EV_BREAK, first, 0, u)
+    evf, evi = _events(st)
+    assert evi[:, L.EI_SPRING].tolist() == [r[0] for r in want]
+    assert np.allclose(evf[:, L.EF_FA], [r[3] for r in want], rtol=1e-9, atol=1e-9 * p.f_b)
+    if every == "refactor":
+        assert st.sti[L.I_NREF] - nref0 == len(want)
+    i, j = want[0][0], want[0][1]  # the first spring back on its site
+    att, site = sp.att.copy(), sp.site.copy()
+    att[i], site[i] = True, j
+    n0 = int(st.sti[L.I_NEV])
+    assert _apply(st, L.EV_ATTACH, i, j, u + 1.0)
+    ref = O.Interface(op, p.k, p.d, att, np.where(att, site, -1))
+    assert st.evi[n0, L.EI_KIND] == L.EV_ATTACH  # (the avalanche it may start follows)
+    assert st.evf[n0, L.EF_FA] == pytest.approx(ref.F(u + 1.0), rel=1e-9)
