@@ -1,8 +1,6 @@
 # Mutants that no test can kill because they compute what the module computes (benchmarks/mutation.py
 # subtracts them from the mutants run).  Key: operator#occurrence@line:column, as the results name them.
 phase4:
-  - mutant: ReplaceComparisonOperator_Eq_Is#1@43:23
-    why: '`dtype.kind is "f"`: numpy returns the one-character kind code, and CPython keeps one object per one-character string, so `is` and `==` agree'
   - mutant: ReplaceUnaryOperator_USub_Invert#1@78:49
     why: '`reshape(~1)` is `reshape(-2)`: numpy (2.x) reads any negative size as the one unknown dimension, like -1'
   - mutant: ReplaceUnaryOperator_USub_Invert#3@80:54
@@ -13,3 +11,5 @@ kinetics:
 events:
   - mutant: ReplaceTrueWithFalse#0@44:12
     why: '`@njit(cache=False)` on detach: the on-disk cache only keeps the compiled code between processes; the function computes the same'
+  - mutant: ReplaceComparisonOperator_Eq_GtE#2@74:29
+    why: '`flg[F_ROLLER] >= 1` for `== 1`: pack sets the flag to 1 (roller grip) or 0 and nothing else writes it, so the two agree on every state'

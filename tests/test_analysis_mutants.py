@@ -27,6 +27,19 @@ def test_phase4_onset_of_a_long_log():
         phase4_onset(ev_u, kind, spring[:-1], np.arange(7))
 
 
+def test_phase4_onset_reads_kinds_stored_as_floats():
+    """An event log read back from a table may hold its kinds as 1.0 / 2.0: the same onset as the
+    integer and string kinds, max over the original springs of their first break."""
+    ev_u = [1.0, 2.0, 2.5, 3.0, 4.0]
+    spring = [0, 1, 1, 0, 2]
+    kinds = [1, 2, 1, 1, 1]  # spring 1 attaches at 2.0 and breaks at 2.5
+    want = max(1.0, 2.5, 4.0)
+    for k in (kinds, np.asarray(kinds, float), np.asarray(kinds, np.float32),
+              ["break" if x == 1 else "attach" for x in kinds]):
+        assert phase4_onset(ev_u, k, spring, [0, 1, 2]) == want
+    assert phase4_onset(ev_u, np.asarray(kinds, float), spring, [1]) == 2.5  # not the attachment's 2.0
+
+
 def test_curve_refuses_unequal_shapes_and_any_non_finite_value():
     with pytest.raises(ValueError, match="1-D of equal length"):
         mean_over_u([0.0, 1.0, 2.0], [1.0, 2.0])

@@ -7,9 +7,11 @@ trajectory-level tests are far too slow without the compiler).
 
 1. The scalar laws (attachment rate, step probability, threshold root, Bell's rate and horizon) and
    the dispatchers of each breaking law, against their formulas.
-2. ``attach_rates``: one detached spring's candidates in a state with neighbours detached (so the
-   relaxed and total energies have x-y cross terms), against a brute force over every site with
-   the energy 1/2 g^T Q g of the reference's compliance (``oracles.energy_forms``).
+2. ``attach_rates``: first on hand-built arrays where every energy is exact (the cut-off, the gate,
+   the scan range, occupied sites, the lattice ends); then one detached spring's candidates in a
+   state with neighbours detached (so the relaxed and total energies have x-y cross terms), against
+   a brute force over every site with the energy 1/2 g^T Q g of the reference's compliance
+   (``oracles.energy_forms``).
 3. ``pending_avalanche``: the most loaded spring at or above the threshold, from the extensions
    worked out here.
 4. ``detach`` and ``apply_event``: the bookkeeping of a break and of an attachment, the avalanche a
@@ -136,7 +138,63 @@ def _events(st, start=0):
     return st.evf[start:n], st.evi[start:n]
 
 
-# ----------------------------------------------------------------------------- 2. attach_rates
+# ----------------------------------------------------------------------------- 2a. attach_rates by hand
+# (before the real states: a scan range gone wrong fails an assertion here instead of scanning forever)
+def _by_hand(x, y, k, Ecut, occ, off, js_len=64, gate=math.inf, kon=3.0, kBT=4.14, d=1.0, u=2.0):
+    """attach_rates of spring 1 (spring energy, Q = k I) at gap (x - j d, y) to site j, every array
+    built here: X, wa, wb put the spring at (x, y) at u."""
+    X = np.array([0.0, x - 0.25 * u])
+    wa = np.array([[0.0, 0.0], [0.0, y]])
+    wb = np.array([[0.0, 0.0], [0.25, 0.0]])
+    dummy = np.zeros(1)
+    js, rs = np.zeros(js_len, np.int64), np.zeros(js_len)
+    n = kn.attach_rates(1, u, L.DU_MODES["spring"], k, kBT, kon, Ecut, d, off, X, wa, wb, occ,
+                        np.zeros((1, 1), np.int64), np.zeros((1, 1)), dummy, dummy, dummy, 0, js, rs, gate)
+    return n, js[: max(n, 0)].tolist(), rs[: max(n, 0)].tolist()
+
+
+def test_attach_rates_by_hand_keeps_the_cutoff_and_drops_the_gate_boundary():
+    """Spring energy dU = k/2 |g|^2 at gap g = (11 - j, 1), k = 2: dU = (11 - j)^2 + 1, exact in
+    floating point.  E_cut = 5 keeps j = 9..13 (dU = 5 at both ends: at the cut-off is kept); a gate
+    on |g|^2 drops the sites at and beyond it; rates k_on0 e^(-dU / kBT)."""
+    occ = np.full(40, L.FREE, np.int64)
+    off = 10
+    n, js, rs = _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)
+    assert js == [9, 10, 11, 12, 13]
+    for j, r in zip(js, rs):
+        assert r == pytest.approx(3.0 * math.exp(-((11 - j) ** 2 + 1) / 4.14), rel=1e-14)
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, gate=5.0)[1] == [10, 11, 12]  # |g|^2 = 5 is at the gate
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, gate=2.0)[1] == [11]
+    assert _by_hand(11.0, 1.0, 2.0, 5.0 - 1e-12, occ, off)[1] == [10, 11, 12]  # just below: the ends go
+    # the scan covers exactly the sites that can be within the cut-off: a buffer of exactly that many
+    # is enough, one fewer is not
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, js_len=5)[0] == 5
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, js_len=4)[0] == -1
+    # off the lattice (y = 0, a wide cut-off): candidates up to |gx| = 6, the buffer exactly their count
+    n, js, _ = _by_hand(11.5, 0.0, 2.0, 36.0, occ, off, js_len=12)
+    assert n == 12 and js == list(range(6, 18))
+    # a soft spring (k = 1/2 < 1): dU = |g|^2 / 4 <= 4.5 reaches |gx| = sqrt(18), sites 8..15
+    n, js, rs = _by_hand(11.5, 0.0, 0.5, 4.5, occ, off, js_len=8)
+    assert n == 8 and js == list(range(8, 16))
+    assert rs[0] == pytest.approx(3.0 * math.exp(-0.25 * 3.5**2 / 4.14), rel=1e-14)
+
+
+def test_attach_rates_by_hand_skips_occupied_sites_and_the_lattice_ends():
+    """Sites occupied by springs 0 and 3 are no candidates; a lattice covering exactly j = 9..13
+    (site 9 its first entry, 13 its last) keeps both ends and reads nothing beyond."""
+    off = -9
+    occ = np.full(5, L.FREE, np.int64)
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 10, 11, 12, 13]
+    occ[12 + off], occ[10 + off] = 0, 3
+    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 11, 13]
+    # a wider cut-off reaches past both ends: still only the lattice's sites
+    assert _by_hand(11.0, 1.0, 2.0, 50.0, occ, off)[1] == [9, 11, 13]
+    # a lattice covering j = 7..11: the sites in reach beyond either end are no candidates
+    occ2 = np.full(5, L.FREE, np.int64)
+    assert _by_hand(11.0, 1.0, 2.0, 50.0, occ2, -7)[1] == [7, 8, 9, 10, 11]
+
+
+# ----------------------------------------------------------------------------- 2b. attach_rates in a real state
 DETACH = (3, 4, 9, 0)
 
 
@@ -404,62 +462,6 @@ def test_the_avalanche_threshold_is_f_b_within_its_tolerance():
         assert (st.sti[L.I_NEV] >= 2) == breaks, t
         if breaks:
             assert st.evi[1, L.EI_SPRING] == i
-
-
-# ----------------------------------------------------------------------------- 2b. attach_rates by hand
-def _by_hand(x, y, k, Ecut, occ, off, js_len=64, gate=math.inf, kon=3.0, kBT=4.14, d=1.0, u=2.0):
-    """attach_rates of spring 1 (spring energy, Q = k I) at gap (x - j d, y) to site j, every array
-    built here: X, wa, wb put the spring at (x, y) at u."""
-    X = np.array([0.0, x - 0.25 * u])
-    wa = np.array([[0.0, 0.0], [0.0, y]])
-    wb = np.array([[0.0, 0.0], [0.25, 0.0]])
-    dummy = np.zeros(1)
-    js, rs = np.zeros(js_len, np.int64), np.zeros(js_len)
-    n = kn.attach_rates(1, u, L.DU_MODES["spring"], k, kBT, kon, Ecut, d, off, X, wa, wb, occ,
-                        np.zeros((1, 1), np.int64), np.zeros((1, 1)), dummy, dummy, dummy, 0, js, rs, gate)
-    return n, js[: max(n, 0)].tolist(), rs[: max(n, 0)].tolist()
-
-
-def test_attach_rates_by_hand_keeps_the_cutoff_and_drops_the_gate_boundary():
-    """Spring energy dU = k/2 |g|^2 at gap g = (11 - j, 1), k = 2: dU = (11 - j)^2 + 1, exact in
-    floating point.  E_cut = 5 keeps j = 9..13 (dU = 5 at both ends: at the cut-off is kept); a gate
-    on |g|^2 drops the sites at and beyond it; rates k_on0 e^(-dU / kBT)."""
-    occ = np.full(40, L.FREE, np.int64)
-    off = 10
-    n, js, rs = _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)
-    assert js == [9, 10, 11, 12, 13]
-    for j, r in zip(js, rs):
-        assert r == pytest.approx(3.0 * math.exp(-((11 - j) ** 2 + 1) / 4.14), rel=1e-14)
-    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, gate=5.0)[1] == [10, 11, 12]  # |g|^2 = 5 is at the gate
-    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, gate=2.0)[1] == [11]
-    assert _by_hand(11.0, 1.0, 2.0, 5.0 - 1e-12, occ, off)[1] == [10, 11, 12]  # just below: the ends go
-    # the scan covers exactly the sites that can be within the cut-off: a buffer of exactly that many
-    # is enough, one fewer is not
-    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, js_len=5)[0] == 5
-    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off, js_len=4)[0] == -1
-    # off the lattice (y = 0, a wide cut-off): candidates up to |gx| = 6, the buffer exactly their count
-    n, js, _ = _by_hand(11.5, 0.0, 2.0, 36.0, occ, off, js_len=12)
-    assert n == 12 and js == list(range(6, 18))
-    # a soft spring (k = 1/2 < 1): dU = |g|^2 / 4 <= 4.5 reaches |gx| = sqrt(18), sites 8..15
-    n, js, rs = _by_hand(11.5, 0.0, 0.5, 4.5, occ, off, js_len=8)
-    assert n == 8 and js == list(range(8, 16))
-    assert rs[0] == pytest.approx(3.0 * math.exp(-0.25 * 3.5**2 / 4.14), rel=1e-14)
-
-
-def test_attach_rates_by_hand_skips_occupied_sites_and_the_lattice_ends():
-    """Sites occupied by springs 0 and 3 are no candidates; a lattice covering exactly j = 9..13
-    (site 9 its first entry, 13 its last) keeps both ends and reads nothing beyond."""
-    off = -9
-    occ = np.full(5, L.FREE, np.int64)
-    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 10, 11, 12, 13]
-    occ[12 + off], occ[10 + off] = 0, 3
-    assert _by_hand(11.0, 1.0, 2.0, 5.0, occ, off)[1] == [9, 11, 13]
-    # a wider cut-off reaches past both ends: still only the lattice's sites
-    assert _by_hand(11.0, 1.0, 2.0, 50.0, occ, off)[1] == [9, 11, 13]
-    # a lattice covering j = 7..11: the sites in reach beyond either end are no candidates
-    occ2 = np.full(5, L.FREE, np.int64)
-    assert _by_hand(11.0, 1.0, 2.0, 50.0, occ2, -7)[1] == [7, 8, 9, 10, 11]
-
 
 
 @pytest.mark.parametrize("solver", ["dense", "banded"])
