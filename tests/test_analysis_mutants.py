@@ -360,3 +360,18 @@ def test_series_groups_and_slope_table_by_definition():
     assert two["statistic"].tolist() == ["F_S", "F_s"] and two["n_L"].tolist() == [2, 2]
     one = s[s["L"] == 500.0]  # a single L per series: no fit, no row
     assert len(slope_table(series_groups(one, {"run": ["a"]}))) == 0
+
+
+def test_phase4_peak_summary_has_no_row_for_an_unobserved_category():
+    """A categorical trajectory column: a trajectory without a Phase-4 peak (or never in the table)
+    gets no row, as the docstring says; the rows are the trajectories with one, by definition."""
+    import pandas as pd
+
+    from frontpile.analysis import phase4_peak_summary
+
+    traj = pd.Categorical(["a", "a", "b", "c"], categories=["a", "b", "c", "d"])
+    peaks = pd.DataFrame({"traj": traj, "F_peak": [5.0, 7.0, 3.0, 4.0], "phase4": [True, True, False, True]})
+    out = phase4_peak_summary(peaks)
+    assert out["traj"].astype(str).tolist() == ["a", "c"]
+    assert out["F_s"].tolist() == [7.0, 4.0] and out["F_S_traj"].tolist() == [6.0, 4.0]
+    assert out["F_sum"].tolist() == [12.0, 4.0] and out["n_peaks_phase4"].tolist() == [2, 1]
