@@ -375,3 +375,17 @@ def test_phase4_peak_summary_has_no_row_for_an_unobserved_category():
     assert out["traj"].astype(str).tolist() == ["a", "c"]
     assert out["F_s"].tolist() == [7.0, 4.0] and out["F_S_traj"].tolist() == [6.0, 4.0]
     assert out["F_sum"].tolist() == [12.0, 4.0] and out["n_peaks_phase4"].tolist() == [2, 1]
+
+
+def test_shear_off_interval_is_a_point_only_for_a_constant_statistic():
+    """Two trajectories of different mean peaks: the pooled mean varies under resampling of
+    trajectories, so its interval has width and holds the estimate; equal means: a point."""
+    import pandas as pd
+
+    from frontpile.analysis import shear_off
+
+    varying = pd.DataFrame({"traj": [0, 0, 1, 1, 2], "F_peak": [3.0, 5.0, 7.0, 8.0, 6.0], "phase4": [True] * 5})
+    v = shear_off(varying, rng=0, n_resamples=199)
+    assert v["F_S"] == 29.0 / 5
+    assert v["F_S_lo"] < v["F_S_hi"] and v["F_S_lo"] <= v["F_S"] <= v["F_S_hi"]
+    assert v["F_s_lo"] < v["F_s_hi"] and v["F_s_lo"] <= v["F_s_mean"] <= v["F_s_hi"]
