@@ -32,10 +32,11 @@ from frontpile import make_params
 from frontpile.engine import kinetics as kn
 from frontpile.engine import layout as L
 from frontpile.engine.events import apply_event, detach
-from frontpile.engine.geometry import affine
+from frontpile.engine.initial import initial_factor, initial_inverse
 from frontpile.engine.pack import pack, springs
-from frontpile.operator import build_operator
-from frontpile.simulate import band_operator, initial_factor, initial_inverse
+from frontpile.engine.state_of_u import affine
+from frontpile.operators.condensed import build_operator
+from frontpile.operators.store import band_operator
 
 CASE = {"L": 200, "H": 50, "k_on0": 3.0}
 THR, BELL = kn.LAWS["threshold"], kn.LAWS["bell"]
@@ -146,10 +147,11 @@ def _by_hand(x, y, k, Ecut, occ, off, js_len=64, gate=math.inf, kon=3.0, kBT=4.1
     X = np.array([0.0, x - 0.25 * u])
     wa = np.array([[0.0, 0.0], [0.0, y]])
     wb = np.array([[0.0, 0.0], [0.25, 0.0]])
-    dummy = np.zeros(1)
     js, rs = np.zeros(js_len, np.int64), np.zeros(js_len)
+    # the spring energy reads no compliance: empty coupling and store arrays of the compiled types
     n = kn.attach_rates(1, u, L.DU_MODES["spring"], k, kBT, kon, Ecut, d, off, X, wa, wb, occ,
-                        np.zeros((1, 1), np.int64), np.zeros((1, 1)), dummy, dummy, dummy, 0, js, rs, gate)
+                        -np.ones((2, 2, 1), np.int64), np.zeros((2, 2, 1)), np.zeros((1, 1)), np.zeros((1, 1)),
+                        np.zeros(1), 0, js, rs, gate)
     return n, js[: max(n, 0)].tolist(), rs[: max(n, 0)].tolist()
 
 
