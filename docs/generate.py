@@ -53,6 +53,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
+BENCHMARKS = ROOT / "benchmarks"
 sys.path.insert(0, str(HERE))
 
 import findings  # noqa: E402
@@ -212,7 +213,7 @@ def costs_block(path: Path = COSTS) -> str:
 
 def mutation_blocks() -> dict[str, str]:
     """docs/testing.md's mutation score per module and its equivalent mutants (``benchmarks/mutation.py``)."""
-    sys.path.insert(0, str(ROOT / "benchmarks"))
+    sys.path.insert(0, str(BENCHMARKS))  # this checkout's, wherever ROOT points (the tests write copies)
     import mutation
 
     return {"mutation:score": mutation.markdown(), "mutation:equivalent": mutation.equivalent_block()}

@@ -361,7 +361,7 @@ def test_findings_fail_clearly_on_a_missing_column(tmp_path, column):
 def test_generator_writes_findings_into_copies_of_the_pages(tmp_path, monkeypatch):
     """regenerate() with a run fills docs/findings.md and the README tally (on copies)."""
     run = _fake_run(tmp_path / "results")
-    for page in ("README.md", "docs/findings.md", "docs/benchmarks.md", "docs/design-notes.md"):
+    for page in ("README.md", "docs/findings.md", "docs/benchmarks.md", "docs/design-notes.md", "docs/testing.md"):
         (tmp_path / "repo" / page).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / "repo" / page).write_text(_text(ROOT / page))
     monkeypatch.setattr(generate, "ROOT", tmp_path / "repo")
