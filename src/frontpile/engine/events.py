@@ -38,7 +38,7 @@ from .layout import (
     WHY_ROLLER,
 )
 from .records import peak_watch, record
-from .state_of_u import affine, friction, most_loaded, reaction
+from .state_of_u import affine, friction, most_loaded, reaction, site_x
 
 
 @njit(cache=True)
@@ -74,7 +74,7 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
             if flg[F_ROLLER] == 1 and sti[I_NATT] <= 1:
                 sti[I_WHY] = WHY_ROLLER
                 return False
-            Dx = X[i] - site[i] * d
+            Dx = X[i] - site_x(site[i], d)
             if flg[F_SOLVER] == SOLVER_BANDED:
                 ok = change_spring_band(i, -k, Dx, att, opr, inv, stv, sti)
             else:
@@ -83,7 +83,7 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
                 return False
             j = detach(i, u, spr, d, off, stv, sti)
         else:
-            Dx = X[i] - j * d
+            Dx = X[i] - site_x(j, d)
             if flg[F_SOLVER] == SOLVER_BANDED:
                 ok = change_spring_band(i, k, Dx, att, opr, inv, stv, sti)
             else:

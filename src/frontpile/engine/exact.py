@@ -76,7 +76,7 @@ from .layout import (
     ST_SINGULAR,
 )
 from .records import snapshots
-from .state_of_u import affine, energy_matrix, ext2, extension
+from .state_of_u import affine, energy_matrix, ext2, extension, site_x
 
 
 @njit(cache=True)
@@ -129,7 +129,7 @@ def reach(q00, q01, q11, Ecut):
 def pair_energy(q00, q01, q11, x0, y0, gbx, gby, j, d, Dh):
     """dU(s) = qa s^2 + qb s + qc of a detached spring at (x0, y0) + (gbx, gby) s and site j over
     s in [0, Dh], and its smallest value there: (qa, qb, qc, dU_min)."""
-    gx = x0 - j * d
+    gx = x0 - site_x(j, d)
     qa = 0.5 * (q00 * gbx * gbx + 2 * q01 * gbx * gby + q11 * gby * gby)
     qb = q00 * gx * gbx + q01 * (gx * gby + y0 * gbx) + q11 * y0 * gby
     qc = 0.5 * (q00 * gx * gx + 2 * q01 * gx * y0 + q11 * y0 * y0)
@@ -192,7 +192,7 @@ def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
             if nopen == 0:
                 jf = j
             nopen += 1
-            sj = j * d
+            sj = site_x(j, d)
             gx = max(xlo - sj, sj - xhi, 0.0)
             g2 = min(g2, gx * gx)
         if nopen == 0:

@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from .jit import njit
-from .state_of_u import energy_matrix, most_loaded
+from .state_of_u import energy_matrix, most_loaded, site_x
 
 LAW_THRESHOLD = 0  # breaks at f_b (deterministic)
 LAW_BELL = 1  # breaks at rate k_off0 exp(f / f_b) (Bell)
@@ -153,7 +153,7 @@ def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cv
             continue
         if n >= js.shape[0]:
             return -1  # the caller grows js, rs and asks again
-        gx = x - j * d
+        gx = x - site_x(j, d)
         if gx * gx + y * y >= gmax2:  # threshold breaking: never attach beyond f_b / k
             continue
         dU = 0.5 * (q00 * gx * gx + 2 * q01 * gx * y + q11 * y * y)
