@@ -61,13 +61,24 @@ def _make_repeaters():
     """Compiled repeat loops around each step (a call from Python costs ~1 us of argument unboxing,
     as much as some steps: the loops call the step reps times inside compiled code)."""
     global _REP
+    import importlib
+
     from frontpile.engine import exact as E
-    from frontpile.engine import geometry as G
     from frontpile.engine import inverse as I
 
+    def first(*names):  # the module under its current name, or an older engine's
+        for name in names:
+            try:
+                return importlib.import_module(f"frontpile.engine.{name}")
+            except ImportError:
+                continue
+        raise ImportError(f"none of frontpile.engine.{{{', '.join(names)}}}")
+
+    G = first("state_of_u", "geometry")
+    T = first("terms", "inverse")
     nb_, hz_, ap_, bp_, th_ = E.next_break, E.horizon, E.attachment_pool, E.break_pool, E.thinning
     af_, fr_, re_, ml_ = G.affine, G.friction, G.reaction, G.most_loaded
-    ak_, be_ = I.apply_K, I.backward_error
+    ak_, be_ = I.apply_K, T.backward_error
 
     @njit
     def rep_nb(reps, law, u, rho, att, exists, site, X, wa, wb, d, u_stop, kon, sig0):

@@ -13,8 +13,8 @@ reports:
   its slope z1 from a fresh solve, every ``refactor_every`` events without a rebuild; NaN if no
   checkpoint was reached) and the number of such checkpoints (``I_NCHK``);
 - the rebuilds of the store (``I_NREF``; those beyond the checkpoints were forced by the residual
-  check's last resort), the folds (dense), the residual checks (dense: ``I_NRES``; the banded store
-  does not count its checks);
+  check's last resort), the folds (dense), the residual checks (``I_NRES``, both stores:
+  the schedule is one, :func:`frontpile.engine.store.keep_accurate`);
 - at the end of the run: the force balance of the updated solution, max |r - K_A z| (pN, both rows
   z0, z1 of u_b) and the relative backward error max|r - K_A z| / (|K_A| |z| + |r|), then the drift
   of a final checkpoint (the engine's own ``refactor``, measure on) and, dense only, the error of the
@@ -79,7 +79,7 @@ def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) 
            "stop_reason": t.stop_reason, "events": n_ev, "cpu_s": cpu, "wall_s": t.wall_s,
            "us_per_event": cpu / max(n_ev, 1) * 1e6, "drift_max": t.drift, "drift_checkpoints": int(sti[L.I_NCHK]),
            "rebuilds": int(sti[L.I_NREF]), "folds": int(sti[L.I_NFOLD]) if solver == "dense" else None,
-           "residual_checks": int(sti[L.I_NRES]) if solver == "dense" else None, "n_dof": int(op.n_b),
+           "residual_checks": int(sti[L.I_NRES]), "n_dof": int(op.n_b),
            "band_w": int(getattr(op, "w", 0)) or None, "stored_terms": int(st.Xs.shape[0])}
     out.update(final_checks(solver, p, st))
     np.savez(npz, ev_u=t.ev_u, ev_kind=t.ev_kind, ev_spring=t.ev_spring, ev_site=t.ev_site, ev_F_after=t.ev_F_after)
@@ -90,38 +90,31 @@ def final_checks(solver: str, p, st) -> dict:
     """Force balance of the final updated solution, the drift of a final checkpoint and (dense) the
     error of the updated inverse, on the engine state ``st`` at the end of the run."""
     from frontpile.engine import layout as L
-    from frontpile.engine.inverse import backward_error
+    from frontpile.engine import store
+    from frontpile.engine.terms import backward_error
 
     opr, spr, inv, aff, cst, flg, stv, sti, rec, pool = st.args()
     att = spr[1]
     Sc, rb, tu, cidx, cval, cp, X = opr
     P0, Xs, gam, z, r, xbuf = inv
     u = float(stv[L.S_U])
-    if solver == "banded":
-        from frontpile.engine.banded import band_apply_K, refactor_band
-
-        res = r - band_apply_K(Sc, cidx, cval, att, p.k, z)
-    else:
-        from frontpile.engine.blas import mirror_upper
-        from frontpile.engine.inverse import apply_K, refactor, system_matrix
-
-        res = r - apply_K(Sc, cidx, cval, att, p.k, z)
+    mod = store.module(solver)
+    res = r - mod.apply_K(Sc, cidx, cval, att, p.k, z)
     out = {"final_residual_pN": float(np.abs(res).max()),
            "final_backward_error": float(backward_error(res, z, r, cst[L.C_SCN])),
            "final_terms_stored": int(sti[L.I_M])}
     if solver == "dense":  # the updated inverse against a fresh one (before refactor overwrites P0)
+        from frontpile.engine.blas import mirror_upper
+
         P = P0.copy()
         mirror_upper(P)
         m = int(sti[L.I_M])
         P -= (Xs[:m].T * gam[:m]) @ Xs[:m]
-        K = system_matrix(Sc, cidx, cval, att, p.k)
+        K = mod.system_matrix(Sc, cidx, cval, att, p.k)
         Pf = np.linalg.inv(K)
         out["final_inverse_error"] = float(np.abs(P - Pf).max() / np.abs(Pf).max())
     stv[L.S_DRIFT] = 0.0
-    if solver == "banded":
-        refactor_band(opr, att, p.k, inv, stv, sti, u, True)
-    else:
-        refactor(opr, att, p.k, inv, stv, sti, u, True)
+    mod.refactor(opr, att, p.k, inv, stv, sti, u, True)
     out["final_drift"] = float(stv[L.S_DRIFT])
     return out
 

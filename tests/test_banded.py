@@ -2,8 +2,9 @@
 
 Same trajectories as the dense engine (deterministic curve to 1e-9, the same event sequence for the
 same seed), the dense path's invariants after every event (force balance, no spring above f_b after
-an avalanche, no drift against fresh factorisations), every feature the exact engine has except the
-attachment energies that need entries of the inverse, which are refused in one line.
+an avalanche, no drift against fresh factorisations), every feature the exact engine has (the
+attachment energies dU = relaxed / total from the band factor's own compliance solves); the stepped
+engine refused in one line.
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from operator_reference import band_dense
 from frontpile import make_params
 from frontpile.engine import layout as L
 from frontpile.engine.band_lapack import pbtrf
-from frontpile.engine.banded import band_apply_K, band_cholesky, band_solve, band_system
+from frontpile.engine.banded import apply_K as band_apply_K
+from frontpile.engine.banded import band_cholesky, band_solve
+from frontpile.engine.banded import system_matrix as band_system
 from frontpile.engine.inverse import system_matrix
 from frontpile.operators.band import build_band_operator
 from frontpile.operators.condensed import build_operator
@@ -121,7 +124,8 @@ def test_banded_invariants_every_event(long_banded):
 
 @pytest.mark.parametrize("over", [{"breaking": "bell", "k_off0": 1.0}, {"coupling": "patch"},
                                   {"defects": "3,7,12"}, {"defect_fraction": 0.2, "defect_seed": 5},
-                                  {"element": "Q9"}, {"grip": "roller"}])
+                                  {"element": "Q9"}, {"grip": "roller"}, {"dU": "relaxed", "k_on0": 3.0},
+                                  {"dU": "total", "k_on0": 3.0}])
 def test_banded_variants_equal_dense(over):
     p = make_params({"L": 400, "H": 100, **over})
     u = 100 if p.grip == "roller" else 300
@@ -147,17 +151,18 @@ def test_banded_stops_after_peaks_like_dense():
 
 def test_refusals_and_choice(monkeypatch):
     p = make_params({"L": 300, "H": 100, "dU": "relaxed"})
-    with pytest.raises(ParameterError, match="solver=banded: dU=relaxed"):
-        simulate(p, solver="banded")
     with pytest.raises(ParameterError, match="solver=banded: engine=stepped"):
         simulate(make_params({"L": 300}), engine="stepped", solver="banded")
     with pytest.raises(ParameterError, match="solver: expected one of"):
         simulate(make_params({"L": 300}), solver="sparse")
-    assert choose_solver(p, "exact", "auto") == "dense"  # the culprit keeps auto on dense
+    assert choose_solver(p, "exact", "auto") == "dense"  # dU = relaxed keeps auto on dense
+    assert choose_solver(p, "exact", "banded") == "banded"
     q = make_params({"L": 1500, "H": 100})
     assert choose_solver(q, "exact", "auto") == "dense"  # the paper's sizes: dense is faster per event
     monkeypatch.setenv("FRONTPILE_MEM_BYTES", "1e6")  # the dense store would not fit
     assert choose_solver(q, "exact", "auto") == "banded"
+    q_rel = make_params({"L": 1500, "H": 100, "dU": "relaxed"})
+    assert choose_solver(q_rel, "exact", "auto") == "banded"  # dU = relaxed too, where dense cannot fit
     tr = simulate(q, u_max=100)
     assert tr.summary()["n_events"] > 0
     # the run took the banded store: its bits are the banded run's, not the dense one's (which differ)
@@ -182,9 +187,9 @@ def test_flag_marks_the_store():
 def test_cli_solver_option(capsys):
     from frontpile import cli
 
-    assert cli.main(["simulate", "--set", "L=300", "--set", "dU=total", "--solver", "banded"]) == 2
+    assert cli.main(["simulate", "--set", "L=300", "--engine", "stepped", "--solver", "banded"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "solver=banded: dU=total" in err[0]
+    assert len(err) == 1 and "solver=banded: engine=stepped" in err[0]
     assert cli.main(["simulate", "--set", "L=300", "--solver", "banded", "--u-max", "100", "--json"]) == 0
 
 

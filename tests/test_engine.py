@@ -11,9 +11,10 @@ import pytest
 from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
 from frontpile.engine.blas import spd_inverse
-from frontpile.engine.inverse import GEMM_FOLD_MAX_N, apply_P, apply_P2, fold, system_matrix, zero_where_unloaded
+from frontpile.engine.inverse import GEMM_FOLD_MAX_N, apply_P, apply_P2, fold, system_matrix
 from frontpile.engine.naive import FullSolver
 from frontpile.engine.state_of_u import affine
+from frontpile.engine.terms import zero_where_unloaded
 from frontpile.operators.condensed import build_operator, load_operator
 from frontpile.operators.store import LARGE_N, default_check_every
 from frontpile.simulate import Record, simulate, simulate_batch, trajectory_seed
@@ -362,7 +363,8 @@ def test_dU_choices_order_rates():
     P0 = np.linalg.inv(system_matrix(op.Sc, op.cidx, op.cval, att, p.k))
     Q = {}
     for m, code in L.DU_MODES.items():
-        q00, q01, q11 = energy_matrix(i, code, p.k, op.cidx, op.cval, P0, np.zeros((1, op.n_b)), np.zeros(1), 0)
+        q00, q01, q11 = energy_matrix(i, code, p.k, L.SOLVER_DENSE, op.cidx, op.cval, P0, np.zeros((1, op.n_b)),
+                                      np.zeros(1), 0)
         Q[m] = np.array([[q00, q01], [q01, q11]])
     assert np.linalg.eigvalsh(Q["spring"] - Q["total"]).min() > 1e-6 * p.k
     assert np.linalg.eigvalsh(Q["total"] - Q["relaxed"]).min() > 1e-6 * p.k

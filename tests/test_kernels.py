@@ -150,8 +150,8 @@ def _by_hand(x, y, k, Ecut, occ, off, js_len=64, gate=math.inf, kon=3.0, kBT=4.1
     js, rs = np.zeros(js_len, np.int64), np.zeros(js_len)
     # the spring energy reads no compliance: empty coupling and store arrays of the compiled types
     n = kn.attach_rates(1, u, L.DU_MODES["spring"], k, kBT, kon, Ecut, d, off, X, wa, wb, occ,
-                        -np.ones((2, 2, 1), np.int64), np.zeros((2, 2, 1)), np.zeros((1, 1)), np.zeros((1, 1)),
-                        np.zeros(1), 0, js, rs, gate)
+                        -np.ones((2, 2, 1), np.int64), np.zeros((2, 2, 1)), L.SOLVER_DENSE, np.zeros((1, 1)),
+                        np.zeros((1, 1)), np.zeros(1), 0, js, rs, gate)
     return n, js[: max(n, 0)].tolist(), rs[: max(n, 0)].tolist()
 
 
@@ -217,7 +217,7 @@ def test_attach_rates_are_every_open_site_within_the_cutoff(mode, gate):
     seen_cross, seen_out = 0.0, 0
     for i in DETACH:
         n = kn.attach_rates(i, u, L.DU_MODES[mode], p.k, kBT, kon, Ecut, p.d, off, opr[6], st.wa, st.wb, sp.occ,
-                            opr[3], opr[4], st.P0, st.Xs, st.gam, st.sti[L.I_M], js, rs, gate)
+                            opr[3], opr[4], st.flg[L.F_SOLVER], st.P0, st.Xs, st.gam, st.sti[L.I_M], js, rs, gate)
         assert n >= 1
         got = dict(zip(js[:n].tolist(), rs[:n].tolist()))
         Q = O.energy_forms(ref.compliance(i), p.k)[mode]
@@ -243,8 +243,8 @@ def test_attach_rates_are_every_open_site_within_the_cutoff(mode, gate):
 def test_attach_rates_asks_for_room_and_skips_the_lattice_ends():
     p, op, st = _state(detached=(0, 1, 2), u=1.0)
     sp, opr = st.spr, st.opr
-    args = (1.0, 0, p.k, 4.14, 3.0, 200.0, p.d, sp.off, opr[6], st.wa, st.wb, sp.occ, opr[3], opr[4], st.P0,
-            st.Xs, st.gam, st.sti[L.I_M])
+    args = (1.0, 0, p.k, 4.14, 3.0, 200.0, p.d, sp.off, opr[6], st.wa, st.wb, sp.occ, opr[3], opr[4],
+            st.flg[L.F_SOLVER], st.P0, st.Xs, st.gam, st.sti[L.I_M])
     js, rs = np.zeros(64, np.int64), np.zeros(64)
     n = kn.attach_rates(1, *args, js, rs)
     assert n >= 2

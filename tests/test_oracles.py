@@ -142,17 +142,24 @@ ENERGY = {"L": 200, "H": 50, "k_on0": 3.0}
 DETACH = (3, 4, 9, 0)  # breaks applied through the engine: neighbours 3, 4 and the free end 0
 
 
-def _engine_midrun(mode):
+def _engine_midrun(mode, store="dense"):
     """An exact-engine state of ``ENERGY`` (dU = mode) after the breaks of DETACH at u = 5 nm, applied by
-    the engine's own apply_event: the inverse store then holds Sherman-Morrison terms."""
+    the engine's own apply_event: the store (dense inverse, or band factor of the whole strip) then
+    holds Sherman-Morrison terms.  Returns the condensed operator (the references' input) beside it."""
     from frontpile.engine.events import apply_event
-    from frontpile.engine.initial import initial_inverse
+    from frontpile.engine.initial import initial_factor, initial_inverse
     from frontpile.engine.pack import pack, springs
+    from frontpile.operators.band import build_band_operator
 
     p = make_params({**ENERGY, "dU": mode})
     op = build_operator(p)
     spr = springs(p, 100.0)
-    st = pack(p, op, initial_inverse(op, p, spr.exists), spr, u_max=100.0, dt=None, prominence=1.0,
+    if store == "banded":
+        bo = build_band_operator(p)
+        base = initial_factor(bo, p, spr.exists)
+    else:
+        bo, base = op, initial_inverse(op, p, spr.exists)
+    st = pack(p, bo, base, spr, u_max=100.0, dt=None, prominence=1.0,
               n_updates=48, check_every=10**6, refactor_every=10**6)
     opr, sp, inv, aff, cst, flg, stv, sti, rec, pool = st.args()
     u = 5.0
@@ -166,8 +173,8 @@ def _engine_midrun(mode):
 def _engine_Q(st, i, mode):
     from frontpile.engine.state_of_u import energy_matrix
 
-    q00, q01, q11 = energy_matrix(np.int64(i), np.int64(L.DU_MODES[mode]), st.cst[L.C_K], st.opr[3], st.opr[4],
-                                  st.P0, st.Xs, st.gam, st.sti[L.I_M])
+    q00, q01, q11 = energy_matrix(np.int64(i), np.int64(L.DU_MODES[mode]), st.cst[L.C_K], st.flg[L.F_SOLVER],
+                                  st.opr[3], st.opr[4], st.P0, st.Xs, st.gam, st.sti[L.I_M])
     return np.array([[q00, q01], [q01, q11]])
 
 
@@ -197,20 +204,23 @@ def test_energy_definitions_equal_the_closed_forms():
     assert seen_cross > 1e-3  # the states have cross terms (q01 != 0) that matter
 
 
+@pytest.mark.parametrize("store", ["dense", "banded"])
 @pytest.mark.parametrize("mode", ["spring", "relaxed", "total"])
-def test_engine_energy_forms_match_the_definitions(mode):
+def test_engine_energy_forms_match_the_definitions(mode, store):
     """The engine's Q (energy_matrix on its updated store, and as the exact engine's attachment pool
     records it) against the reference's Q for the replayed state, and the engine's dU = 1/2 g^T Q g
-    against the two-equilibria dU, for every detached spring and two sites each."""
+    against the two-equilibria dU, for every detached spring and two sites each.  The banded store
+    solves the whole strip; the references condense it (the interface block of the strip's inverse is
+    the inverse of the condensed system)."""
     from frontpile.engine.exact import attachment_pool
 
-    p, op, st, u = _engine_midrun(mode)
+    p, op, st, u = _engine_midrun(mode, store)
     att, site = st.spr.att.copy(), st.spr.site.copy()
     ref = O.Interface(op, p.k, p.d, att, site)
     opr, sp, inv, aff, cst, flg, stv, sti, rec, (pool_f, pool_i) = st.args()
     from frontpile.engine.state_of_u import affine
 
-    affine(st.z, op.cidx, op.cval, op.cp, st.wa, st.wb)
+    affine(st.z, opr[3], opr[4], opr[5], st.wa, st.wb)
     n, _ = attachment_pool(u, u + 1.0, opr, sp, inv, aff, cst, flg, sti, pool_f, pool_i)
     pooled = {int(pool_i[r, L.PI_SPRING]): pool_f[r, [L.PF_Q00, L.PF_Q01, L.PF_Q11]] for r in range(n)}
     assert sorted(pooled) == sorted(DETACH)

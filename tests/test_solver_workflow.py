@@ -47,8 +47,6 @@ def test_schema_default_is_auto_and_a_scene_inherits_it():
 @pytest.mark.parametrize("top, scene, message", [
     ({"solver": "band"}, {}, "config: solver: expected one of auto, dense, banded, got 'band'"),
     ({}, {"solver": "band"}, "config: scenes.s.solver: expected one of auto, dense, banded, got 'band'"),
-    ({}, {"solver": "banded", "params": {"dU": "relaxed"}},
-     "config: scenes.s.solver: banded refused at point s/k_on0~1 (dU=relaxed: needs entries of the inverse"),
     ({"solver": "banded", "engine": "stepped"}, {},
      "config: solver: banded refused at point s/k_on0~1 (engine=stepped: the banded store serves the exact engine"),
 ])
@@ -262,7 +260,7 @@ def _per_event_choice(p) -> str:
     """auto as it chose before the whole cost: the memory cap, then the cheaper store per event."""
     from frontpile.operators import solver
 
-    if solver.banded_refusal(p, "exact") is not None:
+    if p.dU != "spring":  # the banded store served dU = spring only
         return "dense"
     n_b = solver.system_shape(p)[0]
     if solver.DENSE_BYTES_PER_NB2 * n_b * n_b > solver.available_bytes():

@@ -7,7 +7,10 @@ Module map (each module one idea; nothing here is imported by this ``__init__``,
 ``jit``       ``njit`` for every compiled module, and numba's optimisation level, set once (-O2)
 ``pack``      the one set-up of the state arrays, shared by exact, stepped and naive
 ``blas``      BLAS / LAPACK symbols callable from numba (dsyrk, Cholesky inverse), interpreted stand-ins
-``inverse``   the inverse store: Sherman-Morrison terms, fold, rebuild, refinement, residual check
+``terms``     the Sherman-Morrison terms both stores keep: append, right-hand side, drift, residual
+``inverse``   the dense store: the inverse's rows, fold, rebuild, refinement, compliance reads
+``banded``    the banded store: band factor solves, rebuild, refinement, compliance solves
+``store``     the one interface to the stores (dispatch on the state's flag) and the keep-accurate schedule
 ``state_of_u`` the state as a function of u: spring extensions, friction, reaction, dU matrix
 ``naive``     the full-FE reference engine (pure Python, a sparse solve per state; the kernels' decisions)
 ``kinetics``  the attachment law and the breaking laws (the only place they are written)

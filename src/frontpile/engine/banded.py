@@ -1,7 +1,8 @@
 """The banded factor store: K_A^-1 applied through a band Cholesky factor plus Sherman-Morrison terms.
 
-The banded path (``flg[F_SOLVER] == SOLVER_BANDED``, operator from :mod:`frontpile.operators.band`)
-keeps the same groups as the dense store (:mod:`frontpile.engine.inverse`), with other contents:
+One of the two stores behind :mod:`frontpile.engine.store` (``flg[F_SOLVER] == SOLVER_BANDED``,
+operator from :mod:`frontpile.operators.band`), with the dense store's functions
+(:mod:`frontpile.engine.inverse`) and its groups, with other contents:
 ``opr[0]`` is the lower band of the free-DOF stiffness ``K_ff`` (n x (w + 1)) instead of the dense
 condensed ``Sc``, and ``inv[0]`` the lower band Cholesky factor ``L`` of ``K_A`` at the last rebuild
 (``band[j, t] = L[j + t, j]``) instead of the dense inverse.  Then
@@ -15,9 +16,9 @@ terms (O(n m)).  When the term list is full the factor is rebuilt from scratch (
 no fold: a factor cannot absorb terms cheaply), which is also what the periodic drift measurement and
 the residual check's last resort do.  Nothing is truncated: every solve is exact to round-off.
 
-Nothing here reads an entry of the inverse, so the attachment energies dU = relaxed / total (which
-need the compliance block C_i P C_i^T) are not available on this path (:mod:`frontpile.simulate`
-refuses them).
+Nothing here holds an entry of the inverse: the compliance block C_i P C_i^T that the attachment
+energies dU = relaxed / total need is one solve of the spring's two coupling vectors
+(:func:`compliance_block`, O(n w) per spring instead of the dense store's O(1) reads).
 """
 
 from __future__ import annotations
@@ -27,18 +28,18 @@ import math
 import numpy as np
 
 from .band_lapack import pbtrf
-from .inverse import (
-    ERR_REFACTOR,
-    REFINE_STEPS,
-    RES_TOL,
-    add_spring_terms,
-    backward_error,
-    has_entries,
-    sparse_dot,
-    zero_where_unloaded,
-)
 from .jit import njit
-from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
+from .layout import I_M, I_NREF, I_SINCE, I_WHY, WHY_ILLCOND
+from .terms import (
+    accept_rebuild,
+    add_spring_terms,
+    append_term,
+    change_rhs,
+    has_entries,
+    refine_terms,
+    sparse_dot,
+    subtract_terms,
+)
 
 
 @njit(cache=True)
@@ -104,7 +105,7 @@ def band_solve(Lf, Y, j0):
 
 
 @njit(cache=True)
-def band_system(band, cidx, cval, att, k):
+def system_matrix(band, cidx, cval, att, k):
     """The band of K_A = K_ff + k sum_A C_i^T C_i."""
     A = band.copy()
     for i in range(att.shape[0]):
@@ -122,7 +123,7 @@ def band_system(band, cidx, cval, att, k):
 
 
 @njit(cache=True)
-def band_apply_K(band, cidx, cval, att, k, Z):
+def apply_K(band, cidx, cval, att, k, Z):
     """K_A z for each row z of Z."""
     n, w1 = band.shape
     V = np.zeros_like(Z)
@@ -143,37 +144,23 @@ def band_apply_K(band, cidx, cval, att, k, Z):
 
 
 @njit(cache=True)
-def subtract_terms(Xs, gam, m, ci, cv, x):
-    """x -= sum_s gam_s (c . x_s) x_s for the sparse c (the stored terms applied after the base)."""
-    n = x.shape[0]
-    for s in range(m):
-        coef = gam[s] * sparse_dot(ci, cv, Xs[s])
-        if coef != 0.0:
-            xs = Xs[s]
-            for t in range(n):
-                x[t] -= coef * xs[t]
-
-
-@njit(cache=True)
-def refine_band(Lf, Xs, gam, sti, z, res):
+def refine(Lf, Xs, gam, sti, z, res):
     """One step of iterative refinement of both rows of z given the residual res = r - K_A z."""
-    m = sti[I_M]
     dz = res.copy()
     band_solve(Lf, dz, np.int64(0))
-    for c in range(2):
-        for s in range(m):
-            coef = gam[s] * np.dot(Xs[s], res[c])
-            dz[c] -= coef * Xs[s]
-        z[c] += dz[c]
+    refine_terms(Xs, gam, sti[I_M], res, dz)
+    z[0] += dz[0]
+    z[1] += dz[1]
 
 
 @njit(cache=True)
-def refactor_band(opr, att, k, inv, stv, sti, u, measure=True):
+def refactor(opr, att, k, inv, stv, sti, u, measure):
     """Rebuild the factor of K_A from scratch and the solution from it (one refinement step); measure
-    the drift of the updated solution as the dense store's refactor does.  False if not SPD."""
+    the drift of the updated solution as the dense store's refactor does.  False if not SPD (the
+    factor and the solution are then left as they were)."""
     band, rb, tu, cidx, cval, cp, X = opr
     Lf, Xs, gam, z, r, xbuf = inv
-    A = band_system(band, cidx, cval, att, k)
+    A = system_matrix(band, cidx, cval, att, k)
     if not pbtrf(A):
         sti[I_WHY] = WHY_ILLCOND
         return False
@@ -181,43 +168,17 @@ def refactor_band(opr, att, k, inv, stv, sti, u, measure=True):
     sti[I_M] = 0
     zn = r.copy()
     band_solve(Lf, zn, np.int64(0))
-    refine_band(Lf, Xs, gam, sti, zn, r - band_apply_K(band, cidx, cval, att, k, zn))
-    e0 = 0.0
-    s0 = 0.0
-    e1 = 0.0
-    s1 = 0.0
-    for t in range(zn.shape[1]):
-        e0 = max(e0, abs(zn[0, t] + zn[1, t] * u - z[0, t] - z[1, t] * u))
-        s0 = max(s0, abs(zn[0, t] + zn[1, t] * u))
-        e1 = max(e1, abs(zn[1, t] - z[1, t]))
-        s1 = max(s1, abs(zn[1, t]))
-    dr = max(e0 / s0 if s0 > 0 else 0.0, e1 / s1 if s1 > 0 else 0.0)
-    if measure:
-        sti[I_NCHK] += 1
-        if dr > stv[S_DRIFT]:
-            stv[S_DRIFT] = dr
-    z[:, :] = zn
-    sti[I_NREF] += 1
-    sti[I_SINCE] = 0
-    stv[S_ERR] = 0.0
+    refine(Lf, Xs, gam, sti, zn, r - apply_K(band, cidx, cval, att, k, zn))
+    accept_rebuild(zn, z, stv, sti, u, measure)
     return True
 
 
 @njit(cache=True)
-def change_spring_band(i, sigma, Dx, att, opr, inv, stv, sti):
-    """Attach (sigma = +k) or detach (sigma = -k) spring i (before its bookkeeping changes ``att``);
-    the banded twin of :func:`frontpile.engine.inverse.change_spring`.  False if singular."""
-    band, rb, tu, cidx, cval, cp, X = opr
-    Lf, Xs, gam, z, r, xbuf = inv
-    if sti[I_M] + 2 > Xs.shape[0]:
-        since = sti[I_SINCE]  # a rebuild for room (the dense store folds): not a drift checkpoint
-        if not refactor_band(opr, att, abs(sigma), inv, stv, sti, 0.0, np.bool_(False)):
-            return False
-        sti[I_NREF] -= 1
-        sti[I_SINCE] = since
-    n = z.shape[1]
+def base_solve(Lf, cidx, cval, i, xbuf):
+    """xbuf[c] = (L L^T)^-1 c for both coupling vectors c of spring i, in one pass over the factor."""
+    n = xbuf.shape[1]
     j0 = n
-    for c in range(2):  # base solves of both components in one pass over the factor
+    for c in range(2):
         ci = cidx[i, c]
         cv = cval[i, c]
         for t in range(n):
@@ -228,6 +189,22 @@ def change_spring_band(i, sigma, Dx, att, opr, inv, stv, sti):
                 j0 = min(j0, ci[a])
     if j0 < n:
         band_solve(Lf, xbuf, j0)
+
+
+@njit(cache=True)
+def change_spring(i, sigma, Dx, att, opr, inv, stv, sti):
+    """Attach (sigma = +k) or detach (sigma = -k) spring i (before its bookkeeping changes ``att``);
+    the terms as the dense store's :func:`frontpile.engine.inverse.change_spring` keeps them, a full
+    term list rebuilding the factor first.  False if singular."""
+    band, rb, tu, cidx, cval, cp, X = opr
+    Lf, Xs, gam, z, r, xbuf = inv
+    if sti[I_M] + 2 > Xs.shape[0]:
+        since = sti[I_SINCE]  # a rebuild for room (the dense store folds): not a drift checkpoint
+        if not refactor(opr, att, abs(sigma), inv, stv, sti, 0.0, np.bool_(False)):
+            return False
+        sti[I_NREF] -= 1
+        sti[I_SINCE] = since
+    base_solve(Lf, cidx, cval, i, xbuf)  # base solves of both components in one pass over the factor
     den_x = 1.0
     g_y = 0.0
     done_x = False
@@ -239,66 +216,52 @@ def change_spring_band(i, sigma, Dx, att, opr, inv, stv, sti):
             continue
         x = xbuf[c]
         m = sti[I_M]
-        subtract_terms(Xs, gam, m, ci, cv, x)
-        cx = sparse_dot(ci, cv, x)
-        den = 1.0 + sigma * cx
-        if not den > 1e-13:
-            sti[I_WHY] = WHY_ILLCOND
+        subtract_terms(Xs, gam, np.int64(0), m, ci, cv, x)
+        den = append_term(ci, cv, x, sigma, z, Xs, gam, stv, sti)
+        if den == 0.0:
             return False
-        stv[S_ERR] += 2.2e-16 / (den * den)
-        g = sigma / den
-        cz0 = sparse_dot(ci, cv, z[0])
-        cz1 = sparse_dot(ci, cv, z[1])
-        for t in range(n):
-            z[0, t] -= g * cz0 * x[t]
-            z[1, t] -= g * cz1 * x[t]
-        Xs[m, :] = x
-        gam[m] = g
-        sti[I_M] = m + 1
         if c == 0:
             den_x = den
             done_x = True
         else:
-            g_y = g
+            g_y = gam[m]
             done_y = True
-    if done_x:  # right-hand side change (x only): dr = -sigma c_x (Dx + cp_x u)
-        cix = cidx[i, 0]
-        cvx = cval[i, 0]
-        px = xbuf[0] / den_x
-        if done_y:
-            px -= g_y * sparse_dot(cix, cvx, xbuf[1]) * xbuf[1]
-        a0 = -sigma * Dx
-        a1 = -sigma * cp[i, 0]
-        z[0] += a0 * px
-        z[1] += a1 * px
-        for a in range(cix.shape[0]):
-            j = cix[a]
-            if j >= 0:
-                r[0, j] += a0 * cvx[a]
-                r[1, j] += a1 * cvx[a]
+    if done_x:
+        change_rhs(cidx[i, 0], cval[i, 0], sigma, Dx, cp[i, 0], xbuf[0], den_x, xbuf[1], g_y, done_y, z, r)
     sti[I_SINCE] += 1
     return True
 
 
 @njit(cache=True)
-def keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u):
-    """The banded twin of :func:`frontpile.engine.inverse.keep_accurate` (same schedule and tolerances)."""
-    band, rb, tu, cidx, cval, cp, X = opr
-    Lf, Xs, gam, z, r, xbuf = inv
-    if sti[I_SINCE] >= flg[F_REFACT]:
-        refactor_band(opr, att, k, inv, stv, sti, u, np.bool_(True))
-    elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
-        res = r - band_apply_K(band, cidx, cval, att, k, z)
-        stv[S_ERR] = 0.0
-        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
-            if zero_where_unloaded(z, r, u):  # as in keep_accurate: z0 = 0 is exact, refine row 1
-                res = r - band_apply_K(band, cidx, cval, att, k, z)
-            ok = False
-            for _ in range(REFINE_STEPS):
-                refine_band(Lf, Xs, gam, sti, z, res)
-                res = r - band_apply_K(band, cidx, cval, att, k, z)
-                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
-                    ok = True
-                    break
-            if not ok:
-                refactor_band(opr, att, k, inv, stv, sti, u, np.bool_(False))
+def compliance_block(i, cidx, cval, Lf, Xs, gam, m):
+    """2x2 block C_i P C_i^T of the current compliance at spring i, as (g00, g01, g10, g11): both
+    coupling vectors solved through the factor, then the terms."""
+    xbuf = np.empty((2, Lf.shape[0]))
+    base_solve(Lf, cidx, cval, i, xbuf)
+    g = np.zeros(4)
+    for c in range(2):
+        for e in range(2):
+            ci, cv = cidx[i, c], cval[i, c]
+            di, dv = cidx[i, e], cval[i, e]
+            s = sparse_dot(ci, cv, xbuf[e])
+            for t in range(m):
+                s -= gam[t] * sparse_dot(ci, cv, Xs[t]) * sparse_dot(di, dv, Xs[t])
+            g[2 * c + e] = s
+    return g[0], g[1], g[2], g[3]
+
+
+def initial_solution(Lf, r):
+    """z = K_A^-1 r for both rows of r, from the first factor (Python side of :func:`frontpile.engine.pack.pack`)."""
+    z = r.copy()
+    band_solve(Lf, z, 0)
+    return z
+
+
+def norm_bound(band, k):
+    """A bound on |K_A|_inf for the backward error: the rows of the band's both triangles plus both
+    components of a spring."""
+    absb = np.abs(band)
+    rows = absb.sum(axis=1)
+    for t in range(1, absb.shape[1]):
+        rows[t:] += absb[:-t, t]
+    return float(rows.max()) + 2 * k

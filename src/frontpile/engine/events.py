@@ -1,7 +1,7 @@
 """One event applied to the state: a break or an attachment, then (threshold laws) the avalanche.
 
-Both loops call :func:`apply_event`: it updates the spring bookkeeping and the inverse store
-(:func:`frontpile.engine.inverse.change_spring`), keeps the solution accurate, records the event and
+Both loops call :func:`apply_event`: it updates the spring bookkeeping and the store of K_A^-1
+(:func:`frontpile.engine.store.change_spring`), keeps the solution accurate, records the event and
 feeds the online peak count.  Under a threshold law every spring at or above f_b after the event
 breaks next, the most loaded first, one event each.  The groups ``opr``, ``spr``, ``inv``, ``aff`` are
 the tuples of :class:`frontpile.engine.pack.EngineState`.
@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import math
 
-from .banded import change_spring_band, keep_accurate_band
-from .inverse import change_spring, keep_accurate
 from .jit import njit
 from .kinetics import at_threshold
 from .layout import (
@@ -26,7 +24,6 @@ from .layout import (
     F_LAW,
     F_OFF,
     F_ROLLER,
-    F_SOLVER,
     FREE,
     I_NATT,
     I_NBROKEN,
@@ -34,11 +31,11 @@ from .layout import (
     I_NORIG,
     I_WHY,
     S_UP4,
-    SOLVER_BANDED,
     WHY_ROLLER,
 )
 from .records import peak_watch, record
 from .state_of_u import affine, friction, most_loaded, reaction, site_x
+from .store import change_spring, keep_accurate
 
 
 @njit(cache=True)
@@ -75,28 +72,18 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
                 sti[I_WHY] = WHY_ROLLER
                 return False
             Dx = X[i] - site_x(site[i], d)
-            if flg[F_SOLVER] == SOLVER_BANDED:
-                ok = change_spring_band(i, -k, Dx, att, opr, inv, stv, sti)
-            else:
-                ok = change_spring(i, -k, Dx, opr, inv, stv, sti)
-            if not ok:
+            if not change_spring(i, -k, Dx, att, opr, inv, flg, stv, sti):
                 return False
             j = detach(i, u, spr, d, off, stv, sti)
         else:
             Dx = X[i] - site_x(j, d)
-            if flg[F_SOLVER] == SOLVER_BANDED:
-                ok = change_spring_band(i, k, Dx, att, opr, inv, stv, sti)
-            else:
-                ok = change_spring(i, k, Dx, opr, inv, stv, sti)
-            if not ok:
+            if not change_spring(i, k, Dx, att, opr, inv, flg, stv, sti):
                 return False
             att[i] = True
             site[i] = j
             occ[j + off] = i
-        if flg[F_SOLVER] == SOLVER_BANDED:
-            keep_accurate_band(opr, att, k, inv, cst, flg, stv, sti, u)
-        else:
-            keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u)
+        if not keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
+            return False
         affine(z, cidx, cval, cp, wa, wb)
         Fa, sa, na = friction(att, site, X, wa, wb, d, k, u)
         FR = reaction(rb, tu, z, att, site, X, wa, wb, cp, d, k, u)

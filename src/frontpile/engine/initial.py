@@ -43,7 +43,7 @@ def initial_inverse(op, p: Params, exists: np.ndarray) -> np.ndarray:
 def initial_factor(op, p: Params, exists: np.ndarray) -> np.ndarray:
     """The band Cholesky factor of K_A with every existing spring on its own site (banded store)."""
     from .band_lapack import pbtrf  # the banded store's modules load when it runs
-    from .banded import band_system
+    from .banded import system_matrix as band_system
 
     _no_spring(p, exists)
     A = band_system(op.Sc, op.cidx, op.cval, exists, p.k)

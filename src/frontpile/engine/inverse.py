@@ -1,16 +1,13 @@
-"""The inverse store: P = K_A^-1 kept as a dense base plus rank-1 Sherman-Morrison terms.
+"""The dense store: P = K_A^-1 kept as a dense base P0 plus rank-1 Sherman-Morrison terms.
 
-With the attached set fixed, the free interface displacements solve ``K_A u_b = r0 + r1 u`` with
-``K_A = Sc + k sum_A C_i^T C_i``, so ``u_b(u) = z0 + z1 u`` is affine in the grip displacement ``u``.
-``P = K_A^-1`` is kept as a dense base ``P0`` plus a list of rank-1 terms (``P = P0 - sum_s gam_s x_s
-x_s^T``); a break (``sigma = -k``) or an attachment (``sigma = +k``) of spring ``i`` appends one term
-per displacement component (:func:`change_spring`), costing O(n m) for ``m`` stored terms.  When the
-list is full the terms are folded into ``P0`` by symmetric rank-k updates (:func:`fold`, BLAS dsyrk).
-:func:`keep_accurate` runs after every update: every ``flg[F_REFACT]`` events ``P0`` is rebuilt from
-scratch (:func:`refactor`, a Cholesky inverse of K_A) and the updated solution compared with a fresh solve (the
-largest relative difference is the reported drift); every ``flg[F_CHECK]`` events, or when the
-accumulated error bound passes ``ERR_REFACTOR``, the backward error of the updated solution is
-measured and the solution refined (:func:`refine`) or, if that fails, the inverse rebuilt.
+One of the two stores behind :mod:`frontpile.engine.store` (the other: :mod:`frontpile.engine.banded`),
+with the same functions: :func:`change_spring`, :func:`refactor`, :func:`apply_K`, :func:`refine`,
+:func:`compliance_block`, and on the Python side :func:`initial_solution` and :func:`norm_bound`.
+The terms themselves are :mod:`frontpile.engine.terms`.  Here the base is the dense inverse ``P0``
+(its upper triangle), the operator ``opr[0]`` the dense condensed ``Sc``.  Applying P to a spring's
+coupling vector reads rows of P0 (O(n) per entry) and the terms (O(n m)); when the term list is full
+the terms are folded into P0 by symmetric rank-k updates (:func:`fold`, BLAS dsyrk or dgemm strips);
+a rebuild is a Cholesky inverse of K_A (:func:`refactor`).
 
 The groups ``opr`` and ``inv`` are the tuples of :class:`frontpile.engine.pack.EngineState`:
 ``opr = (Sc, rb, tu, cidx, cval, cp, X)``, ``inv = (P0, Xs, gam, z, r, xbuf)``.
@@ -24,23 +21,18 @@ import numpy as np
 
 from .blas import gemm_strips_upper, spd_inverse, symv_upper, syrk_upper
 from .jit import njit
-from .layout import C_SCN, F_CHECK, F_REFACT, I_M, I_NCHK, I_NFOLD, I_NREF, I_NRES, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
+from .layout import I_M, I_NFOLD, I_SINCE
+from .terms import (
+    accept_rebuild,
+    add_spring_terms,
+    append_term,
+    change_rhs,
+    has_entries,
+    refine_terms,
+    sparse_dot,
+    subtract_terms,
+)
 
-# an update's error bound eps / den^2 is accumulated; past this the solution is checked (and refined)
-# at once.  With 1e-11 the force balance reached 1.3e-9 relative on a stress-grid trajectory with stiff
-# springs (k = 300 pN/nm, k_on0 = 1e4 /s, the one a first variant of zero_where_unloaded took, 3662554):
-# breaks with den ~ 1e-2 carried it there two events before the bound tripped.  The kept check's own
-# trajectory passes with either value; at default stiffness the bound stays near 1e-13 between the
-# periodic checks, so the tighter value rarely acts
-ERR_REFACTOR = 1e-12
-# every flg[F_CHECK] events (frontpile.operators.store.default_check_every: fewer checks on large interfaces,
-# where each check's two passes over the dense Sc weigh more) the relative backward error of the
-# updated solution is measured; above RES_TOL the solution gets up to REFINE_STEPS steps of iterative
-# refinement, and if it is still above, the inverse is rebuilt
-RES_TOL = 1e-13
-REFINE_STEPS = 3
-# z0 below this fraction of the field z0 + z1 u, where r0 = 0, is round-off (zero_where_unloaded)
-ZERO_ROW_TOL = 1e-11
 # an inverse of at most GEMM_FOLD_MAX_N rows is folded by dgemm in strips of GEMM_FOLD_STRIP rows,
 # both signs in one product per strip; a larger one by one dsyrk per sign.  Timed alone on 48 random
 # terms, one thread: the strips took 0.84 of the two dsyrk at n = 300, 0.85 at 400, 0.87 at 600,
@@ -48,26 +40,6 @@ ZERO_ROW_TOL = 1e-11
 # rate against this core's dsyrk is the last column of the bench:breakdown table (docs/benchmarks.md)
 GEMM_FOLD_MAX_N = 800
 GEMM_FOLD_STRIP = 24
-
-
-@njit(cache=True)
-def sparse_dot(ci, cv, v):
-    """c . v for a sparse c (indices ci, -1 for none; values cv)."""
-    s = 0.0
-    for a in range(ci.shape[0]):
-        j = ci[a]
-        if j >= 0:
-            s += cv[a] * v[j]
-    return s
-
-
-@njit(cache=True)
-def has_entries(ci):
-    """Whether the sparse row with indices ci has any entry."""
-    for a in range(ci.shape[0]):
-        if ci[a] >= 0:
-            return True
-    return False
 
 
 @njit(cache=True)
@@ -93,12 +65,7 @@ def apply_P(P0, Xs, gam, m, ci, cv, out):
         j = ci[a]
         if j >= 0:
             add_P0_row(P0, j, cv[a], out)
-    for s in range(m):
-        coef = gam[s] * sparse_dot(ci, cv, Xs[s])
-        if coef != 0.0:
-            xs = Xs[s]
-            for t in range(n):
-                out[t] -= coef * xs[t]
+    subtract_terms(Xs, gam, np.int64(0), m, ci, cv, out)
 
 
 @njit(cache=True)
@@ -231,9 +198,10 @@ def system_matrix(Sc, cidx, cval, att, k):
 
 
 @njit(cache=True)
-def refactor(opr, att, k, inv, stv, sti, u, measure=True):
-    """Rebuild P0 = K_A^-1 from scratch; measure the drift of the updated solution (unless the
-    rebuild was asked for by the update-error bound, right after the update it distrusts)."""
+def refactor(opr, att, k, inv, stv, sti, u, measure):
+    """Rebuild P0 = K_A^-1 from scratch and the solution from it (two refinement steps); measure the
+    drift of the updated solution (unless the rebuild was asked for by the update-error bound, right
+    after the update it distrusts).  Always True: a K_A that is not positive definite is inverted by LU."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     P0, Xs, gam, z, r, xbuf = inv
     K = system_matrix(Sc, cidx, cval, att, k)
@@ -242,35 +210,13 @@ def refactor(opr, att, k, inv, stv, sti, u, measure=True):
         P = np.linalg.inv(K)
         P0[:, :] = 0.5 * (P + P.T)
     sti[I_M] = 0
-    # the fresh solution from the fresh inverse (no stored terms now), with two refinement steps
     zn = np.empty_like(z)
     for c in range(2):
         zn[c] = np.dot(P0, r[c])
     for _ in range(2):
         refine(P0, Xs, gam, sti, zn, r - np.dot(zn, K))
-    zn0 = zn[0]
-    zn1 = zn[1]
-    # drift: error of the updated displacement field u_b(u) = z0 + z1 u at the current u, and of its
-    # slope z1, each relative to its own size
-    e0 = 0.0
-    s0 = 0.0
-    e1 = 0.0
-    s1 = 0.0
-    for t in range(zn0.shape[0]):
-        e0 = max(e0, abs(zn0[t] + zn1[t] * u - z[0, t] - z[1, t] * u))
-        s0 = max(s0, abs(zn0[t] + zn1[t] * u))
-        e1 = max(e1, abs(zn1[t] - z[1, t]))
-        s1 = max(s1, abs(zn1[t]))
-    dr = max(e0 / s0 if s0 > 0 else 0.0, e1 / s1 if s1 > 0 else 0.0)
-    if measure:
-        sti[I_NCHK] += 1
-        if dr > stv[S_DRIFT]:
-            stv[S_DRIFT] = dr
-    z[0, :] = zn0
-    z[1, :] = zn1
-    sti[I_NREF] += 1
-    sti[I_SINCE] = 0
-    stv[S_ERR] = 0.0
+    accept_rebuild(zn, z, stv, sti, u, measure)
+    return True
 
 
 @njit(cache=True)
@@ -285,88 +231,24 @@ def apply_K(Sc, cidx, cval, att, k, Z):
 
 
 @njit(cache=True)
-def add_spring_terms(cidx, cval, att, k, Z, V):
-    """V += k sum_A C_i^T C_i z for each row z of Z: the attached springs' part of K_A z (shared by
-    the dense and the banded store)."""
-    for i in range(att.shape[0]):
-        if att[i]:
-            for e in range(2):
-                ci = cidx[i, e]
-                cv = cval[i, e]
-                for c in range(Z.shape[0]):
-                    t = k * sparse_dot(ci, cv, Z[c])
-                    for a in range(ci.shape[0]):
-                        if ci[a] >= 0:
-                            V[c, ci[a]] += t * cv[a]
-
-
-@njit(cache=True)
-def backward_error(res, z, r, scn):
-    """Relative backward error max|res| / (|K_A| |z| + |r|), the worst of the rows."""
-    worst = 0.0
-    for c in range(res.shape[0]):
-        num = 0.0
-        zn = 0.0
-        rn = 0.0
-        for t in range(res.shape[1]):
-            num = max(num, abs(res[c, t]))
-            zn = max(zn, abs(z[c, t]))
-            rn = max(rn, abs(r[c, t]))
-        den = scn * zn + rn
-        if den > 0 and num / den > worst:
-            worst = num / den
-    return worst
-
-
-@njit(cache=True)
-def zero_where_unloaded(z, r, u):
-    """Set z0 = 0, the exact solution of K_A z0 = 0, if r0 is exactly 0 and z0 is no more than
-    round-off on the field at u (max |z0| <= ZERO_ROW_TOL max |z0 + z1 u|); returns whether it did.
-
-    r0 collects the attached springs' offsets from their own sites; when the last spring off its own
-    site breaks, r0 is back to exactly zero (each entry is added and subtracted by the same spring),
-    but z0, updated term by term, keeps the round-off of the offsets it carried.  The residual check
-    measures row 0 relative to its own size, which is then round-off over nothing, and refinement
-    cannot bring that down: before this, such a check rebuilt a sound inverse, O(n^3), about once per
-    trajectory at N = 1001 thin (z0 there: 5e-13 of the field).  A larger z0 is not round-off but
-    the error of the updated inverse (stiff springs, tests/test_stability.py: 2e-8 to 1e-6 of the
-    field), and is left for refinement and, failing that, the rebuild."""
-    for t in range(r.shape[1]):
-        if r[0, t] != 0.0:
-            return False
-    g0 = 0.0
-    gf = 0.0
-    for t in range(z.shape[1]):
-        g0 = max(g0, abs(z[0, t]))
-        gf = max(gf, abs(z[0, t] + z[1, t] * u))
-    if g0 > ZERO_ROW_TOL * gf:
-        return False
-    for t in range(z.shape[1]):
-        z[0, t] = 0.0
-    return True
-
-
-@njit(cache=True)
 def refine(P0, Xs, gam, sti, z, res):
     """One step of iterative refinement of z with the current (updated) inverse, given the residual
     res = r - K_A z of both rows."""
-    m = sti[I_M]
     dzs = np.empty_like(res)
     symv_upper(P0, res, dzs)  # the folded inverse times both rows, from its upper triangle
-    for c in range(2):
-        dz = dzs[c]
-        for s in range(m):
-            coef = gam[s] * np.dot(Xs[s], res[c])
-            dz -= coef * Xs[s]
-        z[c] += dz
+    refine_terms(Xs, gam, sti[I_M], res, dzs)
+    z[0] += dzs[0]
+    z[1] += dzs[1]
 
 
 @njit(cache=True)
-def change_spring(i, sigma, Dx, opr, inv, stv, sti):
-    """Attach (sigma = +k) or detach (sigma = -k) spring i with horizontal offset Dx = X_i - s_j.
+def change_spring(i, sigma, Dx, att, opr, inv, stv, sti):
+    """Attach (sigma = +k) or detach (sigma = -k) spring i with horizontal offset Dx = X_i - s_j
+    (before its bookkeeping changes ``att``).
 
     Updates z (u_b = z0 + z1 u) and the right-hand side r exactly (Sherman-Morrison, one rank-1
-    term per component).  Returns False if the system would become singular.
+    term per component, :func:`frontpile.engine.terms.append_term`); a full term list is folded
+    into P0 first.  Returns False if the system would become singular.
     """
     Sc, rb, tu, cidx, cval, cp, X = opr
     P0, Xs, gam, z, r, xbuf = inv
@@ -390,85 +272,49 @@ def change_spring(i, sigma, Dx, opr, inv, stv, sti):
         if not both:
             apply_P(P0, Xs, gam, m, ci, cv, x)
         elif c == 1:  # the term the x column just added, last, as apply_P would subtract it
-            coef = gam[m - 1] * sparse_dot(ci, cv, Xs[m - 1])
-            if coef != 0.0:
-                xs = Xs[m - 1]
-                for t in range(x.shape[0]):
-                    x[t] -= coef * xs[t]
-        cx = sparse_dot(ci, cv, x)
-        den = 1.0 + sigma * cx
-        if not den > 1e-13:
-            sti[I_WHY] = WHY_ILLCOND
+            subtract_terms(Xs, gam, m - 1, m, ci, cv, x)
+        den = append_term(ci, cv, x, sigma, z, Xs, gam, stv, sti)
+        if den == 0.0:
             return False
-        stv[S_ERR] += 2.2e-16 / (den * den)
-        g = sigma / den
-        cz0 = sparse_dot(ci, cv, z[0])
-        cz1 = sparse_dot(ci, cv, z[1])
-        n = x.shape[0]
-        for t in range(n):
-            z[0, t] -= g * cz0 * x[t]
-            z[1, t] -= g * cz1 * x[t]
-        Xs[m, :] = x
-        gam[m] = g
-        sti[I_M] = m + 1
         if c == 0:
             den_x = den
             done_x = True
         else:
-            g_y = g
+            g_y = gam[m]
             done_y = True
-    # right-hand side change (x only): dr = -sigma c_x (Dx + cp_x u)
-    if done_x:
-        cix = cidx[i, 0]
-        cvx = cval[i, 0]
-        # px = P' c_x after both terms, in place of the x column (already stored in Xs): no temporaries
-        px = xbuf[0]
-        x1 = xbuf[1]
-        cy = g_y * sparse_dot(cix, cvx, x1) if done_y else 0.0
-        a0 = -sigma * Dx
-        a1 = -sigma * cp[i, 0]
-        for t in range(px.shape[0]):
-            v = px[t] / den_x
-            if done_y:
-                v -= cy * x1[t]
-            z[0, t] += a0 * v
-            z[1, t] += a1 * v
-        for a in range(cix.shape[0]):
-            j = cix[a]
-            if j >= 0:
-                r[0, j] += a0 * cvx[a]
-                r[1, j] += a1 * cvx[a]
+    if done_x:  # P' c_x after both terms from the x column in place (already stored in Xs): no temporaries
+        change_rhs(cidx[i, 0], cval[i, 0], sigma, Dx, cp[i, 0], xbuf[0], den_x, xbuf[1], g_y, done_y, z, r)
     sti[I_SINCE] += 1
     return True
 
 
 @njit(cache=True)
-def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
-    """After an update: rebuild the inverse every flg[F_REFACT] events; else, every flg[F_CHECK]
-    events or when the error bound asks, measure the backward error and refine (or rebuild)."""
-    Sc, rb, tu, cidx, cval, cp, X = opr
-    P0, Xs, gam, z, r, xbuf = inv
-    if sti[I_SINCE] >= flg[F_REFACT]:
-        refactor(opr, att, k, inv, stv, sti, u, np.bool_(True))
-    elif stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
-        # iterative refinement keeps the updated solution at round-off (O(n^2)): the residual
-        # of both rows costs one pass over Sc; only if it is above RES_TOL is z refined, and
-        # only if REFINE_STEPS steps do not bring it under RES_TOL (the stored inverse itself
-        # went bad) is the inverse rebuilt (O(n^3))
-        res = r - apply_K(Sc, cidx, cval, att, k, z)
-        stv[S_ERR] = 0.0
-        sti[I_NRES] += 1
-        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
-            if zero_where_unloaded(z, r, u):  # row 0's error was round-off over nothing; z0 = 0 is exact
-                res = r - apply_K(Sc, cidx, cval, att, k, z)
-            # up to REFINE_STEPS steps (each one pass over the upper triangle of P0, two over Sc) before
-            # the O(n^3) rebuild
-            ok = False
-            for _ in range(REFINE_STEPS):
-                refine(P0, Xs, gam, sti, z, res)
-                res = r - apply_K(Sc, cidx, cval, att, k, z)
-                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
-                    ok = True
-                    break
-            if not ok:
-                refactor(opr, att, k, inv, stv, sti, u, np.bool_(False))
+def compliance_block(i, cidx, cval, P0, Xs, gam, m):
+    """2x2 block C_i P C_i^T of the current compliance at spring i, as (g00, g01, g10, g11), from
+    the entries of P0 (upper triangle) and the terms."""
+    g = np.zeros(4)
+    for c in range(2):
+        for e in range(2):
+            ci, cv = cidx[i, c], cval[i, c]
+            di, dv = cidx[i, e], cval[i, e]
+            s = 0.0
+            for a in range(ci.shape[0]):
+                if ci[a] < 0:
+                    continue
+                for b in range(di.shape[0]):
+                    if di[b] >= 0:
+                        s += cv[a] * dv[b] * P0[min(ci[a], di[b]), max(ci[a], di[b])]  # upper triangle
+            for t in range(m):
+                s -= gam[t] * sparse_dot(ci, cv, Xs[t]) * sparse_dot(di, dv, Xs[t])
+            g[2 * c + e] = s
+    return g[0], g[1], g[2], g[3]
+
+
+def initial_solution(P0, r):
+    """z = K_A^-1 r for both rows of r, from the first inverse (Python side of :func:`frontpile.engine.pack.pack`)."""
+    return np.stack([P0 @ r[0], P0 @ r[1]])
+
+
+def norm_bound(Sc, k):
+    """A bound on |K_A|_inf for the backward error: the rows of Sc plus both components of a spring."""
+    return float(np.abs(Sc).sum(axis=1).max()) + 2 * k

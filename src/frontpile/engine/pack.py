@@ -2,7 +2,8 @@
 
 :func:`springs` builds the spring bookkeeping every engine shares (``exact``, ``stepped`` and the
 pure-Python ``naive``), :func:`constants` the constant and running-state arrays, and :func:`pack`
-adds the condensed operator's inverse store and the buffers of the compiled loops.  A run from an
+adds the store of K_A^-1 (dense inverse or band factor, :mod:`frontpile.engine.store`) and the buffers
+of the compiled loops.  A run from an
 arbitrary attached set (tests) passes ``att``, ``site``, ``u0`` and ``P0``; :func:`frontpile.simulate.simulate`
 starts with every existing spring on its own site at u = 0.
 """
@@ -16,6 +17,7 @@ import numpy as np
 
 from ..params import Params
 from . import layout as L
+from . import store
 from .kinetics import energy_cutoff, law_code
 
 
@@ -104,9 +106,10 @@ class EngineState:
     """Every array the compiled loops read and write; :meth:`args` groups them as the loops take them.
 
     Groups (tuples, in this order inside each):
-    ``opr`` = (Sc, rb, tu, cidx, cval, cp, X): the condensed operator, never written;
+    ``opr`` = (Sc, rb, tu, cidx, cval, cp, X): the operator (condensed Sc, or the strip's band), never written;
     ``spr`` = (exists, att, site, occ, orig, broken): spring bookkeeping;
-    ``inv`` = (P0, Xs, gam, z, r, xbuf): the inverse store and the solution u_b = z0 + z1 u;
+    ``inv`` = (P0, Xs, gam, z, r, xbuf): the store (its base P0: the inverse or the band factor; its
+    terms Xs, gam) and the solution u_b = z0 + z1 u;
     ``aff`` = (wa, wb): spring-point displacements w = wa + wb u;
     ``rec`` = (evf, evi, snap_u, snap): event record and snapshots;
     ``pool`` = (pool_f, pool_i): the exact engine's candidates.
@@ -164,27 +167,17 @@ def pack(p: Params, op, P0: np.ndarray, spr: Springs, *, u_max: float, dt, promi
     Xs = np.zeros((n_updates, n))
     gam = np.zeros(n_updates)
     r = op.rhs(spr.att, spr.site, p.k, p.d)
-    banded = getattr(op, "banded", False)  # P0 is then the band Cholesky factor (engine.banded)
-    if banded:
-        from .banded import band_solve
-
-        z = r.copy()
-        band_solve(P0, z, 0)
-        absb = np.abs(op.Sc)
-        rows = absb.sum(axis=1)
-        for t in range(1, absb.shape[1]):
-            rows[t:] += absb[:-t, t]
-        scn = float(rows.max()) + 2 * p.k  # |K_A|_inf bound (both triangles of the band)
-    else:
-        z = np.stack([P0 @ r[0], P0 @ r[1]])
-        scn = float(np.abs(op.Sc).sum(axis=1).max()) + 2 * p.k  # |K_A|_inf bound
+    kind = "banded" if getattr(op, "banded", False) else "dense"  # P0 is then the band Cholesky factor
+    base = store.module(kind)
+    z = base.initial_solution(P0, r)
+    scn = base.norm_bound(op.Sc, p.k)  # |K_A|_inf bound
     xbuf = np.zeros((2, n))
     wa = np.zeros((N, 2))
     wb = np.zeros((N, 2))
     cst, flg, stv, sti = constants(p, spr, u_max=u_max, dt=dt, prominence=prominence,
                                    stop_after_peaks=stop_after_peaks, refactor_every=refactor_every,
                                    check_every=check_every, scn=scn, u0=u0)
-    flg[L.F_SOLVER] = L.SOLVER_BANDED if banded else L.SOLVER_DENSE
+    flg[L.F_SOLVER] = store.CODES[kind]
     snap_u = np.zeros(0) if snap_u is None else snap_u
     snap = np.zeros((len(snap_u), N, L.N_SNAP))
     cap = event_capacity(N)

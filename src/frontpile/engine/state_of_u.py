@@ -9,10 +9,8 @@ sets the attachment energy dU of a detached spring.
 
 from __future__ import annotations
 
-import numpy as np
-
-from .inverse import sparse_dot
 from .jit import njit
+from .store import compliance_block
 
 
 @njit(cache=True, inline="always")
@@ -112,34 +110,14 @@ def most_loaded(att, site, X, wa, wb, d, u):
 
 
 @njit(cache=True)
-def compliance_block(i, cidx, cval, P0, Xs, gam, m):
-    """2x2 block C_i P C_i^T of the current compliance at spring i, as (g00, g01, g10, g11)."""
-    g = np.zeros(4)
-    for c in range(2):
-        for e in range(2):
-            ci, cv = cidx[i, c], cval[i, c]
-            di, dv = cidx[i, e], cval[i, e]
-            s = 0.0
-            for a in range(ci.shape[0]):
-                if ci[a] < 0:
-                    continue
-                for b in range(di.shape[0]):
-                    if di[b] >= 0:
-                        s += cv[a] * dv[b] * P0[min(ci[a], di[b]), max(ci[a], di[b])]  # upper triangle
-            for t in range(m):
-                s -= gam[t] * sparse_dot(ci, cv, Xs[t]) * sparse_dot(di, dv, Xs[t])
-            g[2 * c + e] = s
-    return g[0], g[1], g[2], g[3]
-
-
-@njit(cache=True)
-def energy_matrix(i, mode, k, cidx, cval, P0, Xs, gam, m):
+def energy_matrix(i, mode, k, solver, cidx, cval, P0, Xs, gam, m):
     """Q with dU = 1/2 g^T Q g, as its entries (q00, q01, q11): spring (k I, the default: no work and
     no allocation, it runs for every detached spring at every step), relaxed (energy left in the
-    spring), total."""
+    spring), total; the last two from the compliance at spring i that the store ``solver``
+    (``flg[F_SOLVER]``) keeps in ``P0`` (its base), ``Xs``, ``gam`` and ``m``."""
     if mode == 0:
         return k, 0.0, k
-    g00, g01, g10, g11 = compliance_block(i, cidx, cval, P0, Xs, gam, m)
+    g00, g01, g10, g11 = compliance_block(i, solver, cidx, cval, P0, Xs, gam, m)
     m00 = 1.0 + k * g00  # M = I + k G, e' = M^-1 g
     m01 = k * g01
     m10 = k * g10

@@ -37,6 +37,7 @@ from .layout import (
     F_LAW,
     F_MAXPEAKS,
     F_OFF,
+    F_SOLVER,
     I_M,
     I_NEV,
     I_PEAKS,
@@ -114,6 +115,7 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
     thr = at_threshold(law)
     rates = has_break_rate(law, koff)
     mode = flg[F_DUMODE]
+    solver = flg[F_SOLVER]
     off = flg[F_OFF]
     N = att.shape[0]
     cap = evf.shape[0]
@@ -166,13 +168,13 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
             m = sti[I_M]
             for a in range(nd):
                 i = perm[a]
-                n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m, js,
-                                 rs, gmax2)
+                n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, solver, P0, Xs, gam,
+                                 m, js, rs, gmax2)
                 while n < 0:
                     js = np.empty(2 * js.shape[0], np.int64)
                     rs = np.empty(2 * rs.shape[0])
-                    n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, P0, Xs, gam, m,
-                                     js, rs, gmax2)
+                    n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, solver, P0, Xs,
+                                     gam, m, js, rs, gmax2)
                 jj, hit = draw_site(n, js, rs, dt)
                 if not hit:
                     continue

@@ -18,8 +18,10 @@ predicted cost per event, from a cost model whose constants are fitted to the cr
 and its initial inverse, O(n_b^3), which a cached operator does not save; the band operator's
 assembly and factor, O(n_f w)) plus the expected events (:func:`expected_events`) times the cost per
 event.  A geometry whose dense store would not fit in memory (``DENSE_BYTES_PER_NB2 * n_b^2`` bytes
-above :func:`available_bytes`) runs banded whatever the costs.  Features the banded store cannot
-serve (:func:`banded_refusal`) keep ``auto`` on dense; a forced ``banded`` refuses in one line.
+above :func:`available_bytes`) runs banded whatever the costs.  Otherwise a run with dU = relaxed or
+total stays dense (each detached spring's compliance is a read of the dense inverse but a solve through
+the band factor, which the model does not price); a run the banded store cannot serve
+(:func:`banded_refusal`) keeps ``auto`` on dense, and a forced ``banded`` refuses in one line.
 
 The same model gives the workflow's runtime requests (:func:`job_runtime_minutes`): every constant
 of the cost of a run is in this module, each with the table it comes from.
@@ -152,8 +154,6 @@ def banded_refusal(p: Params, engine: str) -> str | None:
     """Why the banded store cannot run ``p`` on ``engine`` (one line), or None if it can."""
     if engine != "exact":
         return f"engine={engine}: the banded store serves the exact engine only"
-    if p.dU != "spring":
-        return f"dU={p.dU}: needs entries of the inverse (C_i K_A^-1 C_i^T), which the banded store does not keep"
     return None
 
 
@@ -299,6 +299,9 @@ def choose(p: Params, engine: str, solver: str, u_max: float | None = None, n_tr
     if mem > cap:
         return Choice("banded", f"auto: the dense store needs {mem / 1e9:.3g} GB, above the memory cap "
                                 f"{cap / 1e9:.3g} GB (FRONTPILE_MEM_BYTES, else this machine's memory)")
+    if p.dU != "spring":
+        return Choice("dense", f"auto: dU={p.dU} asks the store for the compliance at every detached spring, "
+                               "which the cost model prices for the dense store only")
     u_max = 1.4 * p.L if u_max is None else float(u_max)
     if cached is None:
         cached = dense_operator_cached(p)

@@ -1,0 +1,109 @@
+"""The store of K_A^-1, one interface: which store a state runs on is read here and nowhere else.
+
+A store is a module with the same functions (the dense inverse, :mod:`frontpile.engine.inverse`, and
+the band factor, :mod:`frontpile.engine.banded`; the terms both keep are :mod:`frontpile.engine.terms`):
+
+``change_spring(i, sigma, Dx, att, opr, inv, stv, sti)``  a break or attachment, exact; False if singular
+``refactor(opr, att, k, inv, stv, sti, u, measure)``     the base rebuilt from scratch; False if it failed
+``apply_K(opr[0], cidx, cval, att, k, Z)``               K_A z for the rows of Z
+``refine(inv[0], Xs, gam, sti, z, res)``                 one step of iterative refinement
+``compliance_block(i, cidx, cval, inv[0], Xs, gam, m)`` C_i P C_i^T
+``system_matrix``, ``initial_solution``, ``norm_bound``  the first factorisation's pieces (Python side)
+
+The compiled functions below dispatch on ``flg[F_SOLVER]``; :func:`keep_accurate`, the schedule of
+rebuilds and residual checks, is written once over them.  A new store is one such module, one
+``SOLVER_*`` code in :mod:`frontpile.engine.layout`, a branch in each dispatch below (and in
+:func:`module`), and one entry in the store choice (:mod:`frontpile.operators.solver`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import banded, inverse
+from .jit import njit
+from .layout import C_SCN, F_CHECK, F_REFACT, F_SOLVER, I_NRES, I_SINCE, S_ERR, SOLVER_BANDED, SOLVER_DENSE
+from .terms import ERR_REFACTOR, REFINE_STEPS, RES_TOL, backward_error, zero_where_unloaded
+
+#: the store modules by the name a run gives (``solver``) and by their layout code
+MODULES = {"dense": inverse, "banded": banded}
+CODES = {"dense": SOLVER_DENSE, "banded": SOLVER_BANDED}
+
+
+def module(kind: str):
+    """The store module of a resolved store name ("dense" or "banded")."""
+    try:
+        return MODULES[kind]
+    except KeyError:
+        raise ValueError(f"store: unknown store {kind!r} (known: {', '.join(MODULES)})") from None
+
+
+@njit(cache=True)
+def change_spring(i, sigma, Dx, att, opr, inv, flg, stv, sti):
+    """Attach (sigma = +k) or detach (sigma = -k) spring i with offset Dx = X_i - s_j, in the state's
+    store (before the bookkeeping changes ``att``).  False if K_A would become singular."""
+    if flg[F_SOLVER] == SOLVER_BANDED:
+        return banded.change_spring(i, sigma, Dx, att, opr, inv, stv, sti)
+    return inverse.change_spring(i, sigma, Dx, att, opr, inv, stv, sti)
+
+
+@njit(cache=True)
+def refactor(opr, att, k, inv, flg, stv, sti, u, measure):
+    """Rebuild the state's store from scratch; ``measure``: record the drift as a checkpoint."""
+    if flg[F_SOLVER] == SOLVER_BANDED:
+        return banded.refactor(opr, att, k, inv, stv, sti, u, measure)
+    return inverse.refactor(opr, att, k, inv, stv, sti, u, measure)
+
+
+@njit(cache=True)
+def residual(opr, att, k, inv, flg):
+    """r - K_A z for both rows of the state's solution."""
+    Sc, rb, tu, cidx, cval, cp, X = opr
+    base, Xs, gam, z, r, xbuf = inv
+    if flg[F_SOLVER] == SOLVER_BANDED:
+        return r - banded.apply_K(Sc, cidx, cval, att, k, z)
+    return r - inverse.apply_K(Sc, cidx, cval, att, k, z)
+
+
+@njit(cache=True)
+def refine(inv, flg, sti, res):
+    """One step of iterative refinement of the state's solution, given its residual ``res``."""
+    base, Xs, gam, z, r, xbuf = inv
+    if flg[F_SOLVER] == SOLVER_BANDED:
+        banded.refine(base, Xs, gam, sti, z, res)
+    else:
+        inverse.refine(base, Xs, gam, sti, z, res)
+
+
+@njit(cache=True)
+def compliance_block(i, solver, cidx, cval, base, Xs, gam, m):
+    """2x2 block C_i P C_i^T of the current compliance at spring i (g00, g01, g10, g11), from the
+    store ``solver`` (``flg[F_SOLVER]``)."""
+    if solver == SOLVER_BANDED:
+        return banded.compliance_block(i, cidx, cval, base, Xs, gam, m)
+    return inverse.compliance_block(i, cidx, cval, base, Xs, gam, m)
+
+
+@njit(cache=True)
+def keep_accurate(opr, att, k, inv, cst, flg, stv, sti, u):
+    """After an update: rebuild the store every flg[F_REFACT] events; else, every flg[F_CHECK] events
+    or when the accumulated error bound passes ERR_REFACTOR, measure the backward error of the updated
+    solution and, above RES_TOL, refine it (up to REFINE_STEPS steps, each one application of P and
+    one residual) or, if that does not bring it under, rebuild.  False if a rebuild failed."""
+    base, Xs, gam, z, r, xbuf = inv
+    if sti[I_SINCE] >= flg[F_REFACT]:
+        return refactor(opr, att, k, inv, flg, stv, sti, u, np.bool_(True))
+    if stv[S_ERR] > ERR_REFACTOR or sti[I_SINCE] % flg[F_CHECK] == 0:
+        res = residual(opr, att, k, inv, flg)
+        stv[S_ERR] = 0.0
+        sti[I_NRES] += 1
+        if backward_error(res, z, r, cst[C_SCN]) > RES_TOL:
+            if zero_where_unloaded(z, r, u):  # row 0's error was round-off over nothing; z0 = 0 is exact
+                res = residual(opr, att, k, inv, flg)
+            for _ in range(REFINE_STEPS):
+                refine(inv, flg, sti, res)
+                res = residual(opr, att, k, inv, flg)
+                if backward_error(res, z, r, cst[C_SCN]) <= RES_TOL:
+                    return True
+            return refactor(opr, att, k, inv, flg, stv, sti, u, np.bool_(False))
+    return True
