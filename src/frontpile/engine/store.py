@@ -10,8 +10,9 @@ the band factor, :mod:`frontpile.engine.banded`; the terms both keep are :mod:`f
 ``compliance_block(i, cidx, cval, inv[0], Xs, gam, m)`` C_i P C_i^T
 ``system_matrix``, ``initial_solution``, ``norm_bound``  the first factorisation's pieces (Python side)
 
-The compiled functions below dispatch on ``flg[F_SOLVER]``; :func:`keep_accurate`, the schedule of
-rebuilds and residual checks, is written once over them.  A new store is one such module, one
+The compiled functions below dispatch on ``flg[F_SOLVER]`` (inlined where they are called, so the
+dispatch adds no call); :func:`keep_accurate`, the schedule of rebuilds and residual checks, is
+written once over them.  A new store is one such module, one
 ``SOLVER_*`` code in :mod:`frontpile.engine.layout`, a branch in each dispatch below (and in
 :func:`module`), and one entry in the store choice (:mod:`frontpile.operators.solver`).
 """
@@ -38,7 +39,7 @@ def module(kind: str):
         raise ValueError(f"store: unknown store {kind!r} (known: {', '.join(MODULES)})") from None
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def change_spring(i, sigma, Dx, att, opr, inv, flg, stv, sti):
     """Attach (sigma = +k) or detach (sigma = -k) spring i with offset Dx = X_i - s_j, in the state's
     store (before the bookkeeping changes ``att``).  False if K_A would become singular."""
@@ -47,7 +48,7 @@ def change_spring(i, sigma, Dx, att, opr, inv, flg, stv, sti):
     return inverse.change_spring(i, sigma, Dx, att, opr, inv, stv, sti)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def refactor(opr, att, k, inv, flg, stv, sti, u, measure):
     """Rebuild the state's store from scratch; ``measure``: record the drift as a checkpoint."""
     if flg[F_SOLVER] == SOLVER_BANDED:
@@ -55,7 +56,7 @@ def refactor(opr, att, k, inv, flg, stv, sti, u, measure):
     return inverse.refactor(opr, att, k, inv, stv, sti, u, measure)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def residual(opr, att, k, inv, flg):
     """r - K_A z for both rows of the state's solution."""
     Sc, rb, tu, cidx, cval, cp, X = opr
@@ -65,7 +66,7 @@ def residual(opr, att, k, inv, flg):
     return r - inverse.apply_K(Sc, cidx, cval, att, k, z)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def refine(inv, flg, sti, res):
     """One step of iterative refinement of the state's solution, given its residual ``res``."""
     base, Xs, gam, z, r, xbuf = inv
@@ -75,7 +76,7 @@ def refine(inv, flg, sti, res):
         inverse.refine(base, Xs, gam, sti, z, res)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def compliance_block(i, solver, cidx, cval, base, Xs, gam, m):
     """2x2 block C_i P C_i^T of the current compliance at spring i (g00, g01, g10, g11), from the
     store ``solver`` (``flg[F_SOLVER]``)."""
