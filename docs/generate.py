@@ -59,7 +59,8 @@ sys.path.insert(0, str(HERE))
 import findings  # noqa: E402
 import findings_size  # noqa: E402
 
-__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "costs_block", "mutation_blocks", "replace_block",
+__all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "CLUSTER_SECTIONS", "costs_block", "mutation_blocks",
+           "replace_block",
            "read_blocks", "parameter_block", "bench_blocks", "expected", "regenerate", "copy_figure", "main"]
 
 #: bench block name -> the start of its section heading in benchmarks/bench_results.md
@@ -78,6 +79,10 @@ NOTES_SECTIONS = {
     "bench:drift": "Drift over 10^6 events",
     "bench:ideas": "Two ideas measured and dropped",
     "bench:stats_ab": "The engine against an earlier tree",
+}
+#: blocks of docs/cluster.md from benchmarks/bench_results.md (what a job pays on a full node)
+CLUSTER_SECTIONS = {
+    "bench:shared": "A job alone against a full node",
 }
 #: blocks of docs/design-notes.md from benchmarks/design_measurements.md (tables of earlier engines, frozen)
 DESIGN_SECTIONS = {
@@ -297,7 +302,8 @@ def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
              HERE / "design-notes.md": {**bench_blocks(BENCH_RESULTS, NOTES_SECTIONS),
                                         **bench_blocks(DESIGN_RESULTS, DESIGN_SECTIONS)}}
     if (HERE / "cluster.md").exists():
-        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block()}
+        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block(),
+                                      **bench_blocks(BENCH_RESULTS, CLUSTER_SECTIONS)}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))
         pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}
