@@ -9,9 +9,9 @@ kinetics:
   - mutant: ReplaceTrueWithFalse#7@104:12
     why: '`@njit(cache=False)` on attach_gate2: the on-disk cache only keeps the compiled code between processes; the function computes the same'
 events:
-  - mutant: ReplaceTrueWithFalse#0@44:12
+  - mutant: ReplaceTrueWithFalse#0@41:12
     why: '`@njit(cache=False)` on detach: the on-disk cache only keeps the compiled code between processes; the function computes the same'
-  - mutant: ReplaceComparisonOperator_Eq_GtE#2@74:29
+  - mutant: ReplaceComparisonOperator_Eq_GtE#2@71:29
     why: '`flg[F_ROLLER] >= 1` for `== 1`: pack sets the flag to 1 (roller grip) or 0 and nothing else writes it, so the two agree on every state'
 size_effect:
   - mutant: ReplaceBinaryOperator_BitOr_Add#0@185:48

@@ -199,8 +199,9 @@ def test_regenerate_check_mode_reports_nothing_to_change():
 
 def test_every_block_on_a_page_is_one_the_generator_writes():
     known = (set(generate.BENCH_SECTIONS) | set(generate.NOTES_SECTIONS) | set(generate.DESIGN_SECTIONS)
-             | FINDINGS_BLOCKS | {"parameters", "findings:tally", "solver:model", "setup:costs", "cluster:requests",
-                                  "mutation:score", "mutation:equivalent"})
+             | set(generate.CLUSTER_SECTIONS) | FINDINGS_BLOCKS
+             | {"parameters", "findings:tally", "solver:model", "setup:costs", "cluster:requests", "mutation:score",
+                "mutation:equivalent"})
     for page in PAGES:
         unknown = set(generate.read_blocks(_text(page))) - known
         assert not unknown, f"{page.name} has blocks no generator writes: {unknown}"
@@ -208,7 +209,8 @@ def test_every_block_on_a_page_is_one_the_generator_writes():
 
 def test_bench_tables_live_in_one_place():
     pages = {**{n: "benchmarks.md" for n in generate.BENCH_SECTIONS},
-             **{n: "design-notes.md" for n in (*generate.NOTES_SECTIONS, *generate.DESIGN_SECTIONS)}}
+             **{n: "design-notes.md" for n in (*generate.NOTES_SECTIONS, *generate.DESIGN_SECTIONS)},
+             **{n: "cluster.md" for n in generate.CLUSTER_SECTIONS}}
     for name, page in pages.items():
         holders = [p.name for p in PAGES if name in generate.read_blocks(_text(p))]
         assert holders == [page], (name, holders)

@@ -419,6 +419,35 @@ def test_roller_grip_refuses_to_drop_its_last_spring():
     assert st.sti[L.I_WHY] == L.WHY_ROLLER and sp.att[keep] and st.sti[L.I_NEV] == n0  # nothing changed
 
 
+@pytest.mark.parametrize("kind", ["break", "attach"])
+def test_a_change_that_would_make_K_A_singular_is_refused(kind):
+    """A break or an attachment whose Sherman-Morrison denominator 1 + sigma c P c is not positive
+    (forced here by scaling the inverse: c P c grows past 1 / k for a break, turns negative for an
+    attachment) is refused before any bookkeeping: apply_event returns False with the ill-conditioned
+    reason, records no event and leaves the spring where it was."""
+    i = 7
+    p, op, st = _state(detached=(i,) if kind == "attach" else ())
+    sp = st.spr
+    st.P0[:, :] *= 1e6 if kind == "break" else -1e6
+    n0, m0 = int(st.sti[L.I_NEV]), int(st.sti[L.I_M])
+    att0, site0 = sp.att.copy(), sp.site.copy()
+    assert not _apply(st, L.EV_BREAK if kind == "break" else L.EV_ATTACH, i, i, 0.0)
+    assert st.sti[L.I_WHY] == L.WHY_ILLCOND and st.sti[L.I_NEV] == n0 and st.sti[L.I_M] == m0
+    assert np.array_equal(sp.att, att0) and np.array_equal(sp.site, site0)
+
+
+def test_a_failed_rebuild_stops_the_event():
+    """The banded store's rebuild fails on a K_A that is not positive definite (here: the operator's
+    band with its diagonal negated, read only by the rebuild): the event it follows returns False with
+    the ill-conditioned reason instead of going on with the old factor."""
+    p, op, st = _state(solver="banded", refactor_every=1)
+    band = st.opr[0].copy()
+    band[:, 0] *= -1.0
+    st.opr = (band, *st.opr[1:])
+    assert not _apply(st, L.EV_BREAK, 7, 0, 0.0)
+    assert st.sti[L.I_WHY] == L.WHY_ILLCOND and st.sti[L.I_NREF] == 0
+
+
 def test_a_clamped_grip_lets_the_last_spring_go():
     p, op, st = _state()
     for i in range(p.n_springs):
@@ -446,7 +475,8 @@ def test_a_full_event_buffer_pauses_the_avalanche():
 
 def test_the_avalanche_threshold_is_f_b_within_its_tolerance():
     """A spring loaded just below f_b, inside the relative tolerance on the squared extension, breaks in
-    the avalanche; with that tolerance zero it does not."""
+    the avalanche; with that tolerance zero it does not, nor does one loaded twice the tolerance below
+    (the tolerance is a factor 1 - tol on f_b^2 / k^2, no larger)."""
     p, op, st0 = _state()
     sp = st0.spr
     # the u at which the most loaded spring is at f_b (1 - tol / 4) after the first break
@@ -456,12 +486,12 @@ def test_the_avalanche_threshold_is_f_b_within_its_tolerance():
     after = O.Interface(op, p.k, p.d, att, site)
     tol = float(st0.cst[L.C_TOL])
     assert 0 < tol < 1e-3
-    u_c, i, _ = O.crossing(after, 0.0, p.f_b / p.k * math.sqrt(1 - tol / 4))
-    for t, breaks in ((tol, True), (0.0, False)):
+    for below, t, breaks in ((tol / 4, tol, True), (tol / 4, 0.0, False), (2 * tol, tol, False)):
+        u_c, i, _ = O.crossing(after, 0.0, p.f_b / p.k * math.sqrt(1 - below))
         _, _, st = _state()
         st.cst[L.C_TOL] = t
         assert _apply(st, L.EV_BREAK, first, 0, u_c)
-        assert (st.sti[L.I_NEV] >= 2) == breaks, t
+        assert (st.sti[L.I_NEV] >= 2) == breaks, (below, t)
         if breaks:
             assert st.evi[1, L.EI_SPRING] == i
 
