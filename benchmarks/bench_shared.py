@@ -2,12 +2,12 @@
 
 A cluster node runs several jobs side by side, and a dense store past the last-level cache is bound by
 memory bandwidth, which they share: the cost per event a job sees on a full node is not the one the
-bench measures alone.  Two worker processes (the same tree, :data:`bench_ab.WORKER`: compiled and with
-the operator loaded before any timing) run the same case; each repeat times a trajectory of worker A
-alone, then one of each worker at the same time, then one of worker B alone.  The measure is the
-worker's CPU time per event, set-up excluded (memory stalls count as CPU time, so this is what a core
-pays); the ratio shared / alone per case is :data:`frontpile.operators.solver.DENSE_SHARED_FACTOR`'s
-source.
+bench measures alone.  Two worker processes (the same tree, :data:`bench_ab.WORKER` in a
+:class:`benchlib.TreeWorker`: compiled and with the operator loaded before any timing) run the same
+case; each repeat times a trajectory of worker A alone, then one of each worker at the same time,
+then one of worker B alone.  The measure is the worker's CPU time per event, set-up excluded (memory
+stalls count as CPU time, so this is what a core pays); the ratio shared / alone per case is what
+docs/cluster.md shows under "A full node", beside the safety factor of the runtime requests.
 
     python benchmarks/bench_shared.py --repeats 4 [--case N2001_thin ...] [--md]
 """
@@ -16,8 +16,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -28,39 +26,30 @@ sys.path.insert(0, str(HERE))
 
 from bench_ab import CASES as AB_CASES  # noqa: E402
 from bench_ab import WORKER  # noqa: E402
+from benchlib import TreeWorker  # noqa: E402
 
 #: bench_ab's cases plus a dense inverse of n = 6000 (288 MB, nine times this machine's L3)
 CASES = {**AB_CASES, "N3001_thin": ({"L": 30000.0, "H": 100.0}, {"u_max": 1500.0, "solver": "dense"})}
 DEFAULT_CASES = ("thin", "N1001_thin", "N2001_thin", "N3001_thin", "banded_thin")
 
 
-def _start(src: Path, case: str) -> subprocess.Popen:
-    over, kw = CASES[case]
-    env = {**os.environ, "PYTHONPATH": str(src), "OPENBLAS_NUM_THREADS": "1"}
-    w = subprocess.Popen([sys.executable, "-c", WORKER, json.dumps([over, kw])], stdin=subprocess.PIPE,
-                         stdout=subprocess.PIPE, text=True, env=env)
-    line = w.stdout.readline()
-    if not line or not json.loads(line).get("ready"):
-        raise RuntimeError(f"bench_shared: worker for case {case} did not start")
-    return w
-
-
-def _ask(workers, seeds):
-    for w, s in zip(workers, seeds):
-        w.stdin.write(f"{s}\n")
-        w.stdin.flush()
-    return [json.loads(w.stdout.readline()) for w in workers]
+def _ask(workers, seed):
+    """One trajectory of ``seed`` on each worker, all at the same time."""
+    for w in workers:
+        w.send(seed)
+    return [w.receive() for w in workers]
 
 
 def run_case(src: Path, case: str, repeats: int) -> dict:
-    a, b = _start(src, case), _start(src, case)
+    over, kw = CASES[case]
+    a, b = (TreeWorker(str(src), WORKER, json.dumps([over, kw])) for _ in range(2))
     alone, shared, n_shared = [], [], 0
     try:
         for r in range(repeats):
             seed = 100 + r
-            (ra,) = _ask([a], [seed])
-            rs = _ask([a, b], [seed, seed])
-            (rb,) = _ask([b], [seed])
+            ra = a.run(seed)
+            rs = _ask([a, b], seed)
+            rb = b.run(seed)
             alone += [x["cpu_s"] / max(x["events"], 1) for x in (ra, rb)]
             shared += [x["cpu_s"] / max(x["events"], 1) for x in rs]
             n_shared += len(rs)
@@ -68,10 +57,8 @@ def run_case(src: Path, case: str, repeats: int) -> dict:
                   f"both cores {np.mean(shared[-2:]) * 1e6:.1f} us/event ({ra['events']} events)",
                   file=sys.stderr, flush=True)
     finally:
-        for w in (a, b):
-            w.stdin.close()
-            w.wait(timeout=60)
-    over, kw = CASES[case]
+        a.close()
+        b.close()
     alone, shared = np.array(alone), np.array(shared)
     return {"case": case, "L": over["L"], "H": over["H"], "solver": kw.get("solver", "auto"),
             "events": int(ra["events"]), "trajectories_alone": len(alone), "trajectories_shared": n_shared,

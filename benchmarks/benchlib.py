@@ -269,15 +269,24 @@ class TreeWorker:
         if not line or not json.loads(line).get("ready"):
             raise RuntimeError(f"worker on {src} did not start")
 
-    def run(self, seed: int) -> dict:
-        import json
-
+    def send(self, seed: int) -> None:
+        """Start the trajectory of ``seed`` (then :meth:`receive` its answer): two workers sent a seed
+        each before either receives run at the same time."""
         self.proc.stdin.write(f"{seed}\n")
         self.proc.stdin.flush()
+        self.seed = seed
+
+    def receive(self) -> dict:
+        import json
+
         line = self.proc.stdout.readline()
         if not line:
-            raise RuntimeError(f"worker on {self.src} died at seed {seed}")
+            raise RuntimeError(f"worker on {self.src} died at seed {self.seed}")
         return json.loads(line)
+
+    def run(self, seed: int) -> dict:
+        self.send(seed)
+        return self.receive()
 
     def close(self) -> None:
         self.proc.stdin.close()

@@ -126,7 +126,9 @@ def _tables_of(p, spec, traj, peaks, seed):
 def _store_name(spec: Mapping, operator) -> str:
     """The store the batch ran on, for its metadata: the given operator's kind, else the spec's solver."""
     if operator is not None:
-        return "banded" if getattr(operator, "banded", False) else "dense"
+        from .engine.store import kind_of  # loaded by then: the batch ran on the engine
+
+        return kind_of(operator)
     return spec.get("solver", "auto")
 
 

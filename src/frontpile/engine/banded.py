@@ -32,6 +32,7 @@ from .jit import njit
 from .layout import I_M, I_NREF, I_SINCE, I_WHY, WHY_ILLCOND
 from .terms import (
     accept_rebuild,
+    add_spring_stiffness,
     add_spring_terms,
     append_term,
     change_rhs,
@@ -108,17 +109,7 @@ def band_solve(Lf, Y, j0):
 def system_matrix(band, cidx, cval, att, k):
     """The band of K_A = K_ff + k sum_A C_i^T C_i."""
     A = band.copy()
-    for i in range(att.shape[0]):
-        if att[i]:
-            for c in range(2):
-                ci = cidx[i, c]
-                cv = cval[i, c]
-                for a in range(ci.shape[0]):
-                    if ci[a] < 0:
-                        continue
-                    for b in range(ci.shape[0]):
-                        if ci[b] >= ci[a]:
-                            A[ci[a], ci[b] - ci[a]] += k * cv[a] * cv[b]
+    add_spring_stiffness(A, cidx, cval, att, k, np.bool_(True))
     return A
 
 

@@ -24,6 +24,7 @@ from .jit import njit
 from .layout import I_M, I_NFOLD, I_SINCE
 from .terms import (
     accept_rebuild,
+    add_spring_stiffness,
     add_spring_terms,
     append_term,
     change_rhs,
@@ -183,17 +184,7 @@ def fold(P0, Xs, gam, sti):
 def system_matrix(Sc, cidx, cval, att, k):
     """K_A = Sc + k sum_A C_i^T C_i (dense)."""
     K = Sc.copy()
-    for i in range(att.shape[0]):
-        if att[i]:
-            for c in range(2):
-                ci = cidx[i, c]
-                cv = cval[i, c]
-                for a in range(ci.shape[0]):
-                    if ci[a] < 0:
-                        continue
-                    for b in range(ci.shape[0]):
-                        if ci[b] >= 0:
-                            K[ci[a], ci[b]] += k * cv[a] * cv[b]
+    add_spring_stiffness(K, cidx, cval, att, k, np.bool_(False))
     return K
 
 

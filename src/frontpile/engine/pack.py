@@ -167,7 +167,7 @@ def pack(p: Params, op, P0: np.ndarray, spr: Springs, *, u_max: float, dt, promi
     Xs = np.zeros((n_updates, n))
     gam = np.zeros(n_updates)
     r = op.rhs(spr.att, spr.site, p.k, p.d)
-    kind = "banded" if getattr(op, "banded", False) else "dense"  # P0 is then the band Cholesky factor
+    kind = store.kind_of(op)  # banded: P0 is the band Cholesky factor
     base = store.module(kind)
     z = base.initial_solution(P0, r)
     scn = base.norm_bound(op.Sc, p.k)  # |K_A|_inf bound

@@ -31,6 +31,11 @@ MODULES = {"dense": inverse, "banded": banded}
 CODES = {"dense": SOLVER_DENSE, "banded": SOLVER_BANDED}
 
 
+def kind_of(operator) -> str:
+    """The store an operator is built for: "banded" for a band operator, else "dense"."""
+    return "banded" if getattr(operator, "banded", False) else "dense"
+
+
 def module(kind: str):
     """The store module of a resolved store name ("dense" or "banded")."""
     try:

@@ -158,6 +158,27 @@ def accept_rebuild(zn, z, stv, sti, u, measure):
 
 
 @njit(cache=True)
+def add_spring_stiffness(A, cidx, cval, att, k, band):
+    """A += k sum_A C_i^T C_i, the attached springs' stiffness: into a dense matrix (``band`` False), or
+    into a lower band (``band`` True, the layout of :mod:`frontpile.operators.band`: the entry of rows
+    j and j + t at ``A[j, t]``, so only t >= 0 is written)."""
+    for i in range(att.shape[0]):
+        if att[i]:
+            for c in range(2):
+                ci = cidx[i, c]
+                cv = cval[i, c]
+                for a in range(ci.shape[0]):
+                    if ci[a] < 0:
+                        continue
+                    for b in range(ci.shape[0]):
+                        if band:
+                            if ci[b] >= ci[a]:
+                                A[ci[a], ci[b] - ci[a]] += k * cv[a] * cv[b]
+                        elif ci[b] >= 0:
+                            A[ci[a], ci[b]] += k * cv[a] * cv[b]
+
+
+@njit(cache=True)
 def add_spring_terms(cidx, cval, att, k, Z, V):
     """V += k sum_A C_i^T C_i z for each row z of Z: the attached springs' part of K_A z."""
     for i in range(att.shape[0]):
