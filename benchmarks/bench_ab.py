@@ -41,7 +41,7 @@ WORKER = r"""
 import json, sys, time
 from frontpile import make_params
 try:
-    from frontpile.operators.store import get_operator
+    from frontpile.operators.cache import get_operator
 except ImportError:  # a tree from before frontpile.operators
     from frontpile.operator import get_operator
 from frontpile.simulate import simulate

@@ -64,7 +64,6 @@ def _make_repeaters():
     import importlib
 
     from frontpile.engine import exact as E
-    from frontpile.engine import inverse as I
 
     def first(*names):  # the module under its current name, or an older engine's
         for name in names:
@@ -75,7 +74,8 @@ def _make_repeaters():
         raise ImportError(f"none of frontpile.engine.{{{', '.join(names)}}}")
 
     G = first("state_of_u", "geometry")
-    T = first("terms", "inverse")
+    T = first("store.terms", "terms", "inverse")
+    I = first("store.dense", "inverse")
     nb_, hz_, ap_, bp_, th_ = E.next_break, E.horizon, E.attachment_pool, E.break_pool, E.thinning
     af_, fr_, re_, ml_ = G.affine, G.friction, G.reaction, G.most_loaded
     ak_, be_ = I.apply_K, T.backward_error
@@ -132,7 +132,7 @@ def _make_repeaters():
 
 def _import_engine():
     global _apply_P2, _fold
-    from frontpile.engine import inverse
+    from frontpile.engine.store import dense as inverse
 
     _fold = inverse.fold
     if hasattr(inverse, "sub_terms"):  # an apply_P2 that takes the scratch of its coefficients
@@ -204,10 +204,10 @@ def trajectory_state(p, engine, u_max):
 
     from frontpile import simulate as S
     from frontpile.engine import layout as L
-    from frontpile.engine.initial import initial_inverse
     from frontpile.engine.pack import pack, springs
     from frontpile.engine.stepped import seed_rng
-    from frontpile.operators.store import default_check_every, default_n_updates, get_operator
+    from frontpile.engine.store.initial import initial_inverse
+    from frontpile.operators.cache import default_check_every, default_n_updates, get_operator
 
     op = get_operator(p)
     spr = springs(p, u_max)

@@ -56,7 +56,7 @@ def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) 
     from frontpile import make_params
     from frontpile import simulate as S
     from frontpile.engine import layout as L
-    from frontpile.operators.store import band_operator, get_operator
+    from frontpile.operators.cache import band_operator, get_operator
 
     p = make_params(PARAMS)
     kept = {}
@@ -91,7 +91,7 @@ def final_checks(solver: str, p, st) -> dict:
     error of the updated inverse, on the engine state ``st`` at the end of the run."""
     from frontpile.engine import layout as L
     from frontpile.engine import store
-    from frontpile.engine.terms import backward_error
+    from frontpile.engine.store.terms import backward_error
 
     opr, spr, inv, aff, cst, flg, stv, sti, rec, pool = st.args()
     att = spr[1]
@@ -104,7 +104,7 @@ def final_checks(solver: str, p, st) -> dict:
            "final_backward_error": float(backward_error(res, z, r, cst[L.C_SCN])),
            "final_terms_stored": int(sti[L.I_M])}
     if solver == "dense":  # the updated inverse against a fresh one (before refactor overwrites P0)
-        from frontpile.engine.blas import mirror_upper
+        from frontpile.engine.store.blas import mirror_upper
 
         P = P0.copy()
         mirror_upper(P)

@@ -58,7 +58,7 @@ def schemes(cfg: dict) -> list[dict]:
 def run_dt_study(cfg: dict, model: dict | None = None) -> pd.DataFrame:
     """Every trajectory of every scheme, interleaved by seed: one row per trajectory (tidy)."""
     from frontpile import analysis, make_params
-    from frontpile.operators.store import get_operator
+    from frontpile.operators.cache import get_operator
     from frontpile.simulate import simulate
 
     base = {**(model or {}), **cfg["params"]}

@@ -42,7 +42,7 @@ def _stats(tr, p):
 def run_engines(cfg: dict, model: dict | None = None) -> pd.DataFrame:
     """One row per trajectory: engine, dt, seed, wall and CPU time, events and the statistics."""
     from frontpile import make_params
-    from frontpile.operators.store import get_operator
+    from frontpile.operators.cache import get_operator
     from frontpile.simulate import simulate
 
     p = make_params({**(model or {}), **cfg["params"]})
@@ -105,9 +105,9 @@ def fold_cost(n: int, repeats: int = 3) -> float:
 
     from threadpoolctl import threadpool_limits
 
-    from frontpile.engine.inverse import fold
     from frontpile.engine.layout import I_M
-    from frontpile.operators.store import default_n_updates
+    from frontpile.engine.store.dense import fold
+    from frontpile.operators.cache import default_n_updates
 
     m = default_n_updates(n)
     rng = np.random.default_rng(0)

@@ -68,7 +68,7 @@ def measure_events(seeds: int) -> list[dict]:
     from benchlib import log
 
     from frontpile import make_params
-    from frontpile.operators.store import get_operator
+    from frontpile.operators.cache import get_operator
     from frontpile.simulate import simulate
 
     rows = []
@@ -93,9 +93,9 @@ def measure_reach() -> list[dict]:
     from threadpoolctl import threadpool_limits
 
     from frontpile import make_params
-    from frontpile.engine.initial import initial_inverse
     from frontpile.engine.pack import springs
-    from frontpile.operators.store import get_operator
+    from frontpile.engine.store.initial import initial_inverse
+    from frontpile.operators.cache import get_operator
 
     rows = []
     for label, over in REACH_CASES:

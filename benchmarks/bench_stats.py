@@ -94,11 +94,11 @@ from frontpile.simulate import simulate
 over, kw, solver, scratch, label = json.loads(sys.argv[1])
 p = make_params(over)
 if solver == "banded":
-    from frontpile.operators.store import band_operator
+    from frontpile.operators.cache import band_operator
     op = band_operator(p)
     kw = {**kw, "solver": "banded"}
 else:
-    from frontpile.operators.store import get_operator
+    from frontpile.operators.cache import get_operator
     op = get_operator(p)
     if solver == "dense":
         kw = {**kw, "solver": "dense"}

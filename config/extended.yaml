@@ -12,7 +12,7 @@
 # in docs/findings.md (generated from the run); the events and cost per event of each store at these
 # sizes are the crossover table of docs/benchmarks.md. The 5000 d points take most of the overlay;
 # config/extended_2core.yaml is the part a 2-core laptop affords.
-# The workflow picks the store per point (`solver: auto`, frontpile.operators.solver.choose): the whole
+# The workflow picks the store per point (`solver: auto`, frontpile.operators.cost_model.choose): the whole
 # predicted cost of each job (operator set-up plus expected events times cost per event, for each
 # store) decides, and the dense store is refused only where its memory would not fit. Each job's log
 # names the store and both predictions; workflow/request_report.py sets the requests against what the

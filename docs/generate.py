@@ -13,7 +13,7 @@ is prose that people edit::
 block                     source                                      page
 ========================  ==========================================  =====================
 parameter table           :data:`frontpile.params.PARAMETERS`         README.md
-``solver:model``,         :mod:`frontpile.operators.solver`, the plan of        docs/benchmarks.md,
+``solver:model``,         :mod:`frontpile.operators.cost_model`, the plan of        docs/benchmarks.md,
 ``cluster:requests``      config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
 ``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
 ``bench:dt``,             (written by ``python benchmarks/bench.py
@@ -159,13 +159,13 @@ MODEL_H_D, MODEL_L_D, MODEL_MEM_GIB = (10, 100), (150, 500, 1000, 2000, 3000, 50
 
 
 def solver_model_block() -> str:
-    """What :mod:`frontpile.operators.solver`'s cost model predicts per store, thin and thick (code, not a run)."""
+    """What :mod:`frontpile.operators.cost_model`'s cost model predicts per store, thin and thick (code, not a run)."""
     import os
 
     from frontpile import make_params
-    from frontpile.operators import solver
+    from frontpile.operators import cost_model as solver
 
-    lines = [f"Predicted by `frontpile.operators.solver` (its constants, fitted to the crossover table above) for a "
+    lines = [f"Predicted by `frontpile.operators.cost_model` (its constants, fitted to the crossover table above) for a "
              f"{MODEL_MEM_GIB} GiB machine, k_on0 d/V = 0.6, node Q4; dense memory = "
              f"`DENSE_BYTES_PER_NB2` n_b^2, the band factor 8 n_f (w + 1) bytes; `auto` is what "
              "`choose_solver` picks for one trajectory to u = 1.4 L from scratch (the whole cost: set-up + "
@@ -258,7 +258,7 @@ def _paper_plan():
 def cluster_requests_block() -> str:
     """The runtime and memory requests of the paper run's largest jobs (frontpile.plan, code, not a run)."""
     from frontpile import make_params
-    from frontpile.operators import solver
+    from frontpile.operators import cost_model as solver
     from frontpile.plan import operator_memory_mb, operator_runtime_minutes, runtime_minutes, simulate_memory_mb
 
     plan = _paper_plan()
@@ -270,7 +270,7 @@ def cluster_requests_block() -> str:
             jobs.append((runtime_minutes(p, trajs), p, trajs, solver.job_seconds(q, p.solver, p.u_max * q.L, b - a + 1)))
     jobs.sort(key=lambda j: (-j[3], j[1].scene, j[1].point, j[2]))
     n_floor = sum(1 for j in jobs if j[0] <= solver.RUNTIME_FLOOR_MIN)
-    lines = [f"The plan of `config/config.yaml` (`frontpile.plan`, the cost model of `frontpile.operators.solver`; safety "
+    lines = [f"The plan of `config/config.yaml` (`frontpile.plan`, the cost model of `frontpile.operators.cost_model`; safety "
              f"factor {solver.SAFETY:g}, floor {solver.RUNTIME_FLOOR_MIN} min, first attempt; a retry asks "
              f"for the attempt's multiple): {len(jobs)} simulate jobs, {n_floor} of them at the floor. "
              f"The {CLUSTER_TOP_JOBS} largest by predicted time:", "",

@@ -12,9 +12,9 @@ import oracles
 
 from frontpile.engine import layout as L
 from frontpile.engine.exact import run_exact
-from frontpile.engine.inverse import system_matrix
 from frontpile.engine.state_of_u import affine, friction
 from frontpile.engine.stepped import run_stepped, seed_rng
+from frontpile.engine.store.dense import system_matrix
 
 EPS = np.finfo(float).eps
 
@@ -390,7 +390,7 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
 
     from frontpile import simulate as sim
     from frontpile.engine.pack import pack, springs
-    from frontpile.operators.store import default_check_every
+    from frontpile.operators.cache import default_check_every
 
     spr = springs(p, u_max, att=att, site=site)
     att, site = spr.att, spr.site

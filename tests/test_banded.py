@@ -1,4 +1,4 @@
-"""The banded store (frontpile.operators.band, frontpile.engine.banded) against the dense one.
+"""The banded store (frontpile.operators.band, frontpile.engine.store.banded) against the dense one.
 
 Same trajectories as the dense engine (deterministic curve to 1e-9, the same event sequence for the
 same seed), the dense path's invariants after every event (force balance, no spring above f_b after
@@ -15,14 +15,14 @@ from operator_reference import band_dense
 
 from frontpile import make_params
 from frontpile.engine import layout as L
-from frontpile.engine.band_lapack import pbtrf
-from frontpile.engine.banded import apply_K as band_apply_K
-from frontpile.engine.banded import band_cholesky, band_solve
-from frontpile.engine.banded import system_matrix as band_system
-from frontpile.engine.inverse import system_matrix
+from frontpile.engine.store.band_lapack import pbtrf
+from frontpile.engine.store.banded import apply_K as band_apply_K
+from frontpile.engine.store.banded import band_cholesky, band_solve
+from frontpile.engine.store.banded import system_matrix as band_system
+from frontpile.engine.store.dense import system_matrix
 from frontpile.operators.band import build_band_operator
 from frontpile.operators.condensed import build_operator
-from frontpile.operators.solver import choose_solver
+from frontpile.operators.cost_model import choose_solver
 from frontpile.params import ParameterError
 from frontpile.simulate import simulate
 
@@ -173,15 +173,15 @@ def test_refusals_and_choice(monkeypatch):
 
 
 def test_flag_marks_the_store():
-    from frontpile.engine.initial import initial_factor
     from frontpile.engine.pack import pack, springs
+    from frontpile.engine.store.initial import initial_factor
 
     p = make_params({"L": 200, "H": 50})
     bo = build_band_operator(p)
     spr = springs(p, 100.0)
     st = pack(p, bo, initial_factor(bo, p, spr.exists), spr, u_max=100.0, dt=None, prominence=1.0,
               n_updates=16, check_every=64, refactor_every=1000)
-    assert st.flg[L.F_SOLVER] == L.SOLVER_BANDED and st.z.shape == (2, bo.n_b)
+    assert st.flg[L.F_STORE] == L.STORE_BANDED and st.z.shape == (2, bo.n_b)
 
 
 def test_cli_solver_option(capsys):

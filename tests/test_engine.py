@@ -10,13 +10,13 @@ import pytest
 
 from frontpile import ModelStateError, ParameterError, make_params
 from frontpile.engine import layout as L
-from frontpile.engine.blas import spd_inverse
-from frontpile.engine.inverse import GEMM_FOLD_MAX_N, apply_P, apply_P2, fold, system_matrix
 from frontpile.engine.naive import FullSolver
 from frontpile.engine.state_of_u import affine
-from frontpile.engine.terms import zero_where_unloaded
+from frontpile.engine.store.blas import spd_inverse
+from frontpile.engine.store.dense import GEMM_FOLD_MAX_N, apply_P, apply_P2, fold, system_matrix
+from frontpile.engine.store.terms import zero_where_unloaded
+from frontpile.operators.cache import LARGE_N, default_check_every
 from frontpile.operators.condensed import build_operator, load_operator
-from frontpile.operators.store import LARGE_N, default_check_every
 from frontpile.simulate import Record, simulate, simulate_batch, trajectory_seed
 
 SMALL = {"L": 300, "H": 100, "k_on0": 0}  # 31 springs, thin
@@ -363,7 +363,7 @@ def test_dU_choices_order_rates():
     P0 = np.linalg.inv(system_matrix(op.Sc, op.cidx, op.cval, att, p.k))
     Q = {}
     for m, code in L.DU_MODES.items():
-        q00, q01, q11 = energy_matrix(i, code, p.k, L.SOLVER_DENSE, op.cidx, op.cval, P0, np.zeros((1, op.n_b)),
+        q00, q01, q11 = energy_matrix(i, code, p.k, L.STORE_DENSE, op.cidx, op.cval, P0, np.zeros((1, op.n_b)),
                                       np.zeros(1), 0)
         Q[m] = np.array([[q00, q01], [q01, q11]])
     assert np.linalg.eigvalsh(Q["spring"] - Q["total"]).min() > 1e-6 * p.k
@@ -530,7 +530,7 @@ def test_spd_inverse_is_the_inverse_and_refuses_an_indefinite_matrix(n):
 def test_symv_upper_reads_only_the_upper_triangle(n, k):
     """symv_upper(P, B, out) (BLAS dsymv) is B P for the symmetric P whose upper triangle it is given,
     whatever the strict lower triangle holds (the folds leave it stale)."""
-    from frontpile.engine.blas import symv_upper
+    from frontpile.engine.store.blas import symv_upper
 
     rng = np.random.default_rng(n)
     A = rng.standard_normal((n, n))

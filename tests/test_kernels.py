@@ -32,11 +32,11 @@ from frontpile import make_params
 from frontpile.engine import kinetics as kn
 from frontpile.engine import layout as L
 from frontpile.engine.events import apply_event, detach
-from frontpile.engine.initial import initial_factor, initial_inverse
 from frontpile.engine.pack import pack, springs
 from frontpile.engine.state_of_u import affine
+from frontpile.engine.store.initial import initial_factor, initial_inverse
+from frontpile.operators.cache import band_operator
 from frontpile.operators.condensed import build_operator
-from frontpile.operators.store import band_operator
 
 CASE = {"L": 200, "H": 50, "k_on0": 3.0}
 THR, BELL = kn.LAWS["threshold"], kn.LAWS["bell"]
@@ -121,7 +121,7 @@ def _state(over=None, solver="dense", detached=(), u=0.0, refactor_every=10**6, 
         bop, P0 = op, initial_inverse(op, p, spr.exists)
     st = pack(p, bop, P0, spr, u_max=100.0, dt=None, prominence=1.0, n_updates=48, check_every=check_every,
               refactor_every=refactor_every)
-    assert st.flg[L.F_SOLVER] == (L.SOLVER_BANDED if solver == "banded" else L.SOLVER_DENSE)
+    assert st.flg[L.F_STORE] == (L.STORE_BANDED if solver == "banded" else L.STORE_DENSE)
     affine(st.z, bop.cidx, bop.cval, bop.cp, st.wa, st.wb)
     for i in detached:
         assert _apply(st, L.EV_BREAK, i, 0, u)
@@ -150,7 +150,7 @@ def _by_hand(x, y, k, Ecut, occ, off, js_len=64, gate=math.inf, kon=3.0, kBT=4.1
     js, rs = np.zeros(js_len, np.int64), np.zeros(js_len)
     # the spring energy reads no compliance: empty coupling and store arrays of the compiled types
     n = kn.attach_rates(1, u, L.DU_MODES["spring"], k, kBT, kon, Ecut, d, off, X, wa, wb, occ,
-                        -np.ones((2, 2, 1), np.int64), np.zeros((2, 2, 1)), L.SOLVER_DENSE, np.zeros((1, 1)),
+                        -np.ones((2, 2, 1), np.int64), np.zeros((2, 2, 1)), L.STORE_DENSE, np.zeros((1, 1)),
                         np.zeros((1, 1)), np.zeros(1), 0, js, rs, gate)
     return n, js[: max(n, 0)].tolist(), rs[: max(n, 0)].tolist()
 
@@ -217,7 +217,7 @@ def test_attach_rates_are_every_open_site_within_the_cutoff(mode, gate):
     seen_cross, seen_out = 0.0, 0
     for i in DETACH:
         n = kn.attach_rates(i, u, L.DU_MODES[mode], p.k, kBT, kon, Ecut, p.d, off, opr[6], st.wa, st.wb, sp.occ,
-                            opr[3], opr[4], st.flg[L.F_SOLVER], st.P0, st.Xs, st.gam, st.sti[L.I_M], js, rs, gate)
+                            opr[3], opr[4], st.flg[L.F_STORE], st.P0, st.Xs, st.gam, st.sti[L.I_M], js, rs, gate)
         assert n >= 1
         got = dict(zip(js[:n].tolist(), rs[:n].tolist()))
         Q = O.energy_forms(ref.compliance(i), p.k)[mode]
@@ -244,7 +244,7 @@ def test_attach_rates_asks_for_room_and_skips_the_lattice_ends():
     p, op, st = _state(detached=(0, 1, 2), u=1.0)
     sp, opr = st.spr, st.opr
     args = (1.0, 0, p.k, 4.14, 3.0, 200.0, p.d, sp.off, opr[6], st.wa, st.wb, sp.occ, opr[3], opr[4],
-            st.flg[L.F_SOLVER], st.P0, st.Xs, st.gam, st.sti[L.I_M])
+            st.flg[L.F_STORE], st.P0, st.Xs, st.gam, st.sti[L.I_M])
     js, rs = np.zeros(64, np.int64), np.zeros(64)
     n = kn.attach_rates(1, *args, js, rs)
     assert n >= 2

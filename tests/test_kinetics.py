@@ -373,9 +373,9 @@ WINDOW_DRAWS = 40000
 
 
 def _window_state(kon):
-    from frontpile.engine.initial import initial_inverse
     from frontpile.engine.pack import pack, springs
-    from frontpile.operators.store import default_n_updates, get_operator
+    from frontpile.engine.store.initial import initial_inverse
+    from frontpile.operators.cache import default_n_updates, get_operator
     from frontpile.simulate import snapshot_grid
 
     p = make_params({"L": 80, "H": 20, "k_on0": kon})

@@ -76,8 +76,8 @@ def test_drift_reports_a_perturbed_band_factor():
     """The banded store: its band Cholesky factor scaled by (1 + 1e-6) (the inverse then off by ~2e-6)
     is reported by the drift at the first checkpoint (after 20 events: the store rebuilds its factor for
     room every 24, which would wipe the error out unmeasured); the unperturbed factor gives round-off."""
-    from frontpile.engine.initial import initial_factor
-    from frontpile.operators.store import band_operator
+    from frontpile.engine.store.initial import initial_factor
+    from frontpile.operators.cache import band_operator
 
     p = make_params(CASE)
     bop = band_operator(p)

@@ -147,8 +147,8 @@ def _engine_midrun(mode, store="dense"):
     the engine's own apply_event: the store (dense inverse, or band factor of the whole strip) then
     holds Sherman-Morrison terms.  Returns the condensed operator (the references' input) beside it."""
     from frontpile.engine.events import apply_event
-    from frontpile.engine.initial import initial_factor, initial_inverse
     from frontpile.engine.pack import pack, springs
+    from frontpile.engine.store.initial import initial_factor, initial_inverse
     from frontpile.operators.band import build_band_operator
 
     p = make_params({**ENERGY, "dU": mode})
@@ -173,7 +173,7 @@ def _engine_midrun(mode, store="dense"):
 def _engine_Q(st, i, mode):
     from frontpile.engine.state_of_u import energy_matrix
 
-    q00, q01, q11 = energy_matrix(np.int64(i), np.int64(L.DU_MODES[mode]), st.cst[L.C_K], st.flg[L.F_SOLVER],
+    q00, q01, q11 = energy_matrix(np.int64(i), np.int64(L.DU_MODES[mode]), st.cst[L.C_K], st.flg[L.F_STORE],
                                   st.opr[3], st.opr[4], st.P0, st.Xs, st.gam, st.sti[L.I_M])
     return np.array([[q00, q01], [q01, q11]])
 

@@ -161,7 +161,7 @@ def test_request_report_sets_each_request_against_its_job(quick_local_run, tmp_p
     is a copy of the tree with one job's log stretched past its request."""
     import pandas as pd
 
-    from frontpile.operators.solver import RUNTIME_FLOOR_MIN
+    from frontpile.operators.cost_model import RUNTIME_FLOOR_MIN
 
     def report(work):
         csv = tmp_path / f"{work.name}.csv"

@@ -1,5 +1,5 @@
 """The exact engine's store in the workflow: config key `solver`, the plan's per-point choice, the
-operator file of each store, the memory requests (frontpile.operators.solver.predicted_memory_mb), and one
+operator file of each store, the memory requests (frontpile.operators.cost_model.predicted_memory_mb), and one
 tiny real Snakemake run with a scene forced to banded against the same scene on dense.
 """
 
@@ -19,7 +19,7 @@ sys.path.insert(0, str(ROOT / "workflow" / "scripts"))
 
 import snakemake.utils as snakemake_utils  # noqa: E402  (a locked dependency: no skip)
 
-from frontpile.operators.solver import STAGES, predicted_memory_mb  # noqa: E402
+from frontpile.operators.cost_model import STAGES, predicted_memory_mb  # noqa: E402
 from frontpile.params import make_params  # noqa: E402
 from frontpile.plan import ConfigError, make_plan, operator_memory_mb, simulate_memory_mb  # noqa: E402
 
@@ -258,7 +258,7 @@ def _merged(*files) -> dict:
 
 def _per_event_choice(p) -> str:
     """auto as it chose before the whole cost: the memory cap, then the cheaper store per event."""
-    from frontpile.operators import solver
+    from frontpile.operators import cost_model as solver
 
     if p.dU != "spring":  # the banded store served dU = spring only
         return "dense"
@@ -285,7 +285,7 @@ def test_the_whole_cost_keeps_every_configured_point_on_its_store(files, monkeyp
 
 
 def test_long_thin_strip_from_scratch_runs_banded_and_says_why(monkeypatch):
-    from frontpile.operators import solver
+    from frontpile.operators import cost_model as solver
 
     monkeypatch.setenv("FRONTPILE_MEM_BYTES", str(24 * 2**30))
     p = make_params({"L": 50000, **THIN})  # 5000 d thin: dense is cheaper per event ...
@@ -320,7 +320,7 @@ def test_the_cli_logs_the_store_and_its_reason(capsys):
 
 # ------------------------------------------------------------------ runtime requests
 def test_runtime_requests_come_from_the_cost_model_and_grow_with_the_attempt():
-    from frontpile.operators import solver
+    from frontpile.operators import cost_model as solver
     from frontpile.plan import operator_runtime_minutes, runtime_minutes
 
     cfg = config(s={"params": THIN, "grid": {"L": [1500, 10000, 30000]}, "trajectories": 10, "batch_size": 5})

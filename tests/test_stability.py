@@ -238,7 +238,7 @@ def _attach_rates_all(k, kBT, kon=3.0, d=10.0, N=21, i=10):
     X = np.arange(N) * d
     wa, wb = np.zeros((N, 2)), np.zeros((N, 2))
     js, rs = np.empty(4096, np.int64), np.empty(4096)
-    args = (L.SOLVER_DENSE, np.zeros((1, 1)), np.zeros((1, 1)), np.zeros(1), 0)
+    args = (L.STORE_DENSE, np.zeros((1, 1)), np.zeros((1, 1)), np.zeros(1), 0)
     while True:
         n = attach_rates(i, 0.0, 0, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, -np.ones((1, 2, 1), np.int64),
                             np.zeros((1, 2, 1)), *args, js, rs)

@@ -210,7 +210,7 @@ def test_slurm_profile_plans_the_study_alone(fresh_work):
     """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
     import snakemake_executor_plugin_slurm  # noqa: F401  (locked: requirements/lock.in)
 
-    from frontpile.operators.solver import RUNTIME_FLOOR_MIN
+    from frontpile.operators.cost_model import RUNTIME_FLOOR_MIN
 
     work = fresh_work
 

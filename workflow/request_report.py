@@ -1,7 +1,7 @@
 """Each simulate job's runtime request against its measured job time, over a finished run.
 
 The requests are what the workflow asks a cluster for (``frontpile.plan.runtime_minutes``: the
-engine's cost model, frontpile.operators.solver, times its safety factor, at least the floor); the measured
+engine's cost model, frontpile.operators.cost_model, times its safety factor, at least the floor); the measured
 time of a job is its log's span (``<outdir>/logs/simulate/...``: from the process start-up the job
 logs first to its last line), and ``wall_s`` of ``<outdir>/data/stats`` gives the part spent inside
 the trajectories.  The config is ``config/config.yaml`` plus the ``--configfile`` files given plus the
@@ -69,7 +69,7 @@ def load_config(workdir: Path, configfiles: list[str], outdir: str) -> dict:
 def report(workdir: Path, outdir: str, configfiles: list[str]) -> pd.DataFrame:
     """One row per simulate job of the plan that has a log and a stats table in the tree."""
     from frontpile import make_params
-    from frontpile.operators.solver import RUNTIME_FLOOR_MIN, job_seconds
+    from frontpile.operators.cost_model import RUNTIME_FLOOR_MIN, job_seconds
     from frontpile.plan import make_plan, runtime_minutes
 
     cfg = load_config(workdir, configfiles, outdir)

@@ -32,12 +32,12 @@ jobs: 50
 cores: 1
 
 # Failed jobs are resubmitted this many times. simulate and operator jobs ask for a runtime that
-# grows with the attempt (frontpile.operators.solver.job_runtime_minutes: attempt 2 asks for twice attempt 1's),
+# grows with the attempt (frontpile.operators.cost_model.job_runtime_minutes: attempt 2 asks for twice attempt 1's),
 # so a job that ran out of time gets more on its retry.
 retries: 2
 
 # Resources of every rule that does not set its own. The rules set theirs (workflow/rules/):
-# simulate's and operator's runtime and mem_mb come from the engine's cost model (frontpile.operators.solver:
+# simulate's and operator's runtime and mem_mb come from the engine's cost model (frontpile.operators.cost_model:
 # expected events x cost per event + set-up, x a safety factor; memory from measured peaks); every
 # rule asks for one CPU. So these are only portable fallbacks.
 default-resources:

@@ -146,9 +146,9 @@ def process_age_s() -> float:
 
 
 def _store_line(p, spec: Mapping, operator, u_max: float, n_traj: int) -> str:
-    """The store the batch runs on and why: the spec's (the plan's choice, :func:`frontpile.operators.solver.choose`
+    """The store the batch runs on and why: the spec's (the plan's choice, :func:`frontpile.operators.cost_model.choose`
     over the point's whole run) or, when the spec names none, auto's choice for this batch alone."""
-    from .operators.solver import choose
+    from .operators.cost_model import choose
 
     store = _store_name(spec, operator)
     if store == "auto":

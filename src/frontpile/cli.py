@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from .engine import ENGINES  # the package's face only: no compiled module is loaded
-from .operators.solver import SOLVERS
+from .operators.cost_model import SOLVERS
 from .params import PARAMETERS, ModelStateError, ParameterError, Params, make_params, parse_assignment
 
 __all__ = ["main", "build_parser", "validate_simulate", "params_table", "UsageError", "ProgressBar", "progress_wanted"]
@@ -170,7 +170,7 @@ def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
     out = _output_path("--out", args.out, OUT_SUFFIXES)
     plot = _output_path("--plot", args.plot, PLOT_SUFFIXES)
     if args.solver == "banded":
-        from .operators.solver import choose_solver
+        from .operators.cost_model import choose_solver
 
         choose_solver(params, args.engine, "banded")  # refuses, naming the culprit, before any work
     return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), args.solver)
@@ -245,7 +245,7 @@ def run_simulate(req: SimulateRequest) -> int:
 
     store, choice = {}, None
     if req.engine == "exact":  # the store and why: a log line on stderr once the run has succeeded
-        from .operators.solver import choose
+        from .operators.cost_model import choose
 
         choice = choose(req.params, req.engine, req.solver, u_max=req.u_max)
         store = {"solver": choice.store}

@@ -16,8 +16,8 @@ A point runs in batches of its scene's ``batch_size``, or of the first ``batch_s
 parameter values it takes (so points added to a scene can run in larger jobs while the existing
 points keep their batches).
 
-The store of the exact engine (``solver``: top level, or per scene; :mod:`frontpile.operators.solver`) is
-resolved here per point (:func:`frontpile.operators.solver.choose`: ``auto`` -> ``dense`` or ``banded`` by the
+The store of the exact engine (``solver``: top level, or per scene; :mod:`frontpile.operators.cost_model`) is
+resolved here per point (:func:`frontpile.operators.cost_model.choose`: ``auto`` -> ``dense`` or ``banded`` by the
 whole predicted cost of the point's trajectories and jobs, a dense operator already in the results
 tree counting as built; a forced ``banded`` the point cannot run stops the plan).  It never enters a point's id,
 seeds or columns; it enters only its operator file: a banded point's geometry id ends in
@@ -36,8 +36,8 @@ import pandas as pd
 
 from . import checks
 from .batch import TABLES
-from .operators import solver as _solver
-from .operators.solver import SOLVERS, predicted_memory_mb
+from .operators import cost_model as _solver
+from .operators.cost_model import SOLVERS, predicted_memory_mb
 from .params import PARAMETERS, ParameterError, make_params
 
 __all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES", "operator_memory_mb",
@@ -84,7 +84,7 @@ class Point:
     n_traj: int
     batch_size: int
     solver: str = "dense"  # the exact engine's store, resolved: "dense" or "banded"
-    solver_reason: str = ""  # why (frontpile.operators.solver.Choice.reason)
+    solver_reason: str = ""  # why (frontpile.operators.cost_model.Choice.reason)
     u_max: float = 1.4  # the scene's u_max, in units of L
 
     @property
@@ -162,7 +162,7 @@ def store_choice(config: dict, scene: str, params) -> "_solver.Choice":
 
 
 def operator_memory_mb(geometry: dict) -> int:
-    """Memory request (MB) of the operator job of a plan geometry (:func:`frontpile.operators.solver.predicted_memory_mb`)."""
+    """Memory request (MB) of the operator job of a plan geometry (:func:`frontpile.operators.cost_model.predicted_memory_mb`)."""
     g = dict(geometry)
     solver = g.pop("solver", "dense")
     return predicted_memory_mb(make_params(g), solver, "operator")
@@ -328,7 +328,7 @@ def _batch_size_of(p: Point, trajs: str | None) -> int:
 
 def runtime_minutes(p: Point, trajs: str | None = None, attempt: int = 1) -> int:
     """Wall-time request (minutes) of one simulate job of ``p`` (seeds ``trajs``, "a-b"; default a
-    full batch): the engine's cost model (:func:`frontpile.operators.solver.job_runtime_minutes`), which grows
+    full batch): the engine's cost model (:func:`frontpile.operators.cost_model.job_runtime_minutes`), which grows
     with the attempt, so that a retry asks for more."""
     return _solver.job_runtime_minutes(make_params(p.params), p.solver, p.u_max * p.params["L"],
                                        _batch_size_of(p, trajs), attempt)

@@ -1,8 +1,8 @@
 """One trajectory of the model: engines ``exact`` (default), ``stepped`` and ``naive``.
 
-The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.store`): ``dense`` (the
-condensed interface inverse, :mod:`frontpile.engine.inverse`) or ``banded`` (a band Cholesky factor
-of the full strip, :mod:`frontpile.engine.banded`); ``solver="auto"`` picks by a cost model.  The
+The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.cache`): ``dense`` (the
+condensed interface inverse, :mod:`frontpile.engine.store.dense`) or ``banded`` (a band Cholesky factor
+of the full strip, :mod:`frontpile.engine.store.banded`); ``solver="auto"`` picks by a cost model.  The
 store changes no random draw and no recorded column.
 
 >>> from frontpile import make_params
@@ -23,12 +23,12 @@ from threadpoolctl import ThreadpoolController
 from .engine import ENGINES
 from .engine import layout as L
 from .engine.exact import run_exact
-from .engine.initial import initial_factor, initial_inverse
 from .engine.pack import EngineState, pack, springs
 from .engine.state_of_u import affine, friction
 from .engine.stepped import run_stepped, seed_rng
+from .engine.store.initial import initial_factor, initial_inverse
+from .operators.cache import LARGE_N, default_band_updates, default_check_every, default_n_updates, store_for
 from .operators.condensed import Operator
-from .operators.store import LARGE_N, default_band_updates, default_check_every, default_n_updates, store_for
 from .params import ModelStateError, ParameterError, Params
 from .trajectory import Record, Trajectory, snapshot_grid, trajectory_seed
 
@@ -118,10 +118,10 @@ def simulate(
     operator : a condensed operator for p's geometry (default: built or loaded from the cache)
     refactor_every : events between drift checkpoints (a fresh inverse compared with the updated one)
     n_updates : Sherman-Morrison terms stored before they are folded into the inverse (default
-        :func:`~frontpile.operators.store.default_n_updates`, larger for large interfaces where BLAS
+        :func:`~frontpile.operators.cache.default_n_updates`, larger for large interfaces where BLAS
         runs faster on more terms; banded store: before the factor is rebuilt, default
-        :func:`~frontpile.operators.store.default_band_updates`)
-    solver : "auto" (cost model, :func:`frontpile.operators.solver.choose_solver`), "dense" or
+        :func:`~frontpile.operators.cache.default_band_updates`)
+    solver : "auto" (cost model, :func:`frontpile.operators.cost_model.choose_solver`), "dense" or
         "banded": the exact engine's store of K_A^-1; it changes no draw and no recorded column
     """
     _validate_run(p, engine, dt, u_max, seed)

@@ -91,12 +91,12 @@ def simulate_spec(wildcards):
 
 
 def simulate_runtime(wildcards, attempt):
-    """Minutes of a batch: the engine's cost model (frontpile.operators.solver.job_runtime_minutes) x the attempt."""
+    """Minutes of a batch: the engine's cost model (frontpile.operators.cost_model.job_runtime_minutes) x the attempt."""
     return runtime_minutes(point_of(wildcards), wildcards.trajs, attempt)
 
 
 def simulate_mem_mb(wildcards):
-    """Memory of a batch on its point's store (frontpile.operators.solver.predicted_memory_mb, measured peaks)."""
+    """Memory of a batch on its point's store (frontpile.operators.cost_model.predicted_memory_mb, measured peaks)."""
     return simulate_memory_mb(point_of(wildcards))
 
 

@@ -1,7 +1,7 @@
 # The FE operator of a geometry: built once, shared by every point and batch using it.  A dense
 # geometry id gives the condensed operator (frontpile.operators.condensed); an id ending in _solver~banded,
 # the band operator of the whole strip (frontpile.operators.band: no dense matrix), for the
-# points the plan resolved to the banded store.  Memory and runtime: frontpile.operators.solver (predicted_memory_mb,
+# points the plan resolved to the banded store.  Memory and runtime: frontpile.operators.cost_model (predicted_memory_mb,
 # operator_runtime_minutes).
 
 

@@ -35,12 +35,12 @@ def batch_spec(scene, point, trajs, engine, run):
 
 
 def operator_runtime(wildcards, attempt):
-    """Minutes of an operator build (frontpile.operators.solver.operator_runtime_minutes) x the attempt."""
+    """Minutes of an operator build (frontpile.operators.cost_model.operator_runtime_minutes) x the attempt."""
     return operator_runtime_minutes(PLAN.geometries[wildcards.geometry], attempt)
 
 
 def operator_mem_mb(wildcards):
-    """Memory of an operator build, dense or banded (frontpile.operators.solver.predicted_memory_mb)."""
+    """Memory of an operator build, dense or banded (frontpile.operators.cost_model.predicted_memory_mb)."""
     return operator_memory_mb(PLAN.geometries[wildcards.geometry])
 
 

@@ -348,7 +348,7 @@ properties:
     type: string
     default: auto
     description: >
-      the exact engine's store of K_A^-1 (frontpile.operators.solver): auto (cost model, per point), dense
+      the exact engine's store of K_A^-1 (frontpile.operators.cost_model): auto (cost model, per point), dense
       (condensed interface inverse) or banded (band factor of the whole strip, memory linear in L).
       Same trajectories, seeds, point ids and columns; it chooses the operator file and the jobs'
       memory. A scene's `solver` overrides it. Checked by the plan: one line naming the key.

@@ -59,7 +59,7 @@ def apply_event(kind, i, j, u, opr, spr, inv, aff, cst, flg, stv, sti, evf, evi)
     """Apply one break/attachment at u, then (threshold breaking) the avalanche; record each."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     exists, att, site, occ, orig, broken = spr
-    P0, Xs, gam, z, r, xbuf = inv
+    base, Xs, gam, z, r, xbuf = inv
     wa, wb = aff
     k = cst[C_K]
     d = cst[C_D]

@@ -55,7 +55,7 @@ from .layout import (
     F_LAW,
     F_MAXPEAKS,
     F_OFF,
-    F_SOLVER,
+    F_STORE,
     I_M,
     I_NEV,
     I_NWIN,
@@ -154,7 +154,7 @@ def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
     (and an exponential) per pair, at the price of a looser bound (more candidates rejected)."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     exists, att, site, occ, orig, broken = spr
-    P0, Xs, gam, z, r, xbuf = inv
+    base, Xs, gam, z, r, xbuf = inv
     wa, wb = aff
     k = cst[C_K]
     d = cst[C_D]
@@ -168,13 +168,13 @@ def attachment_pool(u, u_h, opr, spr, inv, aff, cst, flg, sti, pool_f, pool_i):
     tot = 0.0
     m = sti[I_M]
     # Q and the search radius R: the same for every spring under dU = spring (Q = k I), worked out once
-    q00, q01, q11 = energy_matrix(np.int64(0), np.int64(0), k, flg[F_SOLVER], cidx, cval, P0, Xs, gam, m)
+    q00, q01, q11 = energy_matrix(np.int64(0), np.int64(0), k, flg[F_STORE], cidx, cval, base, Xs, gam, m)
     lmin, R = reach(q00, q01, q11, Ecut)
     for i in range(att.shape[0]):
         if att[i] or not exists[i]:
             continue
         if mode != 0:
-            q00, q01, q11 = energy_matrix(i, mode, k, flg[F_SOLVER], cidx, cval, P0, Xs, gam, m)
+            q00, q01, q11 = energy_matrix(i, mode, k, flg[F_STORE], cidx, cval, base, Xs, gam, m)
             lmin, R = reach(q00, q01, q11, Ecut)
         x0 = X[i] + wa[i, 0] + wb[i, 0] * u
         x1 = X[i] + wa[i, 0] + wb[i, 0] * u_h
@@ -326,7 +326,7 @@ def run_exact(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
     """Event-driven loop in continuous u up to u_stop (resumable).  Returns a status code."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     exists, att, site, occ, orig, broken = spr
-    P0, Xs, gam, z, r, xbuf = inv
+    base, Xs, gam, z, r, xbuf = inv
     wa, wb = aff
     evf, evi, snap_u, snap = rec
     pool_f, pool_i = pool

@@ -138,11 +138,11 @@ def rate_horizon(law, rho, emax):
 
 # ----------------------------------------------------------------------------- candidates at one u
 @njit(cache=True)
-def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, solver, P0, Xs, gam, m, js,
+def attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, store, base, Xs, gam, m, js,
                  rs, gmax2=np.inf):
     """Rates of detached spring i to every open site within the cut-off, at u.  Returns the count
     (-1 if js, rs are too short); ``gmax2`` is :func:`attach_gate2`."""
-    q00, q01, q11 = energy_matrix(i, mode, k, solver, cidx, cval, P0, Xs, gam, m)
+    q00, q01, q11 = energy_matrix(i, mode, k, store, cidx, cval, base, Xs, gam, m)
     lmin = 0.5 * (q00 + q11) - math.sqrt(0.25 * (q00 - q11) ** 2 + q01**2)
     R = math.sqrt(2.0 * Ecut / max(lmin, 1e-300))
     x = X[i] + wa[i, 0] + wb[i, 0] * u

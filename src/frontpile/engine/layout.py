@@ -72,7 +72,7 @@ F_REFACT = 3  # events between rebuilds of the inverse
 F_OFF = 4  # offset of site 0 in occ
 F_ROLLER = 5  # 1 for a roller grip
 F_CHECK = 6  # events between residual checks
-F_SOLVER = 7  # the store of K_A^-1: SOLVER_DENSE (engine.inverse) or SOLVER_BANDED (engine.banded)
+F_STORE = 7  # the store of K_A^-1: STORE_DENSE (engine.store.dense) or STORE_BANDED (engine.store.banded)
 N_FLG = 8
 
 # ----------------------------------------------------------------------------- float state stv
@@ -163,9 +163,9 @@ RATES_START = 4096
 #: relative tolerance on the squared breaking extension (cst[C_TOL])
 BREAK_TOL = 1e-12
 
-#: stores of K_A^-1 (flg[F_SOLVER])
-SOLVER_DENSE = 0
-SOLVER_BANDED = 1
+#: stores of K_A^-1 (flg[F_STORE])
+STORE_DENSE = 0
+STORE_BANDED = 1
 
 #: attachment energy modes (flg[F_DUMODE])
 DU_MODES = {"spring": 0, "relaxed": 1, "total": 2}

@@ -199,7 +199,7 @@ class NaiveRun:
             n = -1
             while n < 0:  # more open sites within the cut-off than the buffers hold: grow
                 n = attach_rates(i, u, 0, p.k, p.kBT, p.k_on0, Ecut, p.d, spr.off, self.S.X, self.wa, self.wb, spr.occ,
-                                 _NO_CIDX, _NO_CVAL, L.SOLVER_DENSE, _NO_P, _NO_P, _NO_G, 0, self.js, self.rs,
+                                 _NO_CIDX, _NO_CVAL, L.STORE_DENSE, _NO_P, _NO_P, _NO_G, 0, self.js, self.rs,
                                  gmax2)
                 if n < 0:
                     self.js, self.rs = np.empty(2 * len(self.js), np.int64), np.empty(2 * len(self.rs))

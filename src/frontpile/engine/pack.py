@@ -177,7 +177,7 @@ def pack(p: Params, op, P0: np.ndarray, spr: Springs, *, u_max: float, dt, promi
     cst, flg, stv, sti = constants(p, spr, u_max=u_max, dt=dt, prominence=prominence,
                                    stop_after_peaks=stop_after_peaks, refactor_every=refactor_every,
                                    check_every=check_every, scn=scn, u0=u0)
-    flg[L.F_SOLVER] = store.CODES[kind]
+    flg[L.F_STORE] = store.CODES[kind]
     snap_u = np.zeros(0) if snap_u is None else snap_u
     snap = np.zeros((len(snap_u), N, L.N_SNAP))
     cap = event_capacity(N)

@@ -110,14 +110,14 @@ def most_loaded(att, site, X, wa, wb, d, u):
 
 
 @njit(cache=True)
-def energy_matrix(i, mode, k, solver, cidx, cval, P0, Xs, gam, m):
+def energy_matrix(i, mode, k, store, cidx, cval, base, Xs, gam, m):
     """Q with dU = 1/2 g^T Q g, as its entries (q00, q01, q11): spring (k I, the default: no work and
     no allocation, it runs for every detached spring at every step), relaxed (energy left in the
-    spring), total; the last two from the compliance at spring i that the store ``solver``
-    (``flg[F_SOLVER]``) keeps in ``P0`` (its base), ``Xs``, ``gam`` and ``m``."""
+    spring), total; the last two from the compliance at spring i that the store coded ``store``
+    (``flg[F_STORE]``) keeps in ``base`` (its base), ``Xs``, ``gam`` and ``m``."""
     if mode == 0:
         return k, 0.0, k
-    g00, g01, g10, g11 = compliance_block(i, solver, cidx, cval, P0, Xs, gam, m)
+    g00, g01, g10, g11 = compliance_block(i, store, cidx, cval, base, Xs, gam, m)
     m00 = 1.0 + k * g00  # M = I + k G, e' = M^-1 g
     m01 = k * g01
     m10 = k * g10

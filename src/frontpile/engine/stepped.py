@@ -37,7 +37,7 @@ from .layout import (
     F_LAW,
     F_MAXPEAKS,
     F_OFF,
-    F_SOLVER,
+    F_STORE,
     I_M,
     I_NEV,
     I_PEAKS,
@@ -100,7 +100,7 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
     """The paper's fixed-step scheme (step du = V dt) on the condensed operator (resumable)."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     exists, att, site, occ, orig, broken = spr
-    P0, Xs, gam, z, r, xbuf = inv
+    base, Xs, gam, z, r, xbuf = inv
     wa, wb = aff
     evf, evi, snap_u, snap = rec
     k = cst[C_K]
@@ -115,7 +115,7 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
     thr = at_threshold(law)
     rates = has_break_rate(law, koff)
     mode = flg[F_DUMODE]
-    solver = flg[F_SOLVER]
+    store = flg[F_STORE]
     off = flg[F_OFF]
     N = att.shape[0]
     cap = evf.shape[0]
@@ -168,12 +168,12 @@ def run_stepped(u_stop, opr, spr, inv, aff, cst, flg, stv, sti, rec, pool):
             m = sti[I_M]
             for a in range(nd):
                 i = perm[a]
-                n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, solver, P0, Xs, gam,
+                n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, store, base, Xs, gam,
                                  m, js, rs, gmax2)
                 while n < 0:
                     js = np.empty(2 * js.shape[0], np.int64)
                     rs = np.empty(2 * rs.shape[0])
-                    n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, solver, P0, Xs,
+                    n = attach_rates(i, u, mode, k, kBT, kon, Ecut, d, off, X, wa, wb, occ, cidx, cval, store, base, Xs,
                                      gam, m, js, rs, gmax2)
                 jj, hit = draw_site(n, js, rs, dt)
                 if not hit:

@@ -6,7 +6,7 @@ keeps every free DOF instead: the structured mesh numbers its nodes column by co
 (:func:`frontpile.fe.structured_mesh`), so ``K_ff`` (the stiffness with the grip DOFs removed) is a
 band matrix of half-bandwidth ``w`` about 2 (H / h + 1) DOFs, and so is
 ``K_A = K_ff + k sum_A C_i^T C_i`` (``w`` is widened to every spring's coupling span).  Its Cholesky
-factor takes n w memory and n w^2 / 2 flops (:mod:`frontpile.engine.banded`).
+factor takes n w memory and n w^2 / 2 flops (:mod:`frontpile.engine.store.banded`).
 
 Band storage, lower: ``band[j, t] = K[j + t, j]`` for t = 0..w (row j of the array is column j of the
 lower triangle; entries past the end are zero), C order, so a column of the factor is contiguous.

@@ -21,7 +21,7 @@ version 1, written before that, get it when they are loaded.
 The springs' coupling (``cidx``, ``cval``, ``cp``) is :mod:`frontpile.operators.coupling`'s.
 
 The operator depends only on the geometry parameters (:func:`frontpile.params.geometry_key`); it is
-saved to and loaded from an ``.npz`` file (:func:`frontpile.operators.store.get_operator` caches it) so
+saved to and loaded from an ``.npz`` file (:func:`frontpile.operators.cache.get_operator` caches it) so
 every k_on0, V and seed of a geometry reuses it.
 """
 

@@ -32,7 +32,7 @@ from numba import types
 from numba.core import config as _nb_config
 from numba.extending import get_cython_function_address
 
-from .jit import njit
+from ..jit import njit
 
 _llvm.add_symbol("frontpile_dsyrk", get_cython_function_address("scipy.linalg.cython_blas", "dsyrk"))
 _vp = types.voidptr

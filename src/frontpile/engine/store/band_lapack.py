@@ -1,6 +1,6 @@
 """LAPACK's band Cholesky (dpbtrf) and band solve (dpbtrs) from scipy's bundled library, callable from numba.
 
-Registered with LLVM under fixed names as :mod:`frontpile.engine.blas` does for dsyrk, so numba's
+Registered with LLVM under fixed names as :mod:`frontpile.engine.store.blas` does for dsyrk, so numba's
 on-disk cache stays valid across processes.  The band arrays are C-ordered (n, w + 1) with
 ``band[j, t] = A[j + t, j]``: to Fortran that is LAPACK's lower band storage AB (w + 1, n).
 With NUMBA_DISABLE_JIT=1 the symbols cannot be called; scipy's wrappers stand in.
@@ -14,7 +14,7 @@ from numba import types
 from numba.core import config as _nb_config
 from numba.extending import get_cython_function_address
 
-from .jit import njit
+from ..jit import njit
 
 _llvm.add_symbol("frontpile_dpbtrf", get_cython_function_address("scipy.linalg.cython_lapack", "dpbtrf"))
 _llvm.add_symbol("frontpile_dpbtrs", get_cython_function_address("scipy.linalg.cython_lapack", "dpbtrs"))

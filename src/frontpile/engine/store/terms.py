@@ -2,8 +2,8 @@
 
 With the attached set fixed, the free interface displacements solve ``K_A u_b = r0 + r1 u``, so
 ``u_b(u) = z0 + z1 u`` (the rows of ``z``) is affine in the grip displacement ``u``.  A store keeps
-``P = K_A^-1`` as a base it can apply (:mod:`frontpile.engine.inverse`: a dense inverse;
-:mod:`frontpile.engine.banded`: a band Cholesky factor) plus a list of rank-1 terms,
+``P = K_A^-1`` as a base it can apply (:mod:`frontpile.engine.store.dense`: a dense inverse;
+:mod:`frontpile.engine.store.banded`: a band Cholesky factor) plus a list of rank-1 terms,
 ``P = base - sum_s gam_s x_s x_s^T``.  A break (``sigma = -k``) or an attachment (``sigma = +k``) of
 spring ``i`` appends one term per displacement component: the store applies ``P`` to the component's
 coupling vector ``c`` (``x = P c``), and :func:`append_term` does the rest, the same for every store;
@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .jit import njit
-from .layout import I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
+from ..jit import njit
+from ..layout import I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 # an update's error bound eps / den^2 is accumulated; past this the solution is checked (and refined)
 # at once.  With 1e-11 the force balance reached 1.3e-9 relative on a stress-grid trajectory with stiff
@@ -29,7 +29,7 @@ from .layout import I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILL
 # trajectory passes with either value; at default stiffness the bound stays near 1e-13 between the
 # periodic checks, so the tighter value rarely acts
 ERR_REFACTOR = 1e-12
-# every flg[F_CHECK] events (frontpile.operators.store.default_check_every: fewer checks on large interfaces,
+# every flg[F_CHECK] events (frontpile.operators.cache.default_check_every: fewer checks on large interfaces,
 # where each check's two passes over the dense Sc weigh more) the relative backward error of the
 # updated solution is measured; above RES_TOL the solution gets up to REFINE_STEPS steps of iterative
 # refinement, and if it is still above, the base is rebuilt

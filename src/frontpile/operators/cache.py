@@ -1,10 +1,10 @@
 """A run's store of K_A^-1: its operator (built once, cached) and its batch sizes.
 
-The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.solver` picks):
+The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.cost_model` picks):
 ``dense``, the inverse of the condensed system (:mod:`frontpile.operators.condensed`, updated by
-:mod:`frontpile.engine.inverse`), or ``banded``, the band Cholesky factor of the whole strip
-(:mod:`frontpile.operators.band`, updated by :mod:`frontpile.engine.banded`); its first inverse or
-factor is :mod:`frontpile.engine.initial`'s.  A condensed operator is saved in the operator cache
+:mod:`frontpile.engine.store.dense`), or ``banded``, the band Cholesky factor of the whole strip
+(:mod:`frontpile.operators.band`, updated by :mod:`frontpile.engine.store.banded`); its first inverse or
+factor is :mod:`frontpile.engine.store.initial`'s.  A condensed operator is saved in the operator cache
 (``FRONTPILE_CACHE``, default ``~/.cache/frontpile``); the last few band operators are kept in memory.
 """
 
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from ..params import ParameterError, Params, geometry_key
 from .condensed import Operator, build_operator, cache_file, default_cache_dir, load_operator
-from .solver import choose_solver
+from .cost_model import choose_solver
 
 __all__ = ["default_cache_dir", "cache_file", "get_operator", "band_operator", "store_for", "LARGE_N", "default_n_updates",
            "default_band_updates", "default_check_every"]
@@ -88,6 +88,6 @@ def default_band_updates(n: int, w: int) -> int:
 
 
 def default_check_every(n: int) -> int:
-    """Events between the periodic residual checks, for n interface DOFs (see frontpile.engine.inverse):
+    """Events between the periodic residual checks, for n interface DOFs (see frontpile.engine.store.dense):
     each check is two O(n^2) passes over the dense Sc, so large interfaces check less often."""
     return 64 if n < LARGE_N else 256

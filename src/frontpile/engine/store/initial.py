@@ -1,15 +1,15 @@
 """The state's first factorisation: K_A with every existing spring attached to its own site, inverted
-(dense store, :mod:`frontpile.engine.inverse`; cached per geometry, spring stiffness and defects) or
-band-factored (banded store, :mod:`frontpile.engine.banded`).
+(dense store, :mod:`frontpile.engine.store.dense`; cached per geometry, spring stiffness and defects) or
+band-factored (banded store, :mod:`frontpile.engine.store.banded`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..params import ModelStateError, Params
+from ...params import ModelStateError, Params
 from .blas import spd_inverse
-from .inverse import system_matrix
+from .dense import system_matrix
 
 __all__ = ["initial_inverse", "initial_factor"]
 

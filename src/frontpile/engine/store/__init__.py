@@ -1,7 +1,7 @@
 """The store of K_A^-1, one interface: which store a state runs on is read here and nowhere else.
 
-A store is a module with the same functions (the dense inverse, :mod:`frontpile.engine.inverse`, and
-the band factor, :mod:`frontpile.engine.banded`; the terms both keep are :mod:`frontpile.engine.terms`):
+A store is a module with the same functions (the dense inverse, :mod:`frontpile.engine.store.dense`, and
+the band factor, :mod:`frontpile.engine.store.banded`; the terms both keep are :mod:`frontpile.engine.store.terms`):
 
 ``change_spring(i, sigma, Dx, att, opr, inv, stv, sti)``  a break or attachment, exact; False if singular
 ``refactor(opr, att, k, inv, stv, sti, u, measure)``     the base rebuilt from scratch; False if it failed
@@ -10,25 +10,25 @@ the band factor, :mod:`frontpile.engine.banded`; the terms both keep are :mod:`f
 ``compliance_block(i, cidx, cval, inv[0], Xs, gam, m)`` C_i P C_i^T
 ``system_matrix``, ``initial_solution``, ``norm_bound``  the first factorisation's pieces (Python side)
 
-The compiled functions below dispatch on ``flg[F_SOLVER]`` (inlined where they are called, so the
+The compiled functions below dispatch on ``flg[F_STORE]`` (inlined where they are called, so the
 dispatch adds no call); :func:`keep_accurate`, the schedule of rebuilds and residual checks, is
 written once over them.  A new store is one such module, one
-``SOLVER_*`` code in :mod:`frontpile.engine.layout`, a branch in each dispatch below (and in
-:func:`module`), and one entry in the store choice (:mod:`frontpile.operators.solver`).
+``STORE_*`` code in :mod:`frontpile.engine.layout`, a branch in each dispatch below (and in
+:func:`module`), and one entry in the store choice (:mod:`frontpile.operators.cost_model`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from . import banded, inverse
-from .jit import njit
-from .layout import C_SCN, F_CHECK, F_REFACT, F_SOLVER, I_NRES, I_SINCE, S_ERR, SOLVER_BANDED, SOLVER_DENSE
+from ..jit import njit
+from ..layout import C_SCN, F_CHECK, F_REFACT, F_STORE, I_NRES, I_SINCE, S_ERR, STORE_BANDED, STORE_DENSE
+from . import banded, dense
 from .terms import ERR_REFACTOR, REFINE_STEPS, RES_TOL, backward_error, zero_where_unloaded
 
 #: the store modules by the name a run gives (``solver``) and by their layout code
-MODULES = {"dense": inverse, "banded": banded}
-CODES = {"dense": SOLVER_DENSE, "banded": SOLVER_BANDED}
+MODULES = {"dense": dense, "banded": banded}
+CODES = {"dense": STORE_DENSE, "banded": STORE_BANDED}
 
 
 def kind_of(operator) -> str:
@@ -48,17 +48,17 @@ def module(kind: str):
 def change_spring(i, sigma, Dx, att, opr, inv, flg, stv, sti):
     """Attach (sigma = +k) or detach (sigma = -k) spring i with offset Dx = X_i - s_j, in the state's
     store (before the bookkeeping changes ``att``).  False if K_A would become singular."""
-    if flg[F_SOLVER] == SOLVER_BANDED:
+    if flg[F_STORE] == STORE_BANDED:
         return banded.change_spring(i, sigma, Dx, att, opr, inv, stv, sti)
-    return inverse.change_spring(i, sigma, Dx, att, opr, inv, stv, sti)
+    return dense.change_spring(i, sigma, Dx, att, opr, inv, stv, sti)
 
 
 @njit(cache=True, inline="always")
 def refactor(opr, att, k, inv, flg, stv, sti, u, measure):
     """Rebuild the state's store from scratch; ``measure``: record the drift as a checkpoint."""
-    if flg[F_SOLVER] == SOLVER_BANDED:
+    if flg[F_STORE] == STORE_BANDED:
         return banded.refactor(opr, att, k, inv, stv, sti, u, measure)
-    return inverse.refactor(opr, att, k, inv, stv, sti, u, measure)
+    return dense.refactor(opr, att, k, inv, stv, sti, u, measure)
 
 
 @njit(cache=True, inline="always")
@@ -66,28 +66,28 @@ def residual(opr, att, k, inv, flg):
     """r - K_A z for both rows of the state's solution."""
     Sc, rb, tu, cidx, cval, cp, X = opr
     base, Xs, gam, z, r, xbuf = inv
-    if flg[F_SOLVER] == SOLVER_BANDED:
+    if flg[F_STORE] == STORE_BANDED:
         return r - banded.apply_K(Sc, cidx, cval, att, k, z)
-    return r - inverse.apply_K(Sc, cidx, cval, att, k, z)
+    return r - dense.apply_K(Sc, cidx, cval, att, k, z)
 
 
 @njit(cache=True, inline="always")
 def refine(inv, flg, sti, res):
     """One step of iterative refinement of the state's solution, given its residual ``res``."""
     base, Xs, gam, z, r, xbuf = inv
-    if flg[F_SOLVER] == SOLVER_BANDED:
+    if flg[F_STORE] == STORE_BANDED:
         banded.refine(base, Xs, gam, sti, z, res)
     else:
-        inverse.refine(base, Xs, gam, sti, z, res)
+        dense.refine(base, Xs, gam, sti, z, res)
 
 
 @njit(cache=True, inline="always")
-def compliance_block(i, solver, cidx, cval, base, Xs, gam, m):
+def compliance_block(i, code, cidx, cval, base, Xs, gam, m):
     """2x2 block C_i P C_i^T of the current compliance at spring i (g00, g01, g10, g11), from the
-    store ``solver`` (``flg[F_SOLVER]``)."""
-    if solver == SOLVER_BANDED:
+    store coded ``code`` (``flg[F_STORE]``)."""
+    if code == STORE_BANDED:
         return banded.compliance_block(i, cidx, cval, base, Xs, gam, m)
-    return inverse.compliance_block(i, cidx, cval, base, Xs, gam, m)
+    return dense.compliance_block(i, cidx, cval, base, Xs, gam, m)
 
 
 @njit(cache=True)

@@ -1,8 +1,8 @@
 """The banded factor store: K_A^-1 applied through a band Cholesky factor plus Sherman-Morrison terms.
 
-One of the two stores behind :mod:`frontpile.engine.store` (``flg[F_SOLVER] == SOLVER_BANDED``,
+One of the two stores behind :mod:`frontpile.engine.store` (``flg[F_STORE] == STORE_BANDED``,
 operator from :mod:`frontpile.operators.band`), with the dense store's functions
-(:mod:`frontpile.engine.inverse`) and its groups, with other contents:
+(:mod:`frontpile.engine.store.dense`) and its groups, with other contents:
 ``opr[0]`` is the lower band of the free-DOF stiffness ``K_ff`` (n x (w + 1)) instead of the dense
 condensed ``Sc``, and ``inv[0]`` the lower band Cholesky factor ``L`` of ``K_A`` at the last rebuild
 (``band[j, t] = L[j + t, j]``) instead of the dense inverse.  Then
@@ -27,9 +27,9 @@ import math
 
 import numpy as np
 
+from ..jit import njit
+from ..layout import I_M, I_NREF, I_SINCE, I_WHY, WHY_ILLCOND
 from .band_lapack import pbtrf
-from .jit import njit
-from .layout import I_M, I_NREF, I_SINCE, I_WHY, WHY_ILLCOND
 from .terms import (
     accept_rebuild,
     add_spring_stiffness,
@@ -185,7 +185,7 @@ def base_solve(Lf, cidx, cval, i, xbuf):
 @njit(cache=True)
 def change_spring(i, sigma, Dx, att, opr, inv, stv, sti):
     """Attach (sigma = +k) or detach (sigma = -k) spring i (before its bookkeeping changes ``att``);
-    the terms as the dense store's :func:`frontpile.engine.inverse.change_spring` keeps them, a full
+    the terms as the dense store's :func:`frontpile.engine.store.dense.change_spring` keeps them, a full
     term list rebuilding the factor first.  False if singular."""
     band, rb, tu, cidx, cval, cp, X = opr
     Lf, Xs, gam, z, r, xbuf = inv

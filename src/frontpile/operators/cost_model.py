@@ -5,11 +5,11 @@ record and table columns); they differ in cost.  ``auto`` (the default) picks th
 predicted cost per event, from a cost model whose constants are fitted to the crossover table
 (``benchmarks/bench_crossover.py`` measures it; docs/benchmarks.md shows it and what the model predicts):
 
-* dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
+* dense (:mod:`frontpile.engine.store.dense`): an event adds two Sherman-Morrison terms that are folded
   into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
   O(n_b) work of the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``; past
   ``DENSE_BIG_NB`` (the inverse outgrows the caches) a measured power law;
-* banded (:mod:`frontpile.engine.banded`): one forward and one back substitution of both components
+* banded (:mod:`frontpile.engine.store.banded`): one forward and one back substitution of both components
   over the band factor plus the stored terms and the amortised rebuilds, ``BAND_S_PER_NW * n_f (w + 1)``
   seconds (n_f free DOFs, w the half-bandwidth; the pool work is small beside it and included).
 
@@ -280,7 +280,7 @@ def choose(p: Params, engine: str, solver: str, u_max: float | None = None, n_tr
 
     ``auto`` compares the whole predicted cost of the run: ``n_traj`` trajectories up to ``u_max`` nm
     (default 1.4 L) in ``n_jobs`` jobs, each store's operator built once, except a ``cached`` dense
-    operator (None: look in the operator cache, :func:`frontpile.operators.store.get_operator`'s), which saves
+    operator (None: look in the operator cache, :func:`frontpile.operators.cache.get_operator`'s), which saves
     the condensation but not the initial inverse nor the dense store's memory.  The dense store is
     refused when its memory would exceed :func:`available_bytes`."""
     if solver not in SOLVERS:
@@ -325,7 +325,7 @@ def choose_solver(p: Params, engine: str, solver: str, **run) -> str:
 
 
 def dense_operator_cached(p: Params) -> bool:
-    """Whether the operator cache (:func:`frontpile.operators.store.get_operator`) holds ``p``'s condensed operator."""
+    """Whether the operator cache (:func:`frontpile.operators.cache.get_operator`) holds ``p``'s condensed operator."""
     from .condensed import cache_file
 
     try:

@@ -1,9 +1,9 @@
 """The dense store: P = K_A^-1 kept as a dense base P0 plus rank-1 Sherman-Morrison terms.
 
-One of the two stores behind :mod:`frontpile.engine.store` (the other: :mod:`frontpile.engine.banded`),
+One of the two stores behind :mod:`frontpile.engine.store` (the other: :mod:`frontpile.engine.store.banded`),
 with the same functions: :func:`change_spring`, :func:`refactor`, :func:`apply_K`, :func:`refine`,
 :func:`compliance_block`, and on the Python side :func:`initial_solution` and :func:`norm_bound`.
-The terms themselves are :mod:`frontpile.engine.terms`.  Here the base is the dense inverse ``P0``
+The terms themselves are :mod:`frontpile.engine.store.terms`.  Here the base is the dense inverse ``P0``
 (its upper triangle), the operator ``opr[0]`` the dense condensed ``Sc``.  Applying P to a spring's
 coupling vector reads rows of P0 (O(n) per entry) and the terms (O(n m)); when the term list is full
 the terms are folded into P0 by symmetric rank-k updates (:func:`fold`, BLAS dsyrk or dgemm strips);
@@ -19,9 +19,9 @@ import math
 
 import numpy as np
 
+from ..jit import njit
+from ..layout import I_M, I_NFOLD, I_SINCE
 from .blas import gemm_strips_upper, spd_inverse, symv_upper, syrk_upper
-from .jit import njit
-from .layout import I_M, I_NFOLD, I_SINCE
 from .terms import (
     accept_rebuild,
     add_spring_stiffness,
@@ -238,7 +238,7 @@ def change_spring(i, sigma, Dx, att, opr, inv, stv, sti):
     (before its bookkeeping changes ``att``).
 
     Updates z (u_b = z0 + z1 u) and the right-hand side r exactly (Sherman-Morrison, one rank-1
-    term per component, :func:`frontpile.engine.terms.append_term`); a full term list is folded
+    term per component, :func:`frontpile.engine.store.terms.append_term`); a full term list is folded
     into P0 first.  Returns False if the system would become singular.
     """
     Sc, rb, tu, cidx, cval, cp, X = opr
