@@ -47,7 +47,7 @@ def worker(L_d: int, solver: str, u_max: float, u_lo: float) -> dict:
         op = build_band_operator(p)
     build_cpu, build_wall = time.process_time() - c0, time.perf_counter() - w0
     marks = []
-    tr = simulate(p, solver=solver, operator=op, seed=0, u_max=u_max,
+    tr = simulate(p, operator=op, seed=0, u_max=u_max,
                   progress=lambda f: marks.append((f * u_max, time.process_time(), time.perf_counter())))
     total_cpu, total_wall = time.process_time() - c0, time.perf_counter() - w0
     import numpy as np
@@ -56,7 +56,7 @@ def worker(L_d: int, solver: str, u_max: float, u_lo: float) -> dict:
     i0 = int(np.searchsorted(us, u_lo - 1e-9))
     n_win = int(np.searchsorted(tr.ev_u, us[-1], "right") - np.searchsorted(tr.ev_u, us[i0], "right"))
     return {
-        "L_d": L_d, "solver": solver, "u_max": u_max, "u_lo": u_lo, "n_dof": int(op.n_b),
+        "L_d": L_d, "solver": solver, "u_max": u_max, "u_lo": u_lo, "n_dof": int(op.n_unknowns),
         "w": int(getattr(op, "w", 0)), "events": int(len(tr.ev_u)), "events_window": n_win,
         "build_cpu_s": build_cpu, "build_wall_s": build_wall, "total_cpu_s": total_cpu, "total_wall_s": total_wall,
         "ms_per_event_cpu": 1e3 * (marks[-1][1] - marks[i0][1]) / max(n_win, 1),

@@ -68,9 +68,9 @@ def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) 
 
     S._drive = keep
     op = band_operator(p) if solver == "banded" else get_operator(p)
-    S.simulate(p, seed=seed, operator=op, solver=solver, u_max=5 * p.d)  # compile, factorise
+    S.simulate(p, seed=seed, operator=op, store=solver, u_max=5 * p.d)  # compile, factorise
     c0 = time.process_time()
-    t = S.simulate(p, seed=seed, operator=op, solver=solver, u_max=u_max, refactor_every=refactor_every)
+    t = S.simulate(p, seed=seed, operator=op, store=solver, u_max=u_max, refactor_every=refactor_every)
     cpu = time.process_time() - c0 - t.setup_s
     st = kept["st"]
     sti = st.sti

@@ -5,7 +5,7 @@ Two comparisons, each on the same seeds:
 - ``A_vs_B``: an earlier engine A (the ``src`` folder of another checkout, e.g. ``../main/src``) against
   this tree's B, both with the dense store;
 - ``dense_vs_banded``: this tree's dense store against its banded store
-  (``simulate(p, solver="dense" | "banded")``).
+  (``simulate(p, store="dense" | "banded")``).
 
 Cases: ``thin`` (L = 150 d, H = 10 d, defaults, to the default u_max = 1.4 L; seeds 0..99) and
 ``N1001_thin`` (L = 1000 d, H = 10 d, defaults, to u_max = 3000 nm as bench_ab.py; seeds 0..29).
@@ -93,15 +93,11 @@ from frontpile import make_params
 from frontpile.simulate import simulate
 over, kw, solver, scratch, label = json.loads(sys.argv[1])
 p = make_params(over)
-if solver == "banded":
-    from frontpile.operators.cache import band_operator
-    op = band_operator(p)
-    kw = {**kw, "solver": "banded"}
-else:
-    from frontpile.operators.cache import get_operator
-    op = get_operator(p)
-    if solver == "dense":
-        kw = {**kw, "solver": "dense"}
+try:
+    from frontpile.operators.cache import band_operator, get_operator
+except ImportError:  # a tree from before the operator cache had its name
+    from frontpile.operators.store import band_operator, get_operator
+op = band_operator(p) if solver == "banded" else get_operator(p)  # the operator's store is the run's
 simulate(p, seed=0, operator=op, **{**kw, "u_max": 5 * p.d})  # compile, factorise
 print(json.dumps({"ready": True}), flush=True)
 for line in sys.stdin:

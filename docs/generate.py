@@ -168,7 +168,7 @@ def solver_model_block() -> str:
     lines = [f"Predicted by `frontpile.operators.cost_model` (its constants, fitted to the crossover table above) for a "
              f"{MODEL_MEM_GIB} GiB machine, k_on0 d/V = 0.6, node Q4; dense memory = "
              f"`DENSE_BYTES_PER_NB2` n_b^2, the band factor 8 n_f (w + 1) bytes; `auto` is what "
-             "`choose_solver` picks for one trajectory to u = 1.4 L from scratch (the whole cost: set-up + "
+             "`choose_store` picks for one trajectory to u = 1.4 L from scratch (the whole cost: set-up + "
              "events x cost per event).", "",
              "| H / d | L / d | n_b | dense memory (GB) | dense ms / event | n_f | w | band factor (MB) | "
              "banded ms / event | auto |", "|---" * 10 + "|"]
@@ -182,7 +182,7 @@ def solver_model_block() -> str:
                 dense, band = solver.predicted_cost(p)
                 lines.append(f"| {H} | {L} | {n_b:.0f} | {solver.DENSE_BYTES_PER_NB2 * n_b * n_b / 1e9:.2f} | "
                              f"{dense * 1e3:.3g} | {n_f:.0f} | {w} | {8 * n_f * (w + 1) / 1e6:.0f} | {band * 1e3:.3g} | "
-                             f"{solver.choose_solver(p, 'exact', 'auto', cached=False)} |")
+                             f"{solver.choose_store(p, 'exact', 'auto', cached=False)} |")
     finally:
         if old is None:
             os.environ.pop("FRONTPILE_MEM_BYTES")
@@ -267,7 +267,7 @@ def cluster_requests_block() -> str:
         q = make_params(p.params)
         for trajs in p.batches:
             a, b = (int(x) for x in trajs.split("-"))
-            jobs.append((runtime_minutes(p, trajs), p, trajs, solver.job_seconds(q, p.solver, p.u_max * q.L, b - a + 1)))
+            jobs.append((runtime_minutes(p, trajs), p, trajs, solver.job_seconds(q, p.store, p.u_max * q.L, b - a + 1)))
     jobs.sort(key=lambda j: (-j[3], j[1].scene, j[1].point, j[2]))
     n_floor = sum(1 for j in jobs if j[0] <= solver.RUNTIME_FLOOR_MIN)
     lines = [f"The plan of `config/config.yaml` (`frontpile.plan`, the cost model of `frontpile.operators.cost_model`; safety "
@@ -278,7 +278,7 @@ def cluster_requests_block() -> str:
              "|---" * 7 + "|"]
     for req, p, trajs, sec in jobs[:CLUSTER_TOP_JOBS]:
         a, b = (int(x) for x in trajs.split("-"))
-        lines.append(f"| {p.scene} | {p.point} | {p.solver} | {b - a + 1} | {sec:.3g} | {req} | {simulate_memory_mb(p)} |")
+        lines.append(f"| {p.scene} | {p.point} | {p.store} | {b - a + 1} | {sec:.3g} | {req} | {simulate_memory_mb(p)} |")
     def build_s(g):
         gg = dict(g)
         store = gg.pop("solver", "dense")

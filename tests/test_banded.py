@@ -22,7 +22,7 @@ from frontpile.engine.store.banded import system_matrix as band_system
 from frontpile.engine.store.dense import system_matrix
 from frontpile.operators.band import build_band_operator
 from frontpile.operators.condensed import build_operator
-from frontpile.operators.cost_model import choose_solver
+from frontpile.operators.cost_model import choose_store
 from frontpile.params import ParameterError
 from frontpile.simulate import simulate
 
@@ -81,8 +81,8 @@ def test_band_kernels_equal_dense_algebra():
 @pytest.mark.parametrize("L_d, u_frac", [(150, 1.4), (1000, 0.5)])
 def test_deterministic_curve_equals_dense(L_d, u_frac):
     p = make_params({"L": 10.0 * L_d, "H": 100, "k_on0": 0})
-    a = simulate(p, solver="banded", u_max=u_frac * p.L)
-    b = simulate(p, solver="dense", u_max=u_frac * p.L)
+    a = simulate(p, store="banded", u_max=u_frac * p.L)
+    b = simulate(p, store="dense", u_max=u_frac * p.L)
     assert len(a.ev_u) == len(b.ev_u) > L_d / 2
     assert np.array_equal(a.ev_spring, b.ev_spring) and np.array_equal(a.ev_kind, b.ev_kind)
     assert np.abs(a.ev_u - b.ev_u).max() <= 1e-9 * p.L
@@ -95,8 +95,8 @@ def test_deterministic_curve_equals_dense(L_d, u_frac):
 def test_same_seed_same_event_sequence():
     """Round-off differs between the stores, but not enough to change a thinning decision here."""
     p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
-    a = simulate(p, solver="banded", seed=2, u_max=1500)
-    b = simulate(p, solver="dense", seed=2, u_max=1500)
+    a = simulate(p, store="banded", seed=2, u_max=1500)
+    b = simulate(p, store="dense", seed=2, u_max=1500)
     assert len(a.ev_u) == len(b.ev_u) > 1000
     for col in ("ev_kind", "ev_spring", "ev_site"):
         assert np.array_equal(getattr(a, col), getattr(b, col)), col
@@ -108,7 +108,7 @@ def test_same_seed_same_event_sequence():
 @pytest.fixture(scope="module")
 def long_banded():
     p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
-    return p, simulate(p, solver="banded", seed=7, u_max=2 * p.L, refactor_every=500)
+    return p, simulate(p, store="banded", seed=7, u_max=2 * p.L, refactor_every=500)
 
 
 def test_banded_invariants_every_event(long_banded):
@@ -129,8 +129,8 @@ def test_banded_invariants_every_event(long_banded):
 def test_banded_variants_equal_dense(over):
     p = make_params({"L": 400, "H": 100, **over})
     u = 100 if p.grip == "roller" else 300
-    a = simulate(p, solver="banded", seed=1, u_max=u)
-    b = simulate(p, solver="dense", seed=1, u_max=u)
+    a = simulate(p, store="banded", seed=1, u_max=u)
+    b = simulate(p, store="dense", seed=1, u_max=u)
     assert len(a.ev_u) > 20
     scale = np.maximum(np.abs(a.ev_F_after), p.f_b)
     assert np.all(np.abs(a.ev_F_after - a.ev_F_reaction) <= 1e-9 * scale)
@@ -144,32 +144,32 @@ def test_banded_variants_equal_dense(over):
 
 def test_banded_stops_after_peaks_like_dense():
     p = make_params({"L": 1500, "H": 100, "k_on0": 3.0})
-    a = simulate(p, solver="banded", seed=0, stop_after_peaks=2)
-    b = simulate(p, solver="dense", seed=0, stop_after_peaks=2)
+    a = simulate(p, store="banded", seed=0, stop_after_peaks=2)
+    b = simulate(p, store="dense", seed=0, stop_after_peaks=2)
     assert a.stop_reason == b.stop_reason == "peaks" and a.u_end == pytest.approx(b.u_end, rel=1e-9)
 
 
 def test_refusals_and_choice(monkeypatch):
     p = make_params({"L": 300, "H": 100, "dU": "relaxed"})
-    with pytest.raises(ParameterError, match="solver=banded: engine=stepped"):
-        simulate(make_params({"L": 300}), engine="stepped", solver="banded")
-    with pytest.raises(ParameterError, match="solver: expected one of"):
-        simulate(make_params({"L": 300}), solver="sparse")
-    assert choose_solver(p, "exact", "auto") == "dense"  # dU = relaxed keeps auto on dense
-    assert choose_solver(p, "exact", "banded") == "banded"
+    with pytest.raises(ParameterError, match="store=banded: engine=stepped"):
+        simulate(make_params({"L": 300}), engine="stepped", store="banded")
+    with pytest.raises(ParameterError, match="store: expected one of"):
+        simulate(make_params({"L": 300}), store="sparse")
+    assert choose_store(p, "exact", "auto") == "dense"  # dU = relaxed keeps auto on dense
+    assert choose_store(p, "exact", "banded") == "banded"
     q = make_params({"L": 1500, "H": 100})
-    assert choose_solver(q, "exact", "auto") == "dense"  # the paper's sizes: dense is faster per event
+    assert choose_store(q, "exact", "auto") == "dense"  # the paper's sizes: dense is faster per event
     monkeypatch.setenv("FRONTPILE_MEM_BYTES", "1e6")  # the dense store would not fit
-    assert choose_solver(q, "exact", "auto") == "banded"
+    assert choose_store(q, "exact", "auto") == "banded"
     q_rel = make_params({"L": 1500, "H": 100, "dU": "relaxed"})
-    assert choose_solver(q_rel, "exact", "auto") == "banded"  # dU = relaxed too, where dense cannot fit
+    assert choose_store(q_rel, "exact", "auto") == "banded"  # dU = relaxed too, where dense cannot fit
     tr = simulate(q, u_max=100)
     assert tr.summary()["n_events"] > 0
     # the run took the banded store: its bits are the banded run's, not the dense one's (which differ)
-    banded, dense = simulate(q, solver="banded", u_max=100), simulate(q, solver="dense", u_max=100)
+    banded, dense = simulate(q, store="banded", u_max=100), simulate(q, store="dense", u_max=100)
     assert np.array_equal(tr.ev_F_after, banded.ev_F_after)
     assert not np.array_equal(tr.ev_F_after, dense.ev_F_after)
-    assert choose_solver(q, "exact", "dense") == "dense"
+    assert choose_store(q, "exact", "dense") == "dense"
 
 
 def test_flag_marks_the_store():

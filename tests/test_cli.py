@@ -88,9 +88,9 @@ def fake_sim(monkeypatch):
         pass
 
     def simulate(params, engine="exact", dt=None, seed=0, u_max=None, record=None, stop_after_peaks=None,
-                 progress=None, solver="auto"):
+                 progress=None, store="auto"):
         fake.calls.append(dict(params=params, engine=engine, dt=dt, seed=seed, u_max=u_max, progress=progress,
-                               solver=solver))
+                               store=store))
         if progress is not None:
             progress(0.5)
         if fake.error is not None:

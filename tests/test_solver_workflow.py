@@ -41,7 +41,7 @@ def test_schema_default_is_auto_and_a_scene_inherits_it():
     cfg = config()
     assert cfg["solver"] == "auto" and "solver" not in cfg["scenes"]["s"]
     plan = make_plan(cfg)
-    assert {p.solver for p in plan.points.values()} == {"dense"}  # L = 150 d: auto keeps dense
+    assert {p.store for p in plan.points.values()} == {"dense"}  # L = 150 d: auto keeps dense
 
 
 @pytest.mark.parametrize("top, scene, message", [
@@ -61,7 +61,7 @@ def test_auto_refusal_is_not_an_error():
     """auto (or dense) with dU = relaxed simply runs dense."""
     plan = make_plan(config({"solver": "auto"}, s={"params": {"dU": "relaxed", "L": 50000, **THIN},
                                                    "grid": {"k_on0": [1]}}))
-    assert [p.solver for p in plan.points.values()] == ["dense"]
+    assert [p.store for p in plan.points.values()] == ["dense"]
 
 
 # ------------------------------------------------------------------------------ the plan
@@ -71,7 +71,7 @@ def test_plan_resolves_the_solver_per_point():
                  forced={"solver": "banded", "params": THIN, "grid": {"L": [1500]}},
                  inherit={"params": THIN, "grid": {"L": [1500, 80000]}})
     plan = make_plan(cfg)
-    got = {(p.scene, p.point): p.solver for p in plan.points.values()}
+    got = {(p.scene, p.point): p.store for p in plan.points.values()}
     assert got == {("auto_L", "L~1500"): "dense", ("auto_L", "L~80000"): "banded",  # cost model: 8000 d banded
                    ("forced", "L~1500"): "banded", ("inherit", "L~1500"): "dense", ("inherit", "L~80000"): "dense"}
     # one operator file per (geometry, store): the banded id is the dense one plus _solver~banded
@@ -95,7 +95,7 @@ def test_point_ids_seeds_and_params_do_not_depend_on_the_solver():
             assert (p.point, p.swept, p.params, p.canon, p.n_traj, p.batches) == \
                    (q.point, q.swept, q.params, q.canon, q.n_traj, q.batches), (s, key)
             assert p.geometry.removesuffix("_solver~banded") == q.geometry
-    assert {p.solver for p in plans["banded"].points.values()} == {"banded"}
+    assert {p.store for p in plans["banded"].points.values()} == {"banded"}
 
 
 # ------------------------------------------------------------------------------ memory
@@ -234,7 +234,7 @@ def test_a_study_takes_the_solver_like_the_engine(tmp_path):
     model = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())["model"]
     f = tmp_path / "st.yaml"
     f.write_text(yaml.safe_dump({"name": "st", "params": {"L": 600}, "grid": {"k_on0": [1]}}))
-    assert [p.solver for p in load_study(f, model, schemas).points] == ["dense"]
+    assert [p.store for p in load_study(f, model, schemas).points] == ["dense"]
     forced = load_study(f, model, schemas, solver="banded")  # the config's solver, as the engine
     geo = forced.points[0].geometry
     assert geo.endswith("_solver~banded") and list(forced.geometries) == [geo]
@@ -279,7 +279,7 @@ def test_the_whole_cost_keeps_every_configured_point_on_its_store(files, monkeyp
     monkeypatch.setenv("FRONTPILE_MEM_BYTES", str(24 * 2**30))  # the machine the configs were run on
     monkeypatch.chdir(tmp_path)  # no results tree: every operator is to be built
     plan = make_plan(_merged(*files))
-    got = {k: p.solver for k, p in plan.points.items() if p.solver != _per_event_choice(make_params(p.params))}
+    got = {k: p.store for k, p in plan.points.items() if p.store != _per_event_choice(make_params(p.params))}
     assert got == {k: v for k, v in FLIPPED.items() if k in plan.points}
     assert all(p.solver_reason for p in plan.points.values())
 
@@ -330,7 +330,7 @@ def test_runtime_requests_come_from_the_cost_model_and_grow_with_the_attempt():
     assert mins[0] == solver.RUNTIME_FLOOR_MIN and mins[0] <= mins[1] < mins[2]  # small jobs sit at the floor
     for p in pts:
         q = make_params(p.params)
-        job = solver.job_seconds(q, p.solver, p.u_max * q.L, 5)
+        job = solver.job_seconds(q, p.store, p.u_max * q.L, 5)
         assert runtime_minutes(p) * 60 >= solver.SAFETY * job  # the stated safety factor
         assert runtime_minutes(p) * 60 >= job + 120.0  # a first job's compilation on a fresh numba cache
         assert runtime_minutes(p, attempt=2) >= 2 * runtime_minutes(p) - 1  # a retry asks for about twice

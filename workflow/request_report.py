@@ -92,9 +92,9 @@ def report(workdir: Path, outdir: str, configfiles: list[str]) -> pd.DataFrame:
             req = runtime_minutes(p, trajs)
             measured = job_seconds_from_log(log)
             q = make_params(p.params)
-            rows.append({"scene": scene, "point": pid, "trajs": trajs, "store": p.solver, "trajectories": len(wall),
+            rows.append({"scene": scene, "point": pid, "trajs": trajs, "store": p.store, "trajectories": len(wall),
                          "request_min": req, "at_floor": req <= RUNTIME_FLOOR_MIN,
-                         "model_s": job_seconds(q, p.solver, p.u_max * q.L, len(wall)), "measured_s": measured,
+                         "model_s": job_seconds(q, p.store, p.u_max * q.L, len(wall)), "measured_s": measured,
                          "trajectories_s": float(wall.sum()), "ratio": req * 60.0 / measured})
     return pd.DataFrame(rows)
 

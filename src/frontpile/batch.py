@@ -64,8 +64,7 @@ def run_trajectory(p, spec: Mapping, seed: int, *, u_max: float, prominence: flo
     while True:
         runs += 1
         traj = simulate(p, engine=spec["engine"], seed=seed, u_max=u_max, record=record,
-                        stop_after_peaks=stop, operator=operator, prominence=prominence,
-                        solver=spec.get("solver", "auto"))
+                        stop_after_peaks=stop, operator=operator, prominence=prominence)
         u, F, _ = traj.polyline()
         peaks = analysis.find_peaks_F(u, F, prominence, traj.u_phase4)
         n4 = int(peaks["phase4"].sum())
@@ -123,15 +122,6 @@ def _tables_of(p, spec, traj, peaks, seed):
     return cv, pk, pr
 
 
-def _store_name(spec: Mapping, operator) -> str:
-    """The store the batch ran on, for its metadata: the given operator's kind, else the spec's solver."""
-    if operator is not None:
-        from .engine.store import kind_of  # loaded by then: the batch ran on the engine
-
-        return kind_of(operator)
-    return spec.get("solver", "auto")
-
-
 def process_age_s() -> float:
     """Seconds since this process started (Linux /proc; nan elsewhere): a job's start-up before its log."""
     import os
@@ -145,20 +135,19 @@ def process_age_s() -> float:
         return float("nan")
 
 
-def _store_line(p, spec: Mapping, operator, u_max: float, n_traj: int) -> str:
-    """The store the batch runs on and why: the spec's (the plan's choice, :func:`frontpile.operators.cost_model.choose`
-    over the point's whole run) or, when the spec names none, auto's choice for this batch alone."""
+def batch_operator(p, spec: Mapping, u_max: float, n_traj: int):
+    """(operator, log line) of a batch given no operator: the store the spec names (the plan's decision;
+    the spec key is the config's ``solver``), or for ``auto`` the cost model's choice for this batch,
+    decided here once for all its trajectories."""
+    from .operators.cache import operator_of
     from .operators.cost_model import choose
 
-    store = _store_name(spec, operator)
+    store = spec.get("solver", "auto")
+    line = f"{store} (the spec's)"
     if store == "auto":
-        return "auto -> " + "{0.store}: {0.reason}".format(choose(p, spec["engine"], "auto", u_max=u_max, n_traj=n_traj))
-    dense_op = operator is not None and store == "dense"
-    try:
-        mine = choose(p, spec["engine"], "auto", u_max=u_max, n_traj=n_traj, cached=dense_op or None)
-    except Exception as e:  # the log line never fails a batch
-        return f"{store} (the plan's choice; {type(e).__name__} re-evaluating it)"
-    return f"{store} (the plan's choice over the point's whole run); this batch alone: {mine.store}, {mine.reason}"
+        choice = choose(p, spec["engine"], "auto", u_max=u_max, n_traj=n_traj)
+        store, line = choice.store, f"auto -> {choice.store}: {choice.reason}"
+    return operator_of(p, store), line
 
 
 def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
@@ -169,7 +158,8 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     spec : mapping
         The batch spec (module docstring).
     operator : frontpile.operators.condensed.Operator or frontpile.operators.band.BandOperator, optional
-        The point's operator, dense or banded (when None, built for the spec's ``solver``).
+        The point's operator, dense or banded: its store is the batch's (when None, the operator of
+        the spec's ``solver``, :func:`batch_operator`).
     log : logging.Logger
         Progress, one line per trajectory.
 
@@ -190,8 +180,13 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     log.info("process start-up %.2f s (interpreter, imports; workflow/request_report.py adds it)", process_age_s())
     log.info("scene %s point %s: trajectories %d..%d, u_max = %g nm, F0T = %.2f pN, prominence %.2f pN",
              spec["scene"], spec["point"], spec["first"], spec["last"], u_max, p.F0T, prom)
-    if spec["engine"] == "exact":
-        log.info("store %s", _store_line(p, spec, operator, u_max, len(seeds)))
+    if spec["engine"] == "naive":
+        line = "none (the naive engine)"
+    elif operator is None:
+        operator, line = batch_operator(p, spec, u_max, len(seeds))
+    else:
+        line = f"{operator.store} (the operator given: the plan's choice)"
+    log.info("store %s", line)
     parts = {name: [] for name in TABLES}
     t0 = time.perf_counter()
     for i in seeds:
@@ -212,7 +207,8 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
         tables["peaks"]["phase4"] = tables["peaks"]["phase4"].astype(bool)
     tables = {name: with_params(tables[name], p.as_dict()) for name in TABLES}
     meta = dict(scene=spec["scene"], point=spec["point"], parameters=json.loads(p.canonical()),
-                engine=spec["engine"], solver=_store_name(spec, operator), trajectories=[spec["first"], spec["last"]],
+                engine=spec["engine"], solver=operator.store if operator is not None else "none",
+                trajectories=[spec["first"], spec["last"]],
                 seeds={str(i): trajectory_seed(p, i) for i in seeds}, u_max_nm=u_max,
                 stop_after_peaks=spec["stop_after_peaks"], record=rec, prominence_pN=prom)
     log.info("ran %s in %.1f s", ", ".join(f"{k}: {len(v)} rows" for k, v in tables.items()), time.perf_counter() - t0)

@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from .engine import ENGINES  # the package's face only: no compiled module is loaded
-from .operators.cost_model import SOLVERS
+from .operators.cost_model import STORE_REQUESTS
 from .params import PARAMETERS, ModelStateError, ParameterError, Params, make_params, parse_assignment
 
 __all__ = ["main", "build_parser", "validate_simulate", "params_table", "UsageError", "ProgressBar", "progress_wanted"]
@@ -80,7 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--engine", choices=ENGINES, default="exact",
                      help="exact: event-driven, no time step (default); stepped: the paper's fixed-step "
                      "scheme; naive: stepped with a full FE solve at every step")
-    sim.add_argument("--solver", choices=SOLVERS, default="auto",
+    sim.add_argument("--solver", choices=STORE_REQUESTS, default="auto",
                      help="exact engine's store of the interface inverse: auto (cost model, default), "
                      "dense (condensed inverse) or banded (band factor of the whole strip, memory linear "
                      "in L); the trajectory is the same")
@@ -116,7 +116,8 @@ class SimulateRequest:
     out: Path | None
     plot: Path | None
     json: bool
-    solver: str = "auto"
+    store: str = "dense"  # the exact engine's store, decided here (--solver mapped by the cost model)
+    store_reason: str = ""
 
 
 def _positive_float(option: str, text: str | None, unit: str) -> float | None:
@@ -169,11 +170,11 @@ def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
     u_max = _positive_float("--u-max", args.u_max, "nm")
     out = _output_path("--out", args.out, OUT_SUFFIXES)
     plot = _output_path("--plot", args.plot, PLOT_SUFFIXES)
-    if args.solver == "banded":
-        from .operators.cost_model import choose_solver
+    from .operators.cost_model import choose
 
-        choose_solver(params, args.engine, "banded")  # refuses, naming the culprit, before any work
-    return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), args.solver)
+    # the run's store, decided once (a --solver banded the engine cannot run is refused here, before any work)
+    choice = choose(params, args.engine, args.solver, u_max=u_max)
+    return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), choice.store, choice.reason)
 
 
 # ----------------------------------------------------------------------------------- simulate
@@ -243,18 +244,12 @@ def run_simulate(req: SimulateRequest) -> int:
     """Run one validated trajectory and write what was asked for."""
     from .simulate import Record, simulate
 
-    store, choice = {}, None
-    if req.engine == "exact":  # the store and why: a log line on stderr once the run has succeeded
-        from .operators.cost_model import choose
-
-        choice = choose(req.params, req.engine, req.solver, u_max=req.u_max)
-        store = {"solver": choice.store}
     bar = ProgressBar(label=f"{PROG} {req.engine} seed {req.seed}", enabled=False if req.json else None)
     with bar:
         traj = simulate(req.params, engine=req.engine, dt=req.dt, seed=req.seed, u_max=req.u_max,
-                        record=Record(), progress=bar, **store)
-    if choice is not None:
-        print(f"{PROG}: store {choice.store}: {choice.reason}", file=sys.stderr, flush=True)
+                        record=Record(), progress=bar, store=req.store)
+    if req.engine == "exact":  # the store and why: a log line on stderr once the run has succeeded
+        print(f"{PROG}: store {req.store}: {req.store_reason}", file=sys.stderr, flush=True)
     summary = _jsonable(dict(traj.summary()))
     if req.out is not None:
         from .io import write_parquet_atomic

@@ -36,12 +36,12 @@ import pandas as pd
 
 from . import checks
 from .batch import TABLES
-from .operators import cost_model as _solver
-from .operators.cost_model import SOLVERS, predicted_memory_mb
+from .operators import cost_model
+from .operators.cost_model import STORE_REQUESTS, predicted_memory_mb
 from .params import PARAMETERS, ParameterError, make_params
 
 __all__ = ["ConfigError", "Point", "Plan", "make_plan", "canonical", "batches", "TABLES", "operator_memory_mb",
-           "simulate_memory_mb", "runtime_minutes", "operator_runtime_minutes", "store_choice"]
+           "simulate_memory_mb", "runtime_minutes", "operator_runtime_minutes"]
 
 
 GEOMETRY = [n for n, s in PARAMETERS.items() if s.geometry]
@@ -83,8 +83,8 @@ class Point:
     geometry: str  # readable id of the condensed operator
     n_traj: int
     batch_size: int
-    solver: str = "dense"  # the exact engine's store, resolved: "dense" or "banded"
-    solver_reason: str = ""  # why (frontpile.operators.cost_model.Choice.reason)
+    store: str = "dense"  # the exact engine's store, decided here once: "dense" or "banded"
+    store_reason: str = ""  # why (frontpile.operators.cost_model.Choice.reason)
     u_max: float = 1.4  # the scene's u_max, in units of L
 
     @property
@@ -104,7 +104,7 @@ class Plan:
     def table(self) -> pd.DataFrame:
         rows = []
         for p in self.points.values():
-            rows.append({"scene": p.scene, "point": p.point, "geometry": p.geometry, "solver": p.solver,
+            rows.append({"scene": p.scene, "point": p.point, "geometry": p.geometry, "solver": p.store,
                          "n_traj": p.n_traj, "batches": len(p.batches), **p.canon})
         return pd.DataFrame(rows)
 
@@ -118,27 +118,29 @@ def _paramspace_ids(df: pd.DataFrame) -> list[str]:
     return list(Paramspace(df, filename_params="*", param_sep="~").instance_patterns)
 
 
-def geometry_id(canon: dict, solver: str = "dense") -> str:
-    """Readable id of a point's operator file: the geometry, plus ``_solver~banded`` for a band one."""
+def geometry_id(canon: dict, store: str = "dense") -> str:
+    """Readable id of a point's operator file: the geometry, plus ``_solver~banded`` for a band one
+    (the config key's name, as the users' results trees have it)."""
     geo = "_".join(f"{n}~{canon[n]}" for n in GEOMETRY)
-    return geo if solver == "dense" else f"{geo}_solver~{solver}"
+    return geo if store == "dense" else f"{geo}_solver~{store}"
 
 
-def _solver_of(config: dict, name: str, scene: dict) -> tuple[str, str]:
-    """(requested solver, config key it came from) of a scene, checked against SOLVERS."""
+def _store_request(config: dict, name: str, scene: dict) -> tuple[str, str]:
+    """(requested store, config key it came from: ``solver``) of a scene, checked against STORE_REQUESTS."""
     if "solver" in scene:
         key, value = f"scenes.{name}.solver", scene["solver"]
     else:
         key, value = "solver", config.get("solver", "auto")
-    if value not in SOLVERS:
-        raise ConfigError(f"config: {key}: expected one of {', '.join(SOLVERS)}, got {value!r}")
+    if value not in STORE_REQUESTS:
+        raise ConfigError(f"config: {key}: expected one of {', '.join(STORE_REQUESTS)}, got {value!r}")
     return value, key
 
 
-def _resolve_solver(p, engine: str, requested: str, key: str, where: str, **run) -> _solver.Choice:
-    """The store a point runs on; a forced banded the point cannot run names the key and the point."""
+def _decide_store(p, engine: str, requested: str, key: str, where: str, **run) -> cost_model.Choice:
+    """The store a point runs on, decided once for the workflow (everything after reads
+    ``Point.store``); a forced banded the point cannot run names the key and the point."""
     try:
-        return _solver.choose(p, engine, requested, **run)
+        return cost_model.choose(p, engine, requested, **run)
     except ParameterError as e:
         why = str(e).removeprefix(f"solver={requested}: ")
         raise ConfigError(f"config: {key}: {requested} refused at point {where} ({why})") from None
@@ -153,24 +155,16 @@ def _run_shape(config: dict, name: str, scene: dict, p, canon: dict) -> dict:
                 n_jobs=len(batches(n_traj, _scene_batch_size(name, scene, p))), cached=dense_file.is_file())
 
 
-def store_choice(config: dict, scene: str, params) -> "_solver.Choice":
-    """The store a point of ``scene`` (validated ``params``) takes under ``config``, and why: what
-    :func:`make_plan` resolves, evaluated again where it is called (a simulate job logs it)."""
-    requested, _ = _solver_of(config, scene, config["scenes"][scene])
-    return _solver.choose(params, config.get("engine", "exact"), requested,
-                          **_run_shape(config, scene, config["scenes"][scene], params, canonical(params)))
-
-
 def operator_memory_mb(geometry: dict) -> int:
     """Memory request (MB) of the operator job of a plan geometry (:func:`frontpile.operators.cost_model.predicted_memory_mb`)."""
     g = dict(geometry)
-    solver = g.pop("solver", "dense")
-    return predicted_memory_mb(make_params(g), solver, "operator")
+    store = g.pop("solver", "dense")  # a band geometry names its store under the config's key
+    return predicted_memory_mb(make_params(g), store, "operator")
 
 
 def simulate_memory_mb(point: Point) -> int:
     """Memory request (MB) of one simulate job of ``point`` on its store."""
-    return predicted_memory_mb(make_params(point.params), point.solver, "simulate")
+    return predicted_memory_mb(make_params(point.params), point.store, "simulate")
 
 
 def _scene_points(name: str, scene: dict, model: dict) -> list[tuple[dict, dict]]:
@@ -227,7 +221,7 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
     geometries: dict = {}
     for name, scene in scenes_cfg.items():
         fixed = dict(scene.get("params") or {})
-        requested, solver_key = _solver_of(config, name, scene)
+        requested, store_key = _store_request(config, name, scene)
         overrides = _scene_points(name, scene, model)
         swept_keys: list[str] = []
         for ov in overrides:
@@ -253,7 +247,7 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
                 continue  # the same point written twice (e.g. 1 and 1.0)
             n_traj = 1 if is_deterministic(p) else int(scene.get("trajectories", 1))
             u_max = float(scene.get("u_max", 1.4))
-            choice = _resolve_solver(p, engine, requested, solver_key, f"{name}/{pid}",
+            choice = _decide_store(p, engine, requested, store_key, f"{name}/{pid}",
                                      **_run_shape(config, name, scene, p, canon))
             kind = choice.store
             geo = geometry_id(canon, kind)
@@ -261,7 +255,7 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
             geometries[geo] = {n: getattr(p, n) for n in GEOMETRY} | ({} if kind == "dense" else {"solver": kind})
             points[(name, pid)] = Point(
                 scene=name, point=pid, swept=dict(row), params=p.as_dict(), canon=canon, geometry=geo,
-                n_traj=n_traj, batch_size=_scene_batch_size(name, scene, p), solver=kind, solver_reason=choice.reason,
+                n_traj=n_traj, batch_size=_scene_batch_size(name, scene, p), store=kind, store_reason=choice.reason,
                 u_max=u_max,
             )
             scenes[name].append(pid)
@@ -315,10 +309,6 @@ def make_plan(config: dict, workflow_dir: str | Path | None = None) -> Plan:
                 figures=figures)
 
 
-def fmt_seconds(s: float) -> str:
-    return f"{s:.0f} s" if s < 120 else f"{s / 60:.1f} min"
-
-
 def _batch_size_of(p: Point, trajs: str | None) -> int:
     if trajs is None:
         return min(p.batch_size, p.n_traj)
@@ -330,7 +320,7 @@ def runtime_minutes(p: Point, trajs: str | None = None, attempt: int = 1) -> int
     """Wall-time request (minutes) of one simulate job of ``p`` (seeds ``trajs``, "a-b"; default a
     full batch): the engine's cost model (:func:`frontpile.operators.cost_model.job_runtime_minutes`), which grows
     with the attempt, so that a retry asks for more."""
-    return _solver.job_runtime_minutes(make_params(p.params), p.solver, p.u_max * p.params["L"],
+    return cost_model.job_runtime_minutes(make_params(p.params), p.store, p.u_max * p.params["L"],
                                        _batch_size_of(p, trajs), attempt)
 
 
@@ -338,4 +328,4 @@ def operator_runtime_minutes(geometry: dict, attempt: int = 1) -> int:
     """Wall-time request (minutes) of the operator job of a plan geometry (dense or banded)."""
     g = dict(geometry)
     store = g.pop("solver", "dense")
-    return _solver.operator_runtime_minutes(make_params(g), store, attempt)
+    return cost_model.operator_runtime_minutes(make_params(g), store, attempt)

@@ -1,8 +1,8 @@
 """One trajectory of the model: engines ``exact`` (default), ``stepped`` and ``naive``.
 
-The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.cache`): ``dense`` (the
+The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.engine.store`): ``dense`` (the
 condensed interface inverse, :mod:`frontpile.engine.store.dense`) or ``banded`` (a band Cholesky factor
-of the full strip, :mod:`frontpile.engine.store.banded`); ``solver="auto"`` picks by a cost model.  The
+of the full strip, :mod:`frontpile.engine.store.banded`); ``store="auto"`` picks by a cost model.  The
 store changes no random draw and no recorded column.
 
 >>> from frontpile import make_params
@@ -20,16 +20,12 @@ import time
 
 from threadpoolctl import ThreadpoolController
 
-from .engine import ENGINES
+from .engine import ENGINES, drive, prepare
 from .engine import layout as L
-from .engine.exact import run_exact
-from .engine.pack import EngineState, pack, springs
-from .engine.state_of_u import affine, friction
-from .engine.stepped import run_stepped, seed_rng
-from .engine.store.initial import initial_factor, initial_inverse
-from .operators.cache import LARGE_N, default_band_updates, default_check_every, default_n_updates, store_for
+from .operators.cache import operator_of
 from .operators.condensed import Operator
-from .params import ModelStateError, ParameterError, Params
+from .operators.cost_model import STORE_REQUESTS, banded_refusal, choose
+from .params import ParameterError, Params
 from .trajectory import Record, Trajectory, snapshot_grid, trajectory_seed
 
 __all__ = ["Record", "Trajectory", "simulate", "simulate_batch", "trajectory_seed", "default_dt", "ENGINES"]
@@ -39,7 +35,6 @@ MAX_STEPS = 5e7  # stepped/naive: refuse a dt that could not finish
 # while running, a trajectory stops with ModelStateError once it has recorded this many events
 # (the event log alone would need ~8 GB): hours of one core at the engine's cost per event.
 MAX_EVENTS = 1e8
-N_CHUNKS = 50  # the compiled loop returns to Python (progress, buffers) at 50 fixed points of u
 
 
 def default_dt(p: Params) -> float:
@@ -47,7 +42,8 @@ def default_dt(p: Params) -> float:
     return 0.01 * p.d / p.V
 
 
-def _validate_run(p: Params, engine: str, dt, u_max, seed):
+def _validate_run(p: Params, engine: str, dt, u_max, seed, store):
+    """Every input of a run checked before any work: returns (u_max, dt) with their defaults."""
     if engine not in ENGINES:
         raise ParameterError(f"engine: expected one of {', '.join(ENGINES)}, got {engine!r}")
     if dt is not None and not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
@@ -58,6 +54,26 @@ def _validate_run(p: Params, engine: str, dt, u_max, seed):
         raise ParameterError(f"seed: must be >= 0, got {seed!r}")
     if engine == "naive" and p.dU != "spring":
         raise ParameterError(f"dU: the naive engine implements dU=spring only, got {p.dU!r}")
+    if store not in STORE_REQUESTS:
+        raise ParameterError(f"store: expected one of {', '.join(STORE_REQUESTS)}, got {store!r}")
+    if store == "banded" and engine != "exact":
+        raise ParameterError(f"store=banded: {banded_refusal(p, engine)}")
+    u_max = 1.4 * p.L if u_max is None else float(u_max)
+    if engine != "exact" and dt is None:
+        dt = default_dt(p)
+    if engine != "exact" and u_max / (p.V * dt) > MAX_STEPS:
+        raise ParameterError(
+            f"dt: {dt:g} s would take {u_max / (p.V * dt):.3g} steps to reach u_max = {u_max:g} nm "
+            f"(limit {MAX_STEPS:.0e}); use a larger dt or the exact engine"
+        )
+    n_est = estimated_events(p, u_max)
+    if n_est > MAX_EVENTS:
+        raise ParameterError(
+            f"parameter k_on0: {p.k_on0:g} /s with kBT = {p.kBT:g} pN nm, V = {p.V:g} nm/s and u_max = {u_max:g} nm would "
+            f"take an estimated {n_est:.2g} events (attach-break storm; budget "
+            f"{MAX_EVENTS:.0e}); lower k_on0 or kBT, raise V, or shorten u_max"
+        )
+    return u_max, dt
 
 
 def estimated_events(p: Params, u_max: float) -> float:
@@ -99,7 +115,7 @@ def simulate(
     prominence: float | None = None,
     refactor_every: int = 20000,
     n_updates: int | None = None,
-    solver: str = "auto",
+    store: str = "auto",
 ) -> Trajectory:
     """Simulate one trajectory.
 
@@ -115,66 +131,46 @@ def simulate(
     stop_after_peaks : stop once this many Phase-4 stick-slip peaks were seen (online rule: a
         running maximum followed by a drop of at least ``prominence``, default 0.1 F_0T)
     progress : callable(fraction) or None
-    operator : a condensed operator for p's geometry (default: built or loaded from the cache)
+    operator : an operator of p's geometry, condensed or band: its store (``operator.store``) is the
+        run's (default: the operator of ``store``, built or loaded from the cache)
     refactor_every : events between drift checkpoints (a fresh inverse compared with the updated one)
     n_updates : Sherman-Morrison terms stored before they are folded into the inverse (default
         :func:`~frontpile.operators.cache.default_n_updates`, larger for large interfaces where BLAS
         runs faster on more terms; banded store: before the factor is rebuilt, default
         :func:`~frontpile.operators.cache.default_band_updates`)
-    solver : "auto" (cost model, :func:`frontpile.operators.cost_model.choose_solver`), "dense" or
-        "banded": the exact engine's store of K_A^-1; it changes no draw and no recorded column
+    store : "auto" (the cost model's choice for this one trajectory,
+        :func:`frontpile.operators.cost_model.choose`), "dense" or "banded": the exact engine's store
+        of K_A^-1, used when no operator is given; it changes no draw and no recorded column
     """
-    _validate_run(p, engine, dt, u_max, seed)
-    u_max = 1.4 * p.L if u_max is None else float(u_max)
-    if engine != "exact" and dt is None:
-        dt = default_dt(p)
-    if engine != "exact" and u_max / (p.V * dt) > MAX_STEPS:
-        raise ParameterError(
-            f"dt: {dt:g} s would take {u_max / (p.V * dt):.3g} steps to reach u_max = {u_max:g} nm "
-            f"(limit {MAX_STEPS:.0e}); use a larger dt or the exact engine"
-        )
-    n_est = estimated_events(p, u_max)
-    if n_est > MAX_EVENTS:
-        raise ParameterError(
-            f"parameter k_on0: {p.k_on0:g} /s with kBT = {p.kBT:g} pN nm, V = {p.V:g} nm/s and u_max = {u_max:g} nm would "
-            f"take an estimated {n_est:.2g} events (attach-break storm; budget "
-            f"{MAX_EVENTS:.0e}); lower k_on0 or kBT, raise V, or shorten u_max"
-        )
+    u_max, dt = _validate_run(p, engine, dt, u_max, seed, store)
     if prominence is None:
         prominence = 0.1 * p.F0T
     t0 = time.perf_counter()
     if engine == "naive":
         return _simulate_naive(p, dt, seed, u_max, record, stop_after_peaks, progress, prominence)
-    op, kind = store_for(p, engine, solver, operator)
-    spr = springs(p, u_max)
-    if kind == "banded":
-        P0 = initial_factor(op, p, spr.exists)
-        n_up = default_band_updates(op.n_b, op.w) if n_updates is None else n_updates
-        check = default_check_every(LARGE_N)
-    else:
-        P0 = initial_inverse(op, p, spr.exists)
-        n_up = default_n_updates(op.n_b) if n_updates is None else n_updates
-        check = default_check_every(op.n_b)
+    op = operator if operator is not None else operator_for(p, engine, store, u_max)
+    snap_u, snap_label = snapshot_grid(p, record, u_max)
+    st = prepare(p, op, engine=engine, u_max=u_max, dt=dt, prominence=prominence, n_updates=n_updates,
+                 refactor_every=refactor_every, stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u,
+                 rng_seed=trajectory_seed(p, seed))
     setup_s = time.perf_counter() - t0  # mesh + condensation (or loading them) + initial factorisation
     t1 = time.perf_counter()
-    snap_u, snap_label = snapshot_grid(p, record, u_max)
-    st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=prominence,
-              n_updates=n_up, check_every=check, refactor_every=refactor_every,
-              stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u)
-    affine(st.z, op.cidx, op.cval, op.cp, st.wa, st.wb)
-    F0, slope0, n0 = friction(spr.att, spr.site, op.X, st.wa, st.wb, p.d, p.k, 0.0)
-    seed_rng(trajectory_seed(p, seed))
-    loop = run_exact if engine == "exact" else run_stepped
     with one_blas_thread():  # one trajectory, one core: BLAS threads only fight over tiny products
-        stop_reason = _drive(loop, p, u_max, progress, st)
+        stop_reason = drive(st, progress=progress, max_events=MAX_EVENTS)
     sti, stv = st.sti, st.stv
     return Trajectory.from_record(
         st.evf, st.evi, int(sti[L.I_NEV]), snap_u, snap_label, st.snap, int(sti[L.I_SNAP]),
         params=p, engine=engine, seed=int(seed), dt=dt, u_max=u_max, u_end=float(stv[L.S_U]),
-        F0=float(F0), slope0=float(slope0), n0=int(n0), u_phase4=float(stv[L.S_UP4]), n_original=int(spr.orig.sum()),
+        F0=st.F0, slope0=st.slope0, n0=st.n0, u_phase4=float(stv[L.S_UP4]), n_original=int(st.spr.orig.sum()),
         drift=float(stv[L.S_DRIFT]) if sti[L.I_NCHK] else float("nan"),
         n_refactor=int(sti[L.I_NREF]), setup_s=setup_s, wall_s=time.perf_counter() - t1, stop_reason=stop_reason,
     )
+
+
+def operator_for(p: Params, engine: str, store: str, u_max: float):
+    """The operator of a run given no operator: the one of ``store``, or for ``"auto"`` of the cost
+    model's choice for one trajectory of ``p`` to ``u_max`` (the one place simulate decides)."""
+    return operator_of(p, choose(p, engine, "auto", u_max=u_max).store if store == "auto" else store)
 
 
 def _simulate_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progress, prominence) -> Trajectory:
@@ -193,66 +189,9 @@ def _simulate_naive(p: Params, dt, seed, u_max, record, stop_after_peaks, progre
     )
 
 
-def _pause_points(stepped: bool, u_max: float, du: float) -> list[float]:
-    """The u values at which the compiled loop returns to Python (progress, buffers).
-
-    The loop always pauses at the same points (progress or not), so a trajectory never depends on
-    whether a progress bar was shown; stepped pauses on whole steps."""
-    if stepped:
-        spc = max(1, math.ceil(u_max / N_CHUNKS / du))
-        stops = [min((c * spc) * du, u_max) for c in range(1, math.ceil(u_max / (spc * du)) + 1)]
-    else:
-        stops = [u_max * c / N_CHUNKS for c in range(1, N_CHUNKS + 1)]
-    stops[-1] = u_max
-    return stops
-
-
-def _drive(loop, p: Params, u_max: float, progress, st: EngineState) -> str:
-    """Call the compiled loop in chunks of u (progress) and grow the buffers of ``st`` when they fill.
-    Returns the stop reason; ``st`` holds the (possibly regrown) record."""
-    stops = _pause_points(loop is run_stepped, u_max, st.cst[L.C_V] * st.cst[L.C_DT])
-    sti, stv = st.sti, st.stv
-    for u_stop in stops:
-        while True:
-            status = loop(u_stop, *st.args())
-            if status == L.ST_FULL:
-                if sti[L.I_NEV] >= MAX_EVENTS:
-                    raise ModelStateError(
-                        f"event budget: {sti[L.I_NEV]:.3g} events recorded by u = {stv[L.S_U]:.6g} nm of u_max = "
-                        f"{u_max:g} nm (limit {MAX_EVENTS:.0e}; k_on0 = {p.k_on0:g} /s, V = {p.V:g} nm/s)"
-                    )
-                st.grow_events()
-            elif status == L.ST_POOL:
-                st.grow_pool()
-            elif status == L.ST_SINGULAR:
-                _raise_singular(p, st)
-            elif status == L.ST_PEAKS:
-                return "peaks"
-            else:
-                break
-        if progress is not None:
-            progress(u_stop / u_max)
-        if u_stop >= u_max:
-            break
-    return "u_max"
-
-
-def _raise_singular(p: Params, st: EngineState):
-    u = st.stv[L.S_U]
-    if st.sti[L.I_WHY] == L.WHY_ROLLER:
-        raise ModelStateError(
-            f"state not solvable: grip={p.grip} with no spring attached (the body is free to move "
-            f"vertically once the last spring breaks at u = {u:.6g} nm); use grip=clamped"
-        )
-    raise ModelStateError(
-        f"state not solvable: the interface system became numerically singular at u = {u:.6g} nm "
-        f"(springs k = {p.k:g} pN/nm far stiffer than the body, E b = {p.E:g} pN/nm)"
-    )
-
-
 def simulate_batch(p: Params, seeds, operator: Operator | None = None, **kw) -> list[Trajectory]:
     """Trajectories ``seeds`` of point p, sharing one operator; trajectory i is the same in any batch."""
-    if operator is None:
-        operator = store_for(p, kw.get("engine", "exact"), kw.get("solver", "auto"), None)[0]
-    op = operator
-    return [simulate(p, seed=int(i), operator=op, **kw) for i in seeds]
+    if operator is None and kw.get("engine", "exact") != "naive":
+        u_max = 1.4 * p.L if kw.get("u_max") is None else float(kw["u_max"])
+        operator = operator_for(p, kw.get("engine", "exact"), kw.pop("store", "auto"), u_max)
+    return [simulate(p, seed=int(i), operator=operator, **kw) for i in seeds]

@@ -30,7 +30,7 @@ def batch_spec(scene, point, trajs, engine, run):
         "record": run["record"],
         "prominence": config["analysis"]["prominence"],
         # banded points only: a dense point's spec stays the former one, so nothing of it reruns
-        **({"solver": point.solver} if point.solver != "dense" else {}),
+        **({"solver": point.store} if point.store != "dense" else {}),
     }
 
 

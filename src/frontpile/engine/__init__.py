@@ -1,16 +1,20 @@
 """The compiled engines (numba): ``exact`` (event-driven, continuous u) and ``stepped`` (fixed dt).
 
-Module map (each module one idea; nothing here is imported by this ``__init__``, so
-``frontpile.engine.layout`` can be read without compiling anything):
+The seam (``__all__``): :func:`prepare` sets up a state of a run on an operator's store, :func:`drive`
+runs it (:mod:`frontpile.engine.run`); :func:`frontpile.simulate.simulate`, the tests and the
+benchmarks set up and drive the engine through these two names only.  They load on first use, so
+importing this package (for :data:`ENGINES`, or ``frontpile.engine.layout``) compiles nothing.
 
+Module map (each module one idea):
+
+``run``       the seam: prepare a state, drive it (pause points, buffer growth, stop reasons)
 ``layout``    names of every slot, record / pool / snapshot column, marker and size (pure Python)
 ``jit``       ``njit`` for every compiled module, and numba's optimisation level, set once (-O2)
 ``pack``      the one set-up of the state arrays, shared by exact, stepped and naive
-``blas``      BLAS / LAPACK symbols callable from numba (dsyrk, Cholesky inverse), interpreted stand-ins
-``terms``     the Sherman-Morrison terms both stores keep: append, right-hand side, drift, residual
-``inverse``   the dense store: the inverse's rows, fold, rebuild, refinement, compliance reads
-``banded``    the banded store: band factor solves, rebuild, refinement, compliance solves
-``store``     the one interface to the stores (dispatch on the state's flag) and the keep-accurate schedule
+``store/``    the store of K_A^-1, one folder: its interface (dispatch on the state's flag) and the
+              keep-accurate schedule (``__init__``), the terms both stores keep (``terms``), the dense
+              store (``dense``), the banded store (``banded``), the first inverse or factor
+              (``initial``), the BLAS / LAPACK symbols callable from numba (``blas``, ``band_lapack``)
 ``state_of_u`` the state as a function of u: spring extensions, friction, reaction, dU matrix
 ``naive``     the full-FE reference engine (pure Python, a sparse solve per state; the kernels' decisions)
 ``kinetics``  the attachment law and the breaking laws (the only place they are written)
@@ -31,3 +35,13 @@ clean clone much longer (tests/test_engine.py checks that each function has one 
 
 #: the engines :func:`frontpile.simulate.simulate` runs (the command line's ``--engine`` choices)
 ENGINES = ("exact", "stepped", "naive")
+
+__all__ = ["ENGINES", "prepare", "drive", "events_of"]
+
+
+def __getattr__(name):  # the seam loads on first use (PEP 562)
+    if name in ("prepare", "drive", "events_of"):
+        from . import run
+
+        return getattr(run, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -3,9 +3,8 @@
 :func:`springs` builds the spring bookkeeping every engine shares (``exact``, ``stepped`` and the
 pure-Python ``naive``), :func:`constants` the constant and running-state arrays, and :func:`pack`
 adds the store of K_A^-1 (dense inverse or band factor, :mod:`frontpile.engine.store`) and the buffers
-of the compiled loops.  A run from an
-arbitrary attached set (tests) passes ``att``, ``site``, ``u0`` and ``P0``; :func:`frontpile.simulate.simulate`
-starts with every existing spring on its own site at u = 0.
+of the compiled loops.  Runs are set up
+through :func:`frontpile.engine.prepare` (the engine's seam), which calls these.
 """
 
 from __future__ import annotations
@@ -106,10 +105,11 @@ class EngineState:
     """Every array the compiled loops read and write; :meth:`args` groups them as the loops take them.
 
     Groups (tuples, in this order inside each):
-    ``opr`` = (Sc, rb, tu, cidx, cval, cp, X): the operator (condensed Sc, or the strip's band), never written;
+    ``opr`` = (system, rb, tu, cidx, cval, cp, X): the operator (its ``system``: the condensed Sc, or
+    the strip's band), never written;
     ``spr`` = (exists, att, site, occ, orig, broken): spring bookkeeping;
-    ``inv`` = (P0, Xs, gam, z, r, xbuf): the store (its base P0: the inverse or the band factor; its
-    terms Xs, gam) and the solution u_b = z0 + z1 u;
+    ``inv`` = (base, Xs, gam, z, r, xbuf): the store (its base: the dense inverse or the band factor;
+    its terms Xs, gam) and the solution u_b = z0 + z1 u;
     ``aff`` = (wa, wb): spring-point displacements w = wa + wb u;
     ``rec`` = (evf, evi, snap_u, snap): event record and snapshots;
     ``pool`` = (pool_f, pool_i): the exact engine's candidates.
@@ -117,7 +117,7 @@ class EngineState:
 
     opr: tuple
     spr: Springs
-    P0: np.ndarray
+    base: np.ndarray
     Xs: np.ndarray
     gam: np.ndarray
     z: np.ndarray
@@ -135,12 +135,27 @@ class EngineState:
     snap: np.ndarray
     pool_f: np.ndarray
     pool_i: np.ndarray
+    # the run around the arrays (set by frontpile.engine.prepare, read by frontpile.engine.drive)
+    params: Params | None = None
+    engine: str = "exact"
+    u_max: float = math.nan
+    pauses: tuple = ()  # the u values at which the compiled loop returns to Python
+    rng_seed: int | None = None  # seeds the compiled generator on the first drive
+    chunks: int = 0  # calls of the compiled loop so far
+    F0: float = math.nan  # friction, its slope dF/du and the attached springs at the start
+    slope0: float = math.nan
+    n0: int = 0
+
+    @property
+    def store(self) -> str:
+        """The store of K_A^-1 this state runs on ("dense" or "banded")."""
+        return store.NAMES[int(self.flg[L.F_STORE])]
 
     def args(self) -> tuple:
         """(opr, spr, inv, aff, cst, flg, stv, sti, rec, pool) for the loops."""
         s = self.spr
         return (self.opr, (s.exists, s.att, s.site, s.occ, s.orig, s.broken),
-                (self.P0, self.Xs, self.gam, self.z, self.r, self.xbuf), (self.wa, self.wb),
+                (self.base, self.Xs, self.gam, self.z, self.r, self.xbuf), (self.wa, self.wb),
                 self.cst, self.flg, self.stv, self.sti, (self.evf, self.evi, self.snap_u, self.snap),
                 (self.pool_f, self.pool_i))
 
@@ -153,37 +168,36 @@ class EngineState:
         self.pool_i = np.concatenate([self.pool_i, np.zeros_like(self.pool_i)])
 
 
-def pack(p: Params, op, P0: np.ndarray, spr: Springs, *, u_max: float, dt, prominence: float, n_updates: int,
+def pack(p: Params, op, base: np.ndarray, spr: Springs, *, u_max: float, dt, prominence: float, n_updates: int,
          check_every: int, refactor_every: int, stop_after_peaks: int = 0, snap_u=None, u0: float = 0.0
          ) -> EngineState:
-    """The state of a compiled run of p on operator op from the attached set ``spr`` at u0, inverse P0.
+    """The state of a compiled run of p on operator op from the attached set ``spr`` at u0, on the
+    store ``op.store`` whose first base is ``base`` (used in place).
 
-    ``P0`` (the inverse of K_A for ``spr.att``; for a banded operator, see
-    :mod:`frontpile.operators.band`, the band Cholesky factor of K_A) is used in place; ``snap_u`` the
-    snapshot grid.
+    ``base`` is the inverse of K_A for ``spr.att`` (dense store), or the band Cholesky factor of K_A
+    (banded store, see :mod:`frontpile.operators.band`); ``snap_u`` the snapshot grid.
     """
     N = p.n_springs
-    n = op.n_b
+    n = op.n_unknowns
     Xs = np.zeros((n_updates, n))
     gam = np.zeros(n_updates)
     r = op.rhs(spr.att, spr.site, p.k, p.d)
-    kind = store.kind_of(op)  # banded: P0 is the band Cholesky factor
-    base = store.module(kind)
-    z = base.initial_solution(P0, r)
-    scn = base.norm_bound(op.Sc, p.k)  # |K_A|_inf bound
+    mod = store.module(op.store)
+    z = mod.initial_solution(base, r)
+    scn = mod.norm_bound(op.system, p.k)  # |K_A|_inf bound
     xbuf = np.zeros((2, n))
     wa = np.zeros((N, 2))
     wb = np.zeros((N, 2))
     cst, flg, stv, sti = constants(p, spr, u_max=u_max, dt=dt, prominence=prominence,
                                    stop_after_peaks=stop_after_peaks, refactor_every=refactor_every,
                                    check_every=check_every, scn=scn, u0=u0)
-    flg[L.F_STORE] = store.CODES[kind]
+    flg[L.F_STORE] = store.CODES[op.store]
     snap_u = np.zeros(0) if snap_u is None else snap_u
     snap = np.zeros((len(snap_u), N, L.N_SNAP))
     cap = event_capacity(N)
     pool_n = pool_capacity(N, spr.off)
     return EngineState(
-        opr=(op.Sc, op.rb, op.tu, op.cidx, op.cval, op.cp, op.X), spr=spr, P0=P0, Xs=Xs, gam=gam, z=z, r=r,
+        opr=(op.system, op.rb, op.tu, op.cidx, op.cval, op.cp, op.X), spr=spr, base=base, Xs=Xs, gam=gam, z=z, r=r,
         xbuf=xbuf, wa=wa, wb=wb, cst=cst, flg=flg, stv=stv, sti=sti,
         evf=np.zeros((cap, L.N_EVF)), evi=np.zeros((cap, L.N_EVI), np.int64), snap_u=snap_u, snap=snap,
         pool_f=np.zeros((pool_n, L.N_PF)), pool_i=np.zeros((pool_n, L.N_PI), np.int64),

@@ -11,7 +11,8 @@ factor takes n w memory and n w^2 / 2 flops (:mod:`frontpile.engine.store.banded
 Band storage, lower: ``band[j, t] = K[j + t, j]`` for t = 0..w (row j of the array is column j of the
 lower triangle; entries past the end are zero), C order, so a column of the factor is contiguous.
 
-The fields mirror :class:`frontpile.operators.condensed.Operator` with ``b`` = every free DOF, so the engine's
+The fields mirror :class:`frontpile.operators.condensed.Operator` with ``b`` = every free DOF (``system``
+and ``n_unknowns`` name the matrix and the size the engine's store takes from either), so the engine's
 spring bookkeeping (``cidx``, ``cval``, ``cp``, ``rhs``) and the grip reaction
 ``F = tu u - rb . u_f + ...`` are the same code: ``rb = -K_fp g`` is replaced by the exactly equal
 ``K_ff t`` (``t`` = 1 on the free x DOFs; a rigid x-translation loads nothing) and ``tu = rb . t``,
@@ -23,7 +24,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
 
@@ -38,35 +39,48 @@ __all__ = ["BandOperator", "build_band_operator", "load_band_operator", "band_wi
 
 #: format of a saved band operator (``store = "banded"`` in the file tells it from a dense one)
 BAND_FORMAT_VERSION = 1
-_FIELDS = ("Sc", "rb", "cidx", "cval", "cp", "X", "b_dofs")
+#: field -> its key in the file (the band and the free DOFs are stored under the dense file's keys
+#: ``Sc`` and ``b_dofs``, so a file is read the same way whatever the field names)
+_FILE_KEYS = {"band": "Sc", "rb": "rb", "cidx": "cidx", "cval": "cval", "cp": "cp", "X": "X", "free_dofs": "b_dofs"}
 
 
 @dataclasses.dataclass
 class BandOperator:
     """The free-DOF stiffness in lower band storage and the spring coupling (see the module doc)."""
 
+    #: the store this operator is built for (:mod:`frontpile.engine.store.banded`); the one place it is read from
+    store: ClassVar[str] = "banded"
     key: str
-    Sc: np.ndarray  # (n_f, w + 1) lower band of K_ff (named Sc: the engine's operator slot)
+    band: np.ndarray  # (n_f, w + 1) lower band of K_ff
     rb: np.ndarray  # (n_f,) load per unit grip displacement, K_ff t
     tu: float  # grip self-stiffness t . K_ff t
     cidx: np.ndarray  # (N, 2, nc) int64 index into the free DOFs, -1 = unused
     cval: np.ndarray  # (N, 2, nc)
     cp: np.ndarray  # (N, 2) prescribed part of the spring displacement per unit u
     X: np.ndarray  # (N,) spring positions
-    b_dofs: np.ndarray  # global DOF of each free DOF
+    free_dofs: np.ndarray  # global DOF of each free DOF
     n_dof: int
     setup_s: float = 0.0
-    banded: bool = True
 
     @property
-    def n_b(self) -> int:
-        """Unknowns of the system (every free DOF)."""
-        return self.Sc.shape[0]
+    def n_f(self) -> int:
+        """Free DOFs (the unknowns of the system)."""
+        return self.band.shape[0]
 
     @property
     def w(self) -> int:
         """Half-bandwidth of the stored band."""
-        return self.Sc.shape[1] - 1
+        return self.band.shape[1] - 1
+
+    @property
+    def system(self) -> np.ndarray:
+        """The matrix the engine's store works on (``opr[0]``): here the band of K_ff."""
+        return self.band
+
+    @property
+    def n_unknowns(self) -> int:
+        """Unknowns of the engine's system: here every free DOF."""
+        return self.band.shape[0]
 
     rhs = Operator.rhs  # the same right-hand side with b = the free DOFs
 
@@ -77,7 +91,7 @@ class BandOperator:
 
         with atomic_path(path, suffix=".npz") as tmp:
             np.savez(tmp, store="banded", format_version=BAND_FORMAT_VERSION, key=self.key, tu=self.tu,
-                     n_dof=self.n_dof, setup_s=self.setup_s, **{f: getattr(self, f) for f in _FIELDS})
+                     n_dof=self.n_dof, setup_s=self.setup_s, **{key: getattr(self, f) for f, key in _FILE_KEYS.items()})
 
 
 def load_band_operator(path, params: Params | None = None) -> BandOperator:
@@ -90,7 +104,7 @@ def load_band_operator(path, params: Params | None = None) -> BandOperator:
         if version != BAND_FORMAT_VERSION:
             raise ValueError(f"operator file {path}: band format version {version}, expected {BAND_FORMAT_VERSION}")
         op = BandOperator(key=str(z["key"]), tu=float(z["tu"]), n_dof=int(z["n_dof"]), setup_s=float(z["setup_s"]),
-                          **{f: z[f] for f in _FIELDS})
+                          **{f: z[key] for f, key in _FILE_KEYS.items()})
     if params is not None and op.key != geometry_key(params):
         raise ValueError(f"operator file {path} was built for another geometry (key {op.key}, "
                          f"expected {geometry_key(params)})")
@@ -133,7 +147,7 @@ def _translation_load(K_ff: sp.csr_matrix, xfree: np.ndarray):
 
 
 def band_shape(p: Params) -> tuple[int, int, int]:
-    """(n_b, interface columns, w) of :func:`build_band_operator`'s system for ``p``, from the mesh and
+    """(n_f, interface columns, w) of :func:`build_band_operator`'s system for ``p``, from the mesh and
     the couplings alone (no assembly, no scipy.sparse): the unknowns, the free DOFs the springs touch,
     and the half-bandwidth (every element's DOF span and every spring's coupling span on the free
     DOFs, as :func:`band_width` reads them off the assembled matrix)."""
@@ -177,5 +191,5 @@ def build_band_operator(p: Params) -> BandOperator:
     w = band_width(K_ff, cidx)
     band = band_from_sparse(K_ff, w)
     rb, tu = _translation_load(K_ff, np.flatnonzero(free % 2 == 0))
-    return BandOperator(key=geometry_key(p), Sc=band, rb=rb, tu=tu, cidx=cidx, cval=cval, cp=cp, X=X,
-                        b_dofs=free, n_dof=mesh.n_dof, setup_s=time.perf_counter() - t0)
+    return BandOperator(key=geometry_key(p), band=band, rb=rb, tu=tu, cidx=cidx, cval=cval, cp=cp, X=X,
+                        free_dofs=free, n_dof=mesh.n_dof, setup_s=time.perf_counter() - t0)

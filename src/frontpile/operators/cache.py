@@ -1,6 +1,6 @@
-"""A run's store of K_A^-1: its operator (built once, cached) and its batch sizes.
+"""The operator cache (a run's operator, built once) and the store's batch sizes.
 
-The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.cost_model` picks):
+The exact engine keeps K_A^-1 in one of two stores (:mod:`frontpile.operators.cost_model` picks, once per run):
 ``dense``, the inverse of the condensed system (:mod:`frontpile.operators.condensed`, updated by
 :mod:`frontpile.engine.store.dense`), or ``banded``, the band Cholesky factor of the whole strip
 (:mod:`frontpile.operators.band`, updated by :mod:`frontpile.engine.store.banded`); its first inverse or
@@ -10,11 +10,10 @@ factor is :mod:`frontpile.engine.store.initial`'s.  A condensed operator is save
 
 from __future__ import annotations
 
-from ..params import ParameterError, Params, geometry_key
+from ..params import Params, geometry_key
 from .condensed import Operator, build_operator, cache_file, default_cache_dir, load_operator
-from .cost_model import choose_solver
 
-__all__ = ["default_cache_dir", "cache_file", "get_operator", "band_operator", "store_for", "LARGE_N", "default_n_updates",
+__all__ = ["default_cache_dir", "cache_file", "get_operator", "band_operator", "operator_of", "LARGE_N", "default_n_updates",
            "default_band_updates", "default_check_every"]
 
 
@@ -55,18 +54,12 @@ def band_operator(p: Params):
     return op
 
 
-def store_for(p: Params, engine: str, solver: str, operator):
-    """(operator, 'dense' | 'banded') for the run: a given operator decides under solver='auto'."""
-    if operator is not None:
-        kind = "banded" if getattr(operator, "banded", False) else "dense"
-        if solver == "auto":
-            choose_solver(p, engine, kind)  # refuses a banded operator where banded cannot run
-            return operator, kind
-        if choose_solver(p, engine, solver) != kind:
-            raise ParameterError(f"solver={solver}: the operator given is a {kind} one")
-        return operator, kind
-    kind = choose_solver(p, engine, solver)
-    return (band_operator(p) if kind == "banded" else get_operator(p)), kind
+def operator_of(p: Params, store: str):
+    """The operator of ``p``'s geometry for a decided ``store`` ("dense": the condensed one, from the
+    cache; "banded": the band one)."""
+    if store not in ("dense", "banded"):
+        raise ValueError(f"store: expected dense or banded (a decided store), got {store!r}")
+    return band_operator(p) if store == "banded" else get_operator(p)
 
 
 # ----------------------------------------------------------------------------- batch sizes

@@ -32,6 +32,7 @@ import math
 import os
 import time
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 
@@ -47,6 +48,10 @@ FORMAT_VERSION = 2
 
 @dataclasses.dataclass
 class Operator:
+    """The condensed stiffness on the interface DOFs b and the spring coupling: the dense store's operator."""
+
+    #: the store this operator is built for (:mod:`frontpile.engine.store.dense`); the one place it is read from
+    store: ClassVar[str] = "dense"
     key: str
     Sc: np.ndarray  # (n_b, n_b) condensed stiffness
     rb: np.ndarray  # (n_b,) load per unit grip displacement
@@ -61,12 +66,23 @@ class Operator:
 
     @property
     def n_b(self) -> int:
+        """Interface DOFs."""
+        return self.Sc.shape[0]
+
+    @property
+    def system(self) -> np.ndarray:
+        """The matrix the engine's store works on (``opr[0]``): here the condensed Sc."""
+        return self.Sc
+
+    @property
+    def n_unknowns(self) -> int:
+        """Unknowns of the engine's system (the rows of u_b): here the interface DOFs."""
         return self.Sc.shape[0]
 
     def rhs(self, att: np.ndarray, site: np.ndarray, k: float, d: float) -> np.ndarray:
-        """Right-hand side (2, n_b) of K_A u_b = r0 + r1 u for the attached set ``att`` on ``site``:
-        r0 = -k sum_A C_x^T (X_i - s_j), r1 = rb - k sum_A C_x^T cp_x."""
-        r = np.zeros((2, self.n_b))
+        """Right-hand side (2, n) of K_A u_b = r0 + r1 u (n unknowns) for the attached set ``att`` on
+        ``site``: r0 = -k sum_A C_x^T (X_i - s_j), r1 = rb - k sum_A C_x^T cp_x."""
+        r = np.zeros((2, self.n_unknowns))
         r[1] = self.rb
         ii = np.flatnonzero(att)
         ci, cv = self.cidx[ii, 0], self.cval[ii, 0]

@@ -36,11 +36,13 @@ import os
 
 from ..params import ParameterError, Params
 
-__all__ = ["SOLVERS", "STAGES", "Choice", "choose", "choose_solver", "banded_refusal", "predicted_cost",
+__all__ = ["STORE_REQUESTS", "STAGES", "Choice", "choose", "choose_store", "banded_refusal", "predicted_cost",
            "predicted_memory_mb", "system_shape", "expected_events", "job_setup_seconds", "job_seconds",
            "job_runtime_minutes", "operator_runtime_minutes"]
 
-SOLVERS = ("auto", "dense", "banded")
+#: what a run may ask for: a store, or ``auto`` (the users' config key ``solver`` and the command line's
+#: ``--solver`` take these values; docs/simulator.md)
+STORE_REQUESTS = ("auto", "dense", "banded")
 #: the workflow's jobs whose memory :func:`predicted_memory_mb` predicts
 STAGES = ("operator", "simulate")
 
@@ -274,23 +276,24 @@ def _breakdown(p: Params, store: str, u_max: float, n_traj: int, n_jobs: int, ca
     return " + ".join(parts) + f" + {traj}{ev:,.0f} events x {per * 1e3:.3g} ms"
 
 
-def choose(p: Params, engine: str, solver: str, u_max: float | None = None, n_traj: int = 1,
+def choose(p: Params, engine: str, request: str, u_max: float | None = None, n_traj: int = 1,
            n_jobs: int = 1, cached: bool | None = None) -> Choice:
-    """The store ("dense" or "banded") that runs ``p`` on ``engine`` for the requested ``solver``, and why.
+    """The store ("dense" or "banded") that runs ``p`` on ``engine`` for ``request`` ("auto", "dense" or
+    "banded"), and why.
 
     ``auto`` compares the whole predicted cost of the run: ``n_traj`` trajectories up to ``u_max`` nm
     (default 1.4 L) in ``n_jobs`` jobs, each store's operator built once, except a ``cached`` dense
     operator (None: look in the operator cache, :func:`frontpile.operators.cache.get_operator`'s), which saves
     the condensation but not the initial inverse nor the dense store's memory.  The dense store is
     refused when its memory would exceed :func:`available_bytes`."""
-    if solver not in SOLVERS:
-        raise ParameterError(f"solver: expected one of {', '.join(SOLVERS)}, got {solver!r}")
+    if request not in STORE_REQUESTS:
+        raise ParameterError(f"solver: expected one of {', '.join(STORE_REQUESTS)}, got {request!r}")
     why = banded_refusal(p, engine)
-    if solver == "banded":
+    if request == "banded":
         if why is not None:
             raise ParameterError(f"solver=banded: {why}")
         return Choice("banded", "solver=banded requested")
-    if solver == "dense":
+    if request == "dense":
         return Choice("dense", "solver=dense requested")
     if why is not None:
         return Choice("dense", f"auto: the banded store cannot run it ({why})")
@@ -318,10 +321,10 @@ def choose(p: Params, engine: str, solver: str, u_max: float | None = None, n_tr
     return Choice(store, reason, dense_s=d, banded_s=b)
 
 
-def choose_solver(p: Params, engine: str, solver: str, **run) -> str:
-    """The store ("dense" or "banded") that runs ``p`` on ``engine`` for the requested ``solver``
+def choose_store(p: Params, engine: str, request: str, **run) -> str:
+    """The store ("dense" or "banded") that runs ``p`` on ``engine`` for ``request``
     (:func:`choose`, whose keyword arguments describe the run)."""
-    return choose(p, engine, solver, **run).store
+    return choose(p, engine, request, **run).store
 
 
 def dense_operator_cached(p: Params) -> bool:
@@ -355,21 +358,19 @@ def operator_runtime_minutes(p: Params, store: str, attempt: int = 1) -> int:
     return _runtime_minutes(JOB_START_S + operator_seconds(p, store), attempt)
 
 
-def predicted_memory_mb(p: Params, solver: str, stage: str = "simulate") -> int:
-    """Memory (MB) to request for a workflow job of ``p`` run on the ``solver`` store ("dense" or
-    "banded"; "auto" is resolved for the exact engine): ``stage`` "operator" (building the operator
-    file of that store) or "simulate" (a batch of trajectories).  From the measured peaks above:
-    MEM_MARGIN x (MEM_BASE_MB + the store's bytes), at least MEM_FLOOR_MB; monotone in L and H."""
+def predicted_memory_mb(p: Params, store: str, stage: str = "simulate") -> int:
+    """Memory (MB) to request for a workflow job of ``p`` run on ``store`` ("dense" or "banded", the
+    plan's decision): ``stage`` "operator" (building the operator file of that store) or "simulate" (a
+    batch of trajectories).  From the measured peaks above: MEM_MARGIN x (MEM_BASE_MB + the store's
+    bytes), at least MEM_FLOOR_MB; monotone in L and H."""
     if stage not in STAGES:
         raise ValueError(f"stage: expected one of {', '.join(STAGES)}, got {stage!r}")
-    if solver == "auto":
-        solver = choose_solver(p, "exact", "auto")
-    if solver not in ("dense", "banded"):
-        raise ValueError(f"solver: expected dense, banded or auto, got {solver!r}")
+    if store not in ("dense", "banded"):
+        raise ValueError(f"store: expected dense or banded (a decided store), got {store!r}")
     n_b, n_f, w = system_shape(p)
-    store = DENSE_BYTES_PER_NB2 * n_b * n_b if solver == "dense" else BAND_BYTES_PER_NW * n_f * (w + 1)
-    mb = max(float(MEM_FLOOR_MB), MEM_MARGIN * (MEM_BASE_MB + store / 1e6))
-    if stage == "operator" and solver == "dense":
+    held = DENSE_BYTES_PER_NB2 * n_b * n_b if store == "dense" else BAND_BYTES_PER_NW * n_f * (w + 1)
+    mb = max(float(MEM_FLOOR_MB), MEM_MARGIN * (MEM_BASE_MB + held / 1e6))
+    if stage == "operator" and store == "dense":
         nodes = (p.L / p.d * p.refine + 1) * (p.H / p.d * p.refine + 1)
         mb = max(mb, MEM_MESH_MB + MEM_MB_PER_NODE * nodes)
     return int(math.ceil(mb))

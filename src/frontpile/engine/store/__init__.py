@@ -26,22 +26,18 @@ from ..layout import C_SCN, F_CHECK, F_REFACT, F_STORE, I_NRES, I_SINCE, S_ERR, 
 from . import banded, dense
 from .terms import ERR_REFACTOR, REFINE_STEPS, RES_TOL, backward_error, zero_where_unloaded
 
-#: the store modules by the name a run gives (``solver``) and by their layout code
+#: the store modules by their name (an operator's ``store``) and by their layout code
 MODULES = {"dense": dense, "banded": banded}
 CODES = {"dense": STORE_DENSE, "banded": STORE_BANDED}
+NAMES = {code: name for name, code in CODES.items()}
 
 
-def kind_of(operator) -> str:
-    """The store an operator is built for: "banded" for a band operator, else "dense"."""
-    return "banded" if getattr(operator, "banded", False) else "dense"
-
-
-def module(kind: str):
-    """The store module of a resolved store name ("dense" or "banded")."""
+def module(name: str):
+    """The store module of a store name ("dense" or "banded")."""
     try:
-        return MODULES[kind]
+        return MODULES[name]
     except KeyError:
-        raise ValueError(f"store: unknown store {kind!r} (known: {', '.join(MODULES)})") from None
+        raise ValueError(f"store: unknown store {name!r} (known: {', '.join(MODULES)})") from None
 
 
 @njit(cache=True, inline="always")

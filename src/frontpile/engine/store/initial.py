@@ -11,7 +11,7 @@ from ...params import ModelStateError, Params
 from .blas import spd_inverse
 from .dense import system_matrix
 
-__all__ = ["initial_inverse", "initial_factor"]
+__all__ = ["initial_base", "initial_inverse", "initial_factor"]
 
 _P_CACHE: dict = {}
 
@@ -46,10 +46,15 @@ def initial_factor(op, p: Params, exists: np.ndarray) -> np.ndarray:
     from .banded import system_matrix as band_system
 
     _no_spring(p, exists)
-    A = band_system(op.Sc, op.cidx, op.cval, exists, p.k)
+    A = band_system(op.band, op.cidx, op.cval, exists, p.k)
     if not pbtrf(A):
         raise ModelStateError(
             "state not solvable: the strip system is singular at u = 0 "
             f"(grip={p.grip}, {int(exists.sum())} springs attached)"
         )
     return A
+
+
+def initial_base(op, p: Params, attached: np.ndarray) -> np.ndarray:
+    """The first base of the store ``op`` is built for, with the springs ``attached`` on their own sites."""
+    return initial_factor(op, p, attached) if op.store == "banded" else initial_inverse(op, p, attached)
