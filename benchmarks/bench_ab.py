@@ -33,21 +33,23 @@ CASES = {
     "N501_bell": ({"L": 5000.0, "H": 100.0, "breaking": "bell", "k_on0": 3.0, "k_off0": 1.0}, {"u_max": 1500.0}),
     "N1001_thin": ({"L": 10000.0, "H": 100.0}, {"u_max": 3000.0}),  # N = 1001: the fold's sizes
     "N1001_thick": ({"L": 10000.0, "H": 1000.0}, {"u_max": 3000.0}),
-    "N2001_thin": ({"L": 20000.0, "H": 100.0}, {"u_max": 1500.0, "solver": "dense"}),  # n = 4000
-    "banded_thin": ({"L": 1500.0, "H": 100.0}, {"solver": "banded"}),  # the banded store at the thin default
+    "N2001_thin": ({"L": 20000.0, "H": 100.0}, {"u_max": 1500.0, "store": "dense"}),  # n = 4000
+    "banded_thin": ({"L": 1500.0, "H": 100.0}, {"store": "banded"}),  # the banded store at the thin default
 }
 
 WORKER = r"""
-import json, sys, time
+import inspect, json, sys, time
 from frontpile import make_params
 try:
     from frontpile.operators.cache import get_operator
-except ImportError:  # a tree from before frontpile.operators
-    from frontpile.operator import get_operator
+except ImportError:  # a tree from before the operator cache had its name
+    from frontpile.operators.store import get_operator
 from frontpile.simulate import simulate
 over, kw = json.loads(sys.argv[1])
 p = make_params(over)
-op = None if kw.get("solver") == "banded" else get_operator(p)  # banded: simulate builds its band
+op = None if kw.get("store") == "banded" else get_operator(p)  # banded: simulate builds its band
+if "store" not in inspect.signature(simulate).parameters:  # a tree whose simulate calls it solver
+    kw = {("solver" if k == "store" else k): v for k, v in kw.items()}
 simulate(p, seed=0, operator=op, u_max=5 * p.d)  # compile, factorise
 print(json.dumps({"ready": True}), flush=True)
 for line in sys.stdin:

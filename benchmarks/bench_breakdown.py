@@ -7,7 +7,7 @@ on that state, many times over, by compiled repeat loops (min of three): the fol
 the column assembly (both columns of a spring, at the store's mean fill), the next-break search and
 horizon, the attachment pool, the break pool (Bell), the thinning draw, the residual check, the
 bookkeeping of an event (spring displacements, friction, reaction, most loaded spring) and one
-return to Python (a chunk of ``_drive``).  Each is multiplied by how often a trajectory runs it per
+return to Python (a chunk of :func:`frontpile.engine.drive`).  Each is multiplied by how often a trajectory runs it per
 event; what the trajectory took beyond their sum is "rest" (the loop's own work, the rest of an
 update, records, snapshots, cache effects).  The fold's rate is set against this core's dsyrk
 (scipy.linalg.blas, Fortran-ordered, one thread) on the same sizes.
@@ -199,50 +199,24 @@ def _per_call(fn, args, target_s=0.05):
 
 
 def trajectory_state(p, engine, u_max):
-    """Run one trajectory the way simulate does, keep its state: (state, CPU s, chunks called)."""
+    """Run one trajectory the way simulate does (the engine's seam), keep its state: (state, CPU s,
+    chunks called)."""
     from threadpoolctl import threadpool_limits
 
     from frontpile import simulate as S
-    from frontpile.engine import layout as L
-    from frontpile.engine.pack import pack, springs
-    from frontpile.engine.stepped import seed_rng
-    from frontpile.engine.store.initial import initial_inverse
-    from frontpile.operators.cache import default_check_every, default_n_updates, get_operator
+    from frontpile.engine import drive, prepare
+    from frontpile.operators.cache import get_operator
 
     op = get_operator(p)
-    spr = springs(p, u_max)
-    P0 = initial_inverse(op, p, spr.exists)
     dt = None if engine == "exact" else S.default_dt(p)
     snap_u, _ = S.snapshot_grid(p, S.Record(), u_max)
-    st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=default_n_updates(op.n_b),
-              check_every=default_check_every(op.n_b), refactor_every=20000, snap_u=snap_u)
-    seed_rng(S.trajectory_seed(p, 0))
-    loop = S.run_exact if engine == "exact" else S.run_stepped
-    calls = [0]
-
-    def counted(*a):
-        calls[0] += 1
-        return loop(*a)
-
-    counted.__name__ = loop.__name__
+    st = prepare(p, op, engine=engine, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, refactor_every=20000,
+                 snap_u=snap_u, rng_seed=S.trajectory_seed(p, 0))
     with threadpool_limits(1):
         t0 = time.process_time()
-        if engine == "exact":
-            S._drive(counted, p, u_max, None, st)
-        else:  # _drive tells stepped by identity
-            stops = S._pause_points(True, u_max, st.cst[L.C_V] * st.cst[L.C_DT])
-            for u_stop in stops:
-                while True:
-                    calls[0] += 1
-                    s = loop(u_stop, *st.args())
-                    if s == L.ST_FULL:
-                        st.grow_events()
-                    elif s == L.ST_POOL:
-                        st.grow_pool()
-                    else:
-                        break
+        drive(st)
         cpu = time.process_time() - t0
-    return op, st, cpu, calls[0]
+    return op, st, cpu, st.chunks
 
 
 def measure(N: int, H_d: float, law: str, engine: str, span_d: float | None) -> dict:

@@ -4,17 +4,18 @@ One long trajectory of the thin default strip (L = 150 d, H = 10 d, k_on0 = 3 /s
 slides far past L (the model allows any u: the substrate's sites run to u_max, and in Phase 4 events
 keep coming at ~1.44 per nm), to u_max = 720 000 nm (480 L), which gives ~1.04 x 10^6 events in one
 run (no chaining).  Each variant runs in a worker process of its own (``PYTHONPATH=<src>``,
-``nice``d by the caller), which keeps the engine state of ``simulate`` (its ``_drive`` wrapped) and
-reports:
+``nice``d by the caller), which sets the run up and drives it through the engine's seam
+(:func:`frontpile.engine.prepare`, :func:`frontpile.engine.drive`, as ``simulate`` does), keeps the
+state and reports:
 
 - events, CPU seconds of the run (``time.process_time``, set-up excluded) and us per event;
-- ``Trajectory.drift``: the largest drift the engine measured at its periodic checkpoints
+- the drift (``Trajectory.drift``): the largest drift the engine measured at its periodic checkpoints
   (``S_DRIFT``: relative max difference of the updated displacement field u_b = z0 + z1 u and of
   its slope z1 from a fresh solve, every ``refactor_every`` events without a rebuild; NaN if no
   checkpoint was reached) and the number of such checkpoints (``I_NCHK``);
 - the rebuilds of the store (``I_NREF``; those beyond the checkpoints were forced by the residual
   check's last resort), the folds (dense), the residual checks (``I_NRES``, both stores:
-  the schedule is one, :func:`frontpile.engine.store.keep_accurate`);
+  the schedule is one, ``keep_accurate`` of :mod:`frontpile.engine.store`);
 - at the end of the run: the force balance of the updated solution, max |r - K_A z| (pN, both rows
   z0, z1 of u_b) and the relative backward error max|r - K_A z| / (|K_A| |z| + |r|), then the drift
   of a final checkpoint (the engine's own ``refactor``, measure on) and, dense only, the error of the
@@ -51,38 +52,41 @@ VARIANTS = {"dense": ("dense", 20000), "banded": ("banded", 20000), "dense_noreb
             "banded_norebuild": ("banded", 10**9)}
 
 
-def worker(solver: str, refactor_every: int, u_max: float, seed: int, npz: str) -> dict:
-    """One long trajectory in this process; the engine's counters and the end-of-run checks."""
+def worker(store: str, refactor_every: int, u_max: float, seed: int, npz: str) -> dict:
+    """One long trajectory in this process, set up and driven through the engine's seam (as simulate
+    does it); the engine's counters and the end-of-run checks on the state it leaves."""
+    from threadpoolctl import threadpool_limits
+
     from frontpile import make_params
-    from frontpile import simulate as S
+    from frontpile.engine import drive, events_of, prepare
     from frontpile.engine import layout as L
-    from frontpile.operators.cache import band_operator, get_operator
+    from frontpile.operators.cache import operator_of
+    from frontpile.simulate import trajectory_seed
 
     p = make_params(PARAMS)
-    kept = {}
-    drive = S._drive
-
-    def keep(loop, p_, u_max_, progress, st):
-        kept["st"] = st
-        return drive(loop, p_, u_max_, progress, st)
-
-    S._drive = keep
-    op = band_operator(p) if solver == "banded" else get_operator(p)
-    S.simulate(p, seed=seed, operator=op, store=solver, u_max=5 * p.d)  # compile, factorise
-    c0 = time.process_time()
-    t = S.simulate(p, seed=seed, operator=op, store=solver, u_max=u_max, refactor_every=refactor_every)
-    cpu = time.process_time() - c0 - t.setup_s
-    st = kept["st"]
-    sti = st.sti
-    n_ev = len(t.ev_u)
-    out = {"solver": solver, "refactor_every": refactor_every, "seed": seed, "u_max": u_max, "u_end": t.u_end,
-           "stop_reason": t.stop_reason, "events": n_ev, "cpu_s": cpu, "wall_s": t.wall_s,
-           "us_per_event": cpu / max(n_ev, 1) * 1e6, "drift_max": t.drift, "drift_checkpoints": int(sti[L.I_NCHK]),
-           "rebuilds": int(sti[L.I_NREF]), "folds": int(sti[L.I_NFOLD]) if solver == "dense" else None,
-           "residual_checks": int(sti[L.I_NRES]), "n_dof": int(op.n_b),
+    op = operator_of(p, store)
+    with threadpool_limits(1):
+        drive(prepare(p, op, u_max=5 * p.d, rng_seed=trajectory_seed(p, seed)))  # compile, factorise
+        c0 = time.process_time()
+        st = prepare(p, op, u_max=u_max, refactor_every=refactor_every, rng_seed=trajectory_seed(p, seed))
+        c1 = time.process_time()
+        w0 = time.perf_counter()
+        stop_reason = drive(st)
+        cpu, wall = time.process_time() - c1, time.perf_counter() - w0
+    sti, stv = st.sti, st.stv
+    ev = events_of(st)
+    n_ev = len(ev["u"])
+    out = {"solver": store, "refactor_every": refactor_every, "seed": seed, "u_max": u_max, "u_end": float(stv[L.S_U]),
+           "stop_reason": stop_reason, "events": n_ev, "cpu_s": cpu, "wall_s": wall, "setup_cpu_s": c1 - c0,
+           "us_per_event": cpu / max(n_ev, 1) * 1e6,
+           "drift_max": float(stv[L.S_DRIFT]) if sti[L.I_NCHK] else float("nan"),
+           "drift_checkpoints": int(sti[L.I_NCHK]),
+           "rebuilds": int(sti[L.I_NREF]), "folds": int(sti[L.I_NFOLD]) if store == "dense" else None,
+           "residual_checks": int(sti[L.I_NRES]), "n_dof": int(op.n_unknowns),
            "band_w": int(getattr(op, "w", 0)) or None, "stored_terms": int(st.Xs.shape[0])}
-    out.update(final_checks(solver, p, st))
-    np.savez(npz, ev_u=t.ev_u, ev_kind=t.ev_kind, ev_spring=t.ev_spring, ev_site=t.ev_site, ev_F_after=t.ev_F_after)
+    out.update(final_checks(store, p, st))
+    np.savez(npz, ev_u=ev["u"], ev_kind=ev["kind"].astype(np.int8), ev_spring=ev["spring"], ev_site=ev["site"],
+             ev_F_after=ev["F_after"])
     return out
 
 

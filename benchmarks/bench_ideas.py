@@ -93,8 +93,7 @@ def measure_reach() -> list[dict]:
     from threadpoolctl import threadpool_limits
 
     from frontpile import make_params
-    from frontpile.engine.pack import springs
-    from frontpile.engine.store.initial import initial_inverse
+    from frontpile.engine import prepare
     from frontpile.operators.cache import get_operator
 
     rows = []
@@ -102,7 +101,7 @@ def measure_reach() -> list[dict]:
         p = make_params(over)
         op = get_operator(p)
         with threadpool_limits(1):
-            P0 = initial_inverse(op, p, springs(p, 1.4 * p.L).exists)
+            P0 = prepare(p, op, u_max=1.4 * p.L).base  # the initial inverse, every spring on its site
         P = np.triu(P0) + np.triu(P0, 1).T  # the store keeps the upper triangle
         n = P.shape[0]
         share = row_reach(P) / n

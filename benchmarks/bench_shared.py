@@ -29,7 +29,7 @@ from bench_ab import WORKER  # noqa: E402
 from benchlib import TreeWorker  # noqa: E402
 
 #: bench_ab's cases plus a dense inverse of n = 6000 (288 MB, nine times this machine's L3)
-CASES = {**AB_CASES, "N3001_thin": ({"L": 30000.0, "H": 100.0}, {"u_max": 1500.0, "solver": "dense"})}
+CASES = {**AB_CASES, "N3001_thin": ({"L": 30000.0, "H": 100.0}, {"u_max": 1500.0, "store": "dense"})}
 DEFAULT_CASES = ("thin", "N1001_thin", "N2001_thin", "N3001_thin", "banded_thin")
 
 
@@ -60,7 +60,7 @@ def run_case(src: Path, case: str, repeats: int) -> dict:
         a.close()
         b.close()
     alone, shared = np.array(alone), np.array(shared)
-    return {"case": case, "L": over["L"], "H": over["H"], "solver": kw.get("solver", "auto"),
+    return {"case": case, "L": over["L"], "H": over["H"], "solver": kw.get("store", "auto"),
             "events": int(ra["events"]), "trajectories_alone": len(alone), "trajectories_shared": n_shared,
             "us_per_event_alone": float(np.median(alone) * 1e6), "us_per_event_shared": float(np.median(shared) * 1e6),
             "shared_over_alone": float(np.median(shared) / np.median(alone))}

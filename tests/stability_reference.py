@@ -11,9 +11,6 @@ import numpy as np
 import oracles
 
 from frontpile.engine import layout as L
-from frontpile.engine.exact import run_exact
-from frontpile.engine.state_of_u import affine, friction
-from frontpile.engine.stepped import run_stepped, seed_rng
 from frontpile.engine.store.dense import system_matrix
 
 EPS = np.finfo(float).eps
@@ -378,8 +375,9 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
                    P0=None, check_every=None):
     """Run the compiled loop of ``engine`` from an arbitrary attached set at grip displacement u0.
 
-    Uses the engines' own set-up (:func:`frontpile.engine.pack.pack`, which :func:`frontpile.simulate.simulate`
-    calls with every spring on its own site at u = 0) so degenerate states can be built by hand.  Returns
+    Uses the engine's seam (:func:`frontpile.engine.prepare` and :func:`~frontpile.engine.drive`, which
+    :func:`frontpile.simulate.simulate` calls with every spring on its own site at u = 0), so degenerate
+    states are set up by the engine's own code.  Returns
     a namespace with the event arrays and the final att / site.  ``stops``: pause points in (u0, u_max];
     after each the running drift is recorded in ``trace`` as (u, drift so far, events so far,
     refactorisations so far).  ``seed`` is the raw generator seed (simulate uses ``trajectory_seed(p, i)``);
@@ -389,42 +387,29 @@ def run_from_state(p, op, att, site, u0, u_max, engine="exact", dt=None, seed=0,
     from types import SimpleNamespace
 
     from frontpile import simulate as sim
-    from frontpile.engine.pack import pack, springs
+    from frontpile.engine import drive, prepare
     from frontpile.operators.cache import default_check_every
 
-    spr = springs(p, u_max, att=att, site=site)
-    att, site = spr.att, spr.site
-    if P0 is None:
-        K = system_matrix(op.Sc, op.cidx, op.cval, att, p.k)
+    if P0 is None and op.store == "dense":
+        K = system_matrix(op.Sc, op.cidx, op.cval, np.asarray(att, bool), p.k)
         P0 = np.linalg.inv(K)
         P0 = 0.5 * (P0 + P0.T)
-    P0 = np.ascontiguousarray(P0, dtype=float).copy()
+    if P0 is not None:
+        P0 = np.ascontiguousarray(P0, dtype=float).copy()
     if engine != "exact" and dt is None:
         dt = sim.default_dt(p)
-    st = pack(p, op, P0, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=48,
-              check_every=default_check_every(op.n_b) if check_every is None else int(check_every),
-              refactor_every=refactor_every, u0=float(u0))
-    z, wa, wb, stv, sti = st.z, st.wa, st.wb, st.stv, st.sti
-    affine(z, op.cidx, op.cval, op.cp, wa, wb)
-    F0, slope0, n0 = friction(att, site, op.X, wa, wb, p.d, p.k, float(u0))
-    positions = op.X + wa[:, 0] + wb[:, 0] * u0
-    seed_rng(int(seed))
-    loop = run_exact if engine == "exact" else run_stepped
-    # own driver (simulate's pauses at fixed fractions of [0, u_max] assume a start at u = 0)
+    # own pause points (simulate's, at fixed fractions of [0, u_max], assume a start at u = 0)
+    pauses = (list(stops) if stops is not None else []) + [float(u_max)]
+    st = prepare(p, op, engine=engine, u_max=u_max, dt=dt, prominence=0.1 * p.F0T, n_updates=48,
+                 check_every=default_check_every(op.n_unknowns) if check_every is None else int(check_every),
+                 refactor_every=refactor_every, att=att, site=site, u0=float(u0), base=P0, rng_seed=int(seed),
+                 pauses=pauses)
+    att, site, z, stv, sti = st.spr.att, st.spr.site, st.z, st.stv, st.sti
+    F0, n0 = st.F0, st.n0
+    positions = op.X + st.wa[:, 0] + st.wb[:, 0] * u0
     trace = []
-    for u_stop in (list(stops) if stops is not None else []) + [float(u_max)]:
-        while True:
-            status = loop(float(u_stop), *st.args())
-            if status == L.ST_FULL:
-                st.grow_events()
-            elif status == L.ST_POOL:
-                st.grow_pool()
-            elif status == L.ST_SINGULAR:
-                from frontpile import ModelStateError
-
-                raise ModelStateError(f"state not solvable at u = {stv[L.S_U]:.6g}")
-            else:
-                break
+    for u_stop in pauses:
+        drive(st, until=u_stop)
         trace.append((float(u_stop), float(stv[L.S_DRIFT]), int(sti[L.I_NEV]), int(sti[L.I_NREF])))
     evf, evi = st.evf, st.evi
     ne = int(sti[L.I_NEV])

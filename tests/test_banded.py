@@ -34,21 +34,21 @@ def test_band_solution_equals_condensed_solution(over):
     grip reaction tu u - rb . u agrees."""
     p = make_params({"L": 300, "H": 60, **over})
     bo, op = build_band_operator(p), build_operator(p)
-    assert bo.Sc.shape == (bo.n_b, bo.w + 1) and bo.w < bo.n_b / 10  # no dense n x n anywhere
+    assert bo.band.shape == (bo.n_f, bo.w + 1) and bo.w < bo.n_f / 10  # no dense n x n anywhere
     if not over:  # Q4, 7 nodes per column: a node couples 7 + 1 nodes ahead, 2 DOFs each, + 1
         assert bo.w == 2 * (p.H / p.d + 2) + 1
     rng = np.random.default_rng(1)
     att = rng.random(p.n_springs) < 0.7
     att[0] = True
     site = np.arange(p.n_springs) + rng.integers(-1, 2, p.n_springs)
-    A = band_system(bo.Sc, bo.cidx, bo.cval, att, p.k)
+    A = band_system(bo.band, bo.cidx, bo.cval, att, p.k)
     assert pbtrf(A)
     r = bo.rhs(att, site, p.k, p.d)
     z = r.copy()
     band_solve(A, z, 0)
     rd = op.rhs(att, site, p.k, p.d)
     zd = np.linalg.solve(system_matrix(op.Sc, op.cidx, op.cval, att, p.k), rd.T).T
-    pos = {int(g): a for a, g in enumerate(bo.b_dofs)}
+    pos = {int(g): a for a, g in enumerate(bo.free_dofs)}
     idx = np.array([pos[int(g)] for g in op.b_dofs])
     assert np.abs(z[:, idx] - zd).max() <= 1e-12 * np.abs(zd).max()
     for c in range(2):  # reaction per unit: tu - rb . z1 and -rb . z0
@@ -61,21 +61,21 @@ def test_band_kernels_equal_dense_algebra():
     p = make_params({"L": 200, "H": 50})
     bo = build_band_operator(p)
     att = np.ones(p.n_springs, bool)
-    A = band_system(bo.Sc, bo.cidx, bo.cval, att, p.k)
+    A = band_system(bo.band, bo.cidx, bo.cval, att, p.k)
     Ad = band_dense(A)
     Lf = A.copy()
     assert band_cholesky(Lf)
     Lp = A.copy()
     assert pbtrf(Lp)
     assert np.abs(Lf - Lp).max() <= 1e-12 * np.abs(Lp).max()
-    Y = np.random.default_rng(0).random((2, bo.n_b))
-    assert np.allclose(band_apply_K(bo.Sc, bo.cidx, bo.cval, att, p.k, Y), Y @ Ad, rtol=1e-13, atol=1e-12)
+    Y = np.random.default_rng(0).random((2, bo.n_f))
+    assert np.allclose(band_apply_K(bo.band, bo.cidx, bo.cval, att, p.k, Y), Y @ Ad, rtol=1e-13, atol=1e-12)
     X = Y.copy()
     band_solve(Lp, X, 0)
     assert np.abs(X @ Ad - Y).max() <= 1e-11
     bad = A.copy()
     bad[3, 0] = -1.0
-    assert not pbtrf(bad) and not band_cholesky(A.copy() * np.r_[[[1.0]] * 3, [[-1.0]], [[1.0]] * (bo.n_b - 4)])
+    assert not pbtrf(bad) and not band_cholesky(A.copy() * np.r_[[[1.0]] * 3, [[-1.0]], [[1.0]] * (bo.n_f - 4)])
 
 
 @pytest.mark.parametrize("L_d, u_frac", [(150, 1.4), (1000, 0.5)])
@@ -173,15 +173,12 @@ def test_refusals_and_choice(monkeypatch):
 
 
 def test_flag_marks_the_store():
-    from frontpile.engine.pack import pack, springs
-    from frontpile.engine.store.initial import initial_factor
+    from frontpile.engine import prepare
 
     p = make_params({"L": 200, "H": 50})
     bo = build_band_operator(p)
-    spr = springs(p, 100.0)
-    st = pack(p, bo, initial_factor(bo, p, spr.exists), spr, u_max=100.0, dt=None, prominence=1.0,
-              n_updates=16, check_every=64, refactor_every=1000)
-    assert st.flg[L.F_STORE] == L.STORE_BANDED and st.z.shape == (2, bo.n_b)
+    st = prepare(p, bo, u_max=100.0, prominence=1.0, n_updates=16, check_every=64, refactor_every=1000)
+    assert st.flg[L.F_STORE] == L.STORE_BANDED and st.store == "banded" and st.z.shape == (2, bo.n_f)
 
 
 def test_cli_solver_option(capsys):
@@ -205,4 +202,4 @@ def test_band_shape_is_the_assembled_systems(element, coupling, grip, refine, gr
     p = make_params({"L": 40, "H": H, "element": element, "coupling": coupling, "grip": grip, "refine": refine,
                      "grading": grading})
     bo = build_band_operator(p)
-    assert band_shape(p) == (bo.n_b, len({int(j) for j in bo.cidx[bo.cidx >= 0]}), bo.w)
+    assert band_shape(p) == (bo.n_f, len({int(j) for j in bo.cidx[bo.cidx >= 0]}), bo.w)

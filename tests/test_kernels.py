@@ -31,10 +31,8 @@ import pytest
 from frontpile import make_params
 from frontpile.engine import kinetics as kn
 from frontpile.engine import layout as L
+from frontpile.engine import prepare
 from frontpile.engine.events import apply_event, detach
-from frontpile.engine.pack import pack, springs
-from frontpile.engine.state_of_u import affine
-from frontpile.engine.store.initial import initial_factor, initial_inverse
 from frontpile.operators.cache import band_operator
 from frontpile.operators.condensed import build_operator
 
@@ -108,21 +106,15 @@ def test_law_dispatchers():
 
 
 # ----------------------------------------------------------------------------- states
-def _state(over=None, solver="dense", detached=(), u=0.0, refactor_every=10**6, check_every=10**6):
-    """A packed engine state of CASE (+ over), springs ``detached`` broken at u by apply_event, the
-    affine state up to date; and the dense operator (the reference's input)."""
+def _state(over=None, store="dense", detached=(), u=0.0, refactor_every=10**6, check_every=10**6):
+    """An engine state of CASE (+ over) set up by the seam (:func:`frontpile.engine.prepare`), springs
+    ``detached`` broken at u by apply_event; and the dense operator (the reference's input)."""
     p = make_params({**CASE, **(over or {})})
     op = build_operator(p)
-    spr = springs(p, 100.0)
-    if solver == "banded":
-        bop = band_operator(p)
-        P0 = initial_factor(bop, p, spr.exists)
-    else:
-        bop, P0 = op, initial_inverse(op, p, spr.exists)
-    st = pack(p, bop, P0, spr, u_max=100.0, dt=None, prominence=1.0, n_updates=48, check_every=check_every,
-              refactor_every=refactor_every)
-    assert st.flg[L.F_STORE] == (L.STORE_BANDED if solver == "banded" else L.STORE_DENSE)
-    affine(st.z, bop.cidx, bop.cval, bop.cp, st.wa, st.wb)
+    bop = band_operator(p) if store == "banded" else op
+    st = prepare(p, bop, u_max=100.0, prominence=1.0, n_updates=48, check_every=check_every,
+                 refactor_every=refactor_every)
+    assert st.store == store and st.flg[L.F_STORE] == (L.STORE_BANDED if store == "banded" else L.STORE_DENSE)
     for i in detached:
         assert _apply(st, L.EV_BREAK, i, 0, u)
     return p, op, st
@@ -217,7 +209,7 @@ def test_attach_rates_are_every_open_site_within_the_cutoff(mode, gate):
     seen_cross, seen_out = 0.0, 0
     for i in DETACH:
         n = kn.attach_rates(i, u, L.DU_MODES[mode], p.k, kBT, kon, Ecut, p.d, off, opr[6], st.wa, st.wb, sp.occ,
-                            opr[3], opr[4], st.flg[L.F_STORE], st.P0, st.Xs, st.gam, st.sti[L.I_M], js, rs, gate)
+                            opr[3], opr[4], st.flg[L.F_STORE], st.base, st.Xs, st.gam, st.sti[L.I_M], js, rs, gate)
         assert n >= 1
         got = dict(zip(js[:n].tolist(), rs[:n].tolist()))
         Q = O.energy_forms(ref.compliance(i), p.k)[mode]
@@ -244,7 +236,7 @@ def test_attach_rates_asks_for_room_and_skips_the_lattice_ends():
     p, op, st = _state(detached=(0, 1, 2), u=1.0)
     sp, opr = st.spr, st.opr
     args = (1.0, 0, p.k, 4.14, 3.0, 200.0, p.d, sp.off, opr[6], st.wa, st.wb, sp.occ, opr[3], opr[4],
-            st.flg[L.F_STORE], st.P0, st.Xs, st.gam, st.sti[L.I_M])
+            st.flg[L.F_STORE], st.base, st.Xs, st.gam, st.sti[L.I_M])
     js, rs = np.zeros(64, np.int64), np.zeros(64)
     n = kn.attach_rates(1, *args, js, rs)
     assert n >= 2
@@ -334,12 +326,12 @@ def _reference_avalanche(op, p, att, site, u, first):
         i = O.most_loaded_first(f, over)
 
 
-@pytest.mark.parametrize("solver", ["dense", "banded"])
-def test_a_break_starts_the_avalanche_most_loaded_first(solver):
+@pytest.mark.parametrize("store", ["dense", "banded"])
+def test_a_break_starts_the_avalanche_most_loaded_first(store):
     """All springs attached at a u past the first crossing: the break of the most loaded one starts an
     avalanche; the engine's events (spring, site, F before and after, largest force left, the reaction
     balancing F, springs attached) against the reference, and the state it leaves."""
-    p, op, st = _state(solver=solver)
+    p, op, st = _state(store=store)
     sp = st.spr
     u = 50.0
     ref0 = O.Interface(op, p.k, p.d, sp.att, sp.site)
@@ -428,7 +420,7 @@ def test_a_change_that_would_make_K_A_singular_is_refused(kind):
     i = 7
     p, op, st = _state(detached=(i,) if kind == "attach" else ())
     sp = st.spr
-    st.P0[:, :] *= 1e6 if kind == "break" else -1e6
+    st.base[:, :] *= 1e6 if kind == "break" else -1e6
     n0, m0 = int(st.sti[L.I_NEV]), int(st.sti[L.I_M])
     att0, site0 = sp.att.copy(), sp.site.copy()
     assert not _apply(st, L.EV_BREAK if kind == "break" else L.EV_ATTACH, i, i, 0.0)
@@ -440,7 +432,7 @@ def test_a_failed_rebuild_stops_the_event():
     """The banded store's rebuild fails on a K_A that is not positive definite (here: the operator's
     band with its diagonal negated, read only by the rebuild): the event it follows returns False with
     the ill-conditioned reason instead of going on with the old factor."""
-    p, op, st = _state(solver="banded", refactor_every=1)
+    p, op, st = _state(store="banded", refactor_every=1)
     band = st.opr[0].copy()
     band[:, 0] *= -1.0
     st.opr = (band, *st.opr[1:])
@@ -496,13 +488,13 @@ def test_the_avalanche_threshold_is_f_b_within_its_tolerance():
             assert st.evi[1, L.EI_SPRING] == i
 
 
-@pytest.mark.parametrize("solver", ["dense", "banded"])
+@pytest.mark.parametrize("store", ["dense", "banded"])
 @pytest.mark.parametrize("every", ["refactor", "check"])
-def test_the_accuracy_upkeep_after_each_event_is_the_stores_own(solver, every):
+def test_the_accuracy_upkeep_after_each_event_is_the_stores_own(store, every):
     """A rebuild (or a residual check) after every event, on either store: the avalanche and an
     attachment still give the reference's forces, and every event was followed by its upkeep."""
     kw = {"refactor_every": 1} if every == "refactor" else {"check_every": 1}
-    p, op, st = _state(solver=solver, **kw)
+    p, op, st = _state(store=store, **kw)
     sp = st.spr
     u = 50.0
     first = int(np.argmax(O.Interface(op, p.k, p.d, sp.att, sp.site).forces(u)))

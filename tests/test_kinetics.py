@@ -373,17 +373,13 @@ WINDOW_DRAWS = 40000
 
 
 def _window_state(kon):
-    from frontpile.engine.pack import pack, springs
-    from frontpile.engine.store.initial import initial_inverse
-    from frontpile.operators.cache import default_n_updates, get_operator
+    from frontpile.engine import prepare
+    from frontpile.operators.cache import get_operator
     from frontpile.simulate import snapshot_grid
 
     p = make_params({"L": 80, "H": 20, "k_on0": kon})
-    op = get_operator(p)
-    spr = springs(p, 50.0)
-    st = pack(p, op, initial_inverse(op, p, spr.exists), spr, u_max=50.0, dt=None, prominence=1.0,
-              n_updates=default_n_updates(op.n_b), check_every=64, refactor_every=20000,
-              snap_u=snapshot_grid(p, Record(), 50.0)[0])
+    st = prepare(p, get_operator(p), u_max=50.0, prominence=1.0, check_every=64, refactor_every=20000,
+                 snap_u=snapshot_grid(p, Record(), 50.0)[0])
     return p, st
 
 

@@ -76,7 +76,7 @@ def test_drift_reports_a_perturbed_band_factor():
     """The banded store: its band Cholesky factor scaled by (1 + 1e-6) (the inverse then off by ~2e-6)
     is reported by the drift at the first checkpoint (after 20 events: the store rebuilds its factor for
     room every 24, which would wipe the error out unmeasured); the unperturbed factor gives round-off."""
-    from frontpile.engine.store.initial import initial_factor
+    from frontpile.engine import prepare
     from frontpile.operators.cache import band_operator
 
     p = make_params(CASE)
@@ -85,7 +85,7 @@ def test_drift_reports_a_perturbed_band_factor():
     site = np.arange(p.n_springs)
     drifts = {}
     for scale in (0.0, 1e-6):
-        Lf = initial_factor(bop, p, att)
+        Lf = prepare(p, bop, u_max=U_MAX).base  # the first band factor, every spring on its site
         res = sr.run_from_state(p, bop, att, site, 0.0, U_MAX, P0=Lf * (1 + scale), refactor_every=20,
                                 check_every=NEVER)
         assert res.trace[-1][3] >= 2

@@ -146,21 +146,14 @@ def _engine_midrun(mode, store="dense"):
     """An exact-engine state of ``ENERGY`` (dU = mode) after the breaks of DETACH at u = 5 nm, applied by
     the engine's own apply_event: the store (dense inverse, or band factor of the whole strip) then
     holds Sherman-Morrison terms.  Returns the condensed operator (the references' input) beside it."""
+    from frontpile.engine import prepare
     from frontpile.engine.events import apply_event
-    from frontpile.engine.pack import pack, springs
-    from frontpile.engine.store.initial import initial_factor, initial_inverse
     from frontpile.operators.band import build_band_operator
 
     p = make_params({**ENERGY, "dU": mode})
     op = build_operator(p)
-    spr = springs(p, 100.0)
-    if store == "banded":
-        bo = build_band_operator(p)
-        base = initial_factor(bo, p, spr.exists)
-    else:
-        bo, base = op, initial_inverse(op, p, spr.exists)
-    st = pack(p, bo, base, spr, u_max=100.0, dt=None, prominence=1.0,
-              n_updates=48, check_every=10**6, refactor_every=10**6)
+    bo = build_band_operator(p) if store == "banded" else op
+    st = prepare(p, bo, u_max=100.0, prominence=1.0, n_updates=48, check_every=10**6, refactor_every=10**6)
     opr, sp, inv, aff, cst, flg, stv, sti, rec, pool = st.args()
     u = 5.0
     for i in DETACH:
@@ -174,7 +167,7 @@ def _engine_Q(st, i, mode):
     from frontpile.engine.state_of_u import energy_matrix
 
     q00, q01, q11 = energy_matrix(np.int64(i), np.int64(L.DU_MODES[mode]), st.cst[L.C_K], st.flg[L.F_STORE],
-                                  st.opr[3], st.opr[4], st.P0, st.Xs, st.gam, st.sti[L.I_M])
+                                  st.opr[3], st.opr[4], st.base, st.Xs, st.gam, st.sti[L.I_M])
     return np.array([[q00, q01], [q01, q11]])
 
 

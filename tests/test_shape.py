@@ -96,8 +96,10 @@ def import_graph() -> dict[str, set[str]]:
                     mod = ".".join(base + ([node.module] if node.module else []))
                 else:
                     mod = node.module or ""
-                # "from . import x" / "from .pkg import mod" may name modules
-                targets = [mod] + [f"{mod}.{a.name}" for a in node.names]
+                # "from . import x" / "from .pkg import mod" may name modules; "from . import x" loads
+                # x, its own package being loaded already (not an edge to the package)
+                own = node.level == 1 and not node.module
+                targets = ([] if own else [mod]) + [f"{mod}.{a.name}" for a in node.names]
             else:
                 continue
             deps |= {t for t in targets if t in names and t != name}

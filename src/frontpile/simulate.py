@@ -148,6 +148,8 @@ def simulate(
     t0 = time.perf_counter()
     if engine == "naive":
         return _simulate_naive(p, dt, seed, u_max, record, stop_after_peaks, progress, prominence)
+    if operator is not None and store not in ("auto", operator.store):
+        raise ParameterError(f"store={store}: the operator given is a {operator.store} one")
     op = operator if operator is not None else operator_for(p, engine, store, u_max)
     snap_u, snap_label = snapshot_grid(p, record, u_max)
     st = prepare(p, op, engine=engine, u_max=u_max, dt=dt, prominence=prominence, n_updates=n_updates,

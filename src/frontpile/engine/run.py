@@ -25,7 +25,23 @@ import math
 import numpy as np
 
 from ..params import ModelStateError, ParameterError, Params
-from . import layout as L
+from .layout import (
+    C_DT,
+    C_V,
+    EF_FA,
+    EF_U,
+    EI_KIND,
+    EI_SITE,
+    EI_SPRING,
+    I_NEV,
+    I_WHY,
+    S_U,
+    ST_FULL,
+    ST_PEAKS,
+    ST_POOL,
+    ST_SINGULAR,
+    WHY_ROLLER,
+)
 from .pack import EngineState, pack, springs
 from .state_of_u import affine, friction
 
@@ -89,7 +105,7 @@ def prepare(p: Params, operator, *, engine: str = "exact", u_max: float, dt: flo
     st.params, st.engine, st.u_max, st.rng_seed = p, engine, float(u_max), rng_seed
     st.F0, st.slope0, st.n0 = float(F0), float(slope0), int(n0)
     if pauses is None:
-        pauses = pause_points(engine == "stepped", u_max, st.cst[L.C_V] * st.cst[L.C_DT])
+        pauses = pause_points(engine == "stepped", u_max, st.cst[C_V] * st.cst[C_DT])
     st.pauses = tuple(float(x) for x in pauses)
     return st
 
@@ -109,24 +125,24 @@ def drive(st: EngineState, until: float | None = None, *, progress=None, max_eve
     until = st.u_max if until is None else float(until)
     sti, stv = st.sti, st.stv
     for u_stop in [x for x in st.pauses if x < until] + [until]:
-        if u_stop <= stv[L.S_U] and u_stop < until:
+        if u_stop <= stv[S_U] and u_stop < until:
             continue
         while True:
             st.chunks += 1
             status = loop(u_stop, *st.args())
-            if status == L.ST_FULL:
-                if sti[L.I_NEV] >= max_events:
+            if status == ST_FULL:
+                if sti[I_NEV] >= max_events:
                     p = st.params
                     raise ModelStateError(
-                        f"event budget: {sti[L.I_NEV]:.3g} events recorded by u = {stv[L.S_U]:.6g} nm of u_max = "
+                        f"event budget: {sti[I_NEV]:.3g} events recorded by u = {stv[S_U]:.6g} nm of u_max = "
                         f"{st.u_max:g} nm (limit {max_events:.0e}; k_on0 = {p.k_on0:g} /s, V = {p.V:g} nm/s)"
                     )
                 st.grow_events()
-            elif status == L.ST_POOL:
+            elif status == ST_POOL:
                 st.grow_pool()
-            elif status == L.ST_SINGULAR:
+            elif status == ST_SINGULAR:
                 _raise_singular(st)
-            elif status == L.ST_PEAKS:
+            elif status == ST_PEAKS:
                 return "peaks"
             else:
                 break
@@ -136,8 +152,8 @@ def drive(st: EngineState, until: float | None = None, *, progress=None, max_eve
 
 
 def _raise_singular(st: EngineState):
-    p, u = st.params, st.stv[L.S_U]
-    if st.sti[L.I_WHY] == L.WHY_ROLLER:
+    p, u = st.params, st.stv[S_U]
+    if st.sti[I_WHY] == WHY_ROLLER:
         raise ModelStateError(
             f"state not solvable: grip={p.grip} with no spring attached (the body is free to move "
             f"vertically once the last spring breaks at u = {u:.6g} nm); use grip=clamped"
@@ -150,6 +166,6 @@ def _raise_singular(st: EngineState):
 
 def events_of(st: EngineState) -> dict[str, np.ndarray]:
     """The state's event record as named columns (u, kind, spring, site, F after), a view of its rows."""
-    n = int(st.sti[L.I_NEV])
-    return {"u": st.evf[:n, L.EF_U], "kind": st.evi[:n, L.EI_KIND], "spring": st.evi[:n, L.EI_SPRING],
-            "site": st.evi[:n, L.EI_SITE], "F_after": st.evf[:n, L.EF_FA]}
+    n = int(st.sti[I_NEV])
+    return {"u": st.evf[:n, EF_U], "kind": st.evi[:n, EI_KIND], "spring": st.evi[:n, EI_SPRING],
+            "site": st.evi[:n, EI_SITE], "F_after": st.evf[:n, EF_FA]}
