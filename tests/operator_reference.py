@@ -3,10 +3,14 @@
 * :func:`schur_complement`: the condensation by a sparse LU of the interior, one solve per
   interface DOF, against which the layered condensation (:mod:`frontpile.operators.layers`) and the
   stored operator's translation consistency are checked;
-* :func:`band_dense`: the dense symmetric matrix of a lower band (:mod:`frontpile.operators.band`).
+* :func:`band_dense`: the dense symmetric matrix of a lower band (:mod:`frontpile.operators.band`);
+* :func:`band_cholesky`: the plain column algorithm of the band Cholesky factor, the reference for
+  LAPACK's blocked dpbtrf that the banded store calls (:mod:`frontpile.engine.store.band_lapack`).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import scipy.sparse as sp
@@ -46,3 +50,23 @@ def band_dense(band: np.ndarray) -> np.ndarray:
         A[j + t, j] = band[j, t]
         A[j, j + t] = band[j, t]
     return A
+
+
+def band_cholesky(A: np.ndarray) -> bool:
+    """Lower band Cholesky factor of the band A (n x (w + 1), ``A[j, t] = K[j + t, j]``) in place, column
+    by column; False if A is not positive definite."""
+    n, w1 = A.shape
+    w = w1 - 1
+    for j in range(n):
+        ajj = A[j, 0]
+        if not ajj > 0.0:
+            return False
+        ajj = math.sqrt(ajj)
+        A[j, 0] = ajj
+        kn = min(w, n - 1 - j)
+        A[j, 1: kn + 1] *= 1.0 / ajj
+        for c in range(1, kn + 1):
+            vc = A[j, c]
+            if vc != 0.0:
+                A[j + c, 0: kn + 1 - c] -= A[j, c: kn + 1] * vc
+    return True

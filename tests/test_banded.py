@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from operator_reference import band_dense
+from operator_reference import band_cholesky, band_dense
 
 from frontpile import make_params
 from frontpile.engine import layout as L
 from frontpile.engine.store.band_lapack import pbtrf
 from frontpile.engine.store.banded import apply_K as band_apply_K
-from frontpile.engine.store.banded import band_cholesky, band_solve
+from frontpile.engine.store.banded import band_solve
 from frontpile.engine.store.banded import system_matrix as band_system
 from frontpile.engine.store.dense import system_matrix
 from frontpile.operators.band import build_band_operator

@@ -196,42 +196,6 @@ def _jsonable(value: Any) -> Any:
     return str(value)
 
 
-def plot_trajectory(traj, path: str | os.PathLike, summary: dict | None = None) -> Path:
-    """Quick-look figure: F(u) above A(u), Kendall's F_0T dashed; written atomically (.png/.pdf)."""
-    import seaborn as sns
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from .io import atomic_path
-
-    path = Path(path)
-    curve = traj.curve()
-    p = traj.params
-    with sns.axes_style("whitegrid"), sns.plotting_context("notebook"):
-        fig = Figure(figsize=(7.0, 5.5), layout="constrained")
-        FigureCanvasAgg(fig)
-        ax_f, ax_a = fig.subplots(2, 1, sharex=True)
-        ax_f.plot(curve["u_nm"], curve["F_pN"], lw=1.0, color="C0")
-        ax_f.axhline(p.F0T, ls="--", lw=1.0, color="C3", label=f"Kendall $F_{{0T}}$ = {p.F0T:.0f} pN")
-        ax_f.set_ylabel("F (pN)")
-        u4 = (traj.summary() if summary is None else summary).get("u_phase4_nm")
-        if u4 is not None and math.isfinite(u4):
-            for ax in (ax_f, ax_a):
-                ax.axvline(u4, ls=":", lw=1.0, color="0.4", label="Phase 4 onset" if ax is ax_f else None)
-        ax_a.plot(curve["u_nm"], curve["A_nm"], lw=1.0, color="C2")
-        fig.legend(loc="outside lower center", ncols=2, frameon=False, fontsize="small")
-        ax_a.set_ylabel("A (nm, b = 1 nm)")
-        ax_a.set_xlabel("u (nm)")
-        fig.suptitle(
-            f"{traj.engine}, seed {traj.seed}: L = {p.L:g} nm, H = {p.H:g} nm, k_on0 = {p.k_on0:g} /s, "
-            f"V = {p.V:g} nm/s",
-            fontsize="small",
-        )
-        with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=path.suffix.lstrip(".").lower(), dpi=150)
-    return path
-
-
 def _print_summary(summary: dict[str, Any], stream) -> None:
     width = max(len(k) for k in summary) if summary else 0
     for key, value in summary.items():
@@ -256,6 +220,8 @@ def run_simulate(req: SimulateRequest) -> int:
 
         write_parquet_atomic(traj.curve(), req.out, traj.metadata())
     if req.plot is not None:
+        from .trajectory import plot_trajectory
+
         plot_trajectory(traj, req.plot, summary)
     if req.json:
         print(json.dumps(summary, allow_nan=False, separators=(",", ":")), flush=True)

@@ -29,8 +29,8 @@ drawn (numba's generator is numpy's legacy MT19937, so the pure-Python ``naive``
 
 A constant argument of a call between compiled functions is written ``np.int64(0)`` or
 ``np.bool_(False)``, never ``0`` or ``False``, and no argument is left to its default: numba compiles
-a function once more for every literal or omitted argument, which made the first compilation of a
-clean clone much longer (tests/test_engine.py checks that each function has one signature).
+a function once more for every literal or omitted argument, which lengthens the first compilation of
+a clean clone (tests/test_engine.py checks that each function has one signature).
 """
 
 #: the engines :func:`frontpile.simulate.simulate` runs (the command line's ``--engine`` choices)

@@ -5,10 +5,9 @@ before the first compilation or cache load of any of them (numba reads it when i
 generator and each optimisation pipeline, not when a function is decorated).
 
 LLVM -O2 instead of numba's default -O3, unless the environment sets ``NUMBA_OPT``: the engine runs
-at the same speed (``benchmarks/bench_ab.py`` with the two levels side by side at N = 151, N = 501
-with Bell breaking and N = 1001: within the noise) and every trajectory is bit-identical (without
-fastmath neither level reorders a floating-point operation; tests/test_digests.py holds), while the
-first compilation takes about two thirds of the time.  That compilation is what the first jobs of a
+at the same speed and every trajectory is bit-identical (without fastmath neither level reorders a
+floating-point operation; tests/test_digests.py holds), while the first compilation is shorter
+(docs/design-notes.md, "numba's optimisation level").  That compilation is what the first jobs of a
 clean clone's workflow run, and much of what the test suite waits for.
 """
 

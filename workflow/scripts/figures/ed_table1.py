@@ -11,8 +11,6 @@ from frontpile import make_params  # noqa: E402
 from frontpile.params import PARAMETERS  # noqa: E402
 
 F = Figure(snakemake)  # noqa: F821
-s = F.summary(F.scenes[0])
-model = make_params({n: s.iloc[0][n] for n in PARAMETERS}) if len(s) else make_params({})
 paper = ["L", "H", "E", "nu", "f_b", "k", "k_on0", "d", "V", "kBT"]
 defaults = make_params({})  # the paper's Table 1 as the package states it
 rows = [[n, f"{getattr(defaults, n):g}", PARAMETERS[n].unit, PARAMETERS[n].doc] for n in paper]

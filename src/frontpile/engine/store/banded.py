@@ -23,8 +23,6 @@ energies dU = relaxed / total need is one solve of the spring's two coupling vec
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ..jit import njit
@@ -43,39 +41,12 @@ from .terms import (
 )
 
 
-@njit(cache=True)
-def band_cholesky(A):
-    """Lower band Cholesky factor of the band A (n x (w + 1)) in place; False if not positive definite.
-
-    The plain column algorithm, the reference for LAPACK's blocked dpbtrf (:func:`pbtrf`, ~3x faster),
-    which the store uses."""
-    n, w1 = A.shape
-    w = w1 - 1
-    for j in range(n):
-        ajj = A[j, 0]
-        if not ajj > 0.0:
-            return False
-        ajj = math.sqrt(ajj)
-        A[j, 0] = ajj
-        kn = min(w, n - 1 - j)
-        inv = 1.0 / ajj
-        for t in range(1, kn + 1):
-            A[j, t] *= inv
-        for c in range(1, kn + 1):
-            vc = A[j, c]
-            if vc != 0.0:
-                row = A[j + c]
-                for t in range(c, kn + 1):
-                    row[t - c] -= A[j, t] * vc
-    return True
-
-
 @njit(cache=True, fastmath=True)
 def band_solve(Lf, Y, j0):
     """Y <- (L L^T)^-1 Y for both rows of Y (2, n) (rows zero before index j0), in place.
 
-    Both rows share each pass over the factor (memory-bound: ~1.6x faster than one row at a time);
-    fastmath lets the back substitution's dot products vectorise (a different summation order, the
+    Both rows share each pass over the factor (the solve is memory-bound, so two rows cost little more
+    than one); fastmath lets the back substitution's dot products vectorise (a different summation order, the
     same round-off level)."""
     n, w1 = Lf.shape
     w = w1 - 1

@@ -4,20 +4,20 @@ numba exposes no syrk and no Cholesky inverse, so the symbols are registered wit
 names and called as external functions; the compiled code refers to them by those names, so numba's
 on-disk cache stays valid across processes.
 
-* dsyrk (symmetric rank-k update) does half the flops of a general product and runs about 3x faster
-  than numba's np.dot for the folds of the inverse store.
+* dsyrk (symmetric rank-k update) does half the flops of a general product, and runs faster than
+  numba's np.dot for the folds of the dense store.
 * dgemm in strips of the upper triangle folds terms of both signs in one product per strip, with
   all m terms as the inner dimension where dsyrk needs one call per sign with about m / 2 each: the
-  faster of the two for small inverses (``inverse.GEMM_FOLD_MAX_N``), the slower for large ones.
+  faster of the two for small inverses (``dense.GEMM_FOLD_MAX_N``), the slower for large ones.
 * dsymv (symmetric matrix times a vector) reads one triangle: half the memory of a dgemv, which is
-  what a product with a large dense matrix costs (2.3x faster than two dgemv at n = 2000, where dsymm
-  on two rows is slower than both: it packs the matrix first).  The refinement applies the inverse,
+  what a product with a large dense matrix costs (dsymm on two rows packs the matrix first, and is
+  the slower: docs/design-notes.md, "The refinement and the residual by dsymv").  The refinement applies the inverse,
   of which the folds keep only the upper triangle current, and the residual the stiffness Sc with it.
-* dpotrf + dpotri (Cholesky factorisation and the inverse from it, n^3 flops in all, about 2.5x faster
-  than inv() at n = 2002) make the initial inverse and the rebuilds (``inverse.refactor``, which falls
-  back to LU-based inv() only if K_A is not positive definite).  A rebuild refines the solution twice
-  from the fresh inverse, and the stress grid (tests/test_stability.py, k up to 300 pN/nm) holds the
-  force balance to 1e-9 with it.
+* dpotrf + dpotri (Cholesky factorisation and the inverse from it, n^3 flops in all, half those of
+  an LU-based inv(): docs/design-notes.md, "Rebuilds by Cholesky") make the initial inverse and the
+  rebuilds (``dense.refactor``, which falls back to LU-based inv() only if K_A is not positive
+  definite).  A rebuild refines the solution from the fresh inverse; tests/test_stability.py's
+  stress grid holds the force balance with it.
 
 With NUMBA_DISABLE_JIT=1 (the bench's compiled-against-interpreted comparison, debugging) the
 registered symbols cannot be called from Python; the same operations go through numpy / scipy

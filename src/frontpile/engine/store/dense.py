@@ -35,10 +35,9 @@ from .terms import (
 )
 
 # an inverse of at most GEMM_FOLD_MAX_N rows is folded by dgemm in strips of GEMM_FOLD_STRIP rows,
-# both signs in one product per strip; a larger one by one dsyrk per sign.  Timed alone on 48 random
-# terms, one thread: the strips took 0.84 of the two dsyrk at n = 300, 0.85 at 400, 0.87 at 600,
-# 0.93 at 800 and 1.06 at 998 (strips of 32 or 48 rows were no faster than 24); the engine's fold
-# rate against this core's dsyrk is the last column of the bench:breakdown table (docs/benchmarks.md)
+# both signs in one product per strip (faster there); a larger one by one dsyrk per sign (faster
+# there): docs/design-notes.md, "The fold's BLAS call"; the engine's fold rate against this core's
+# dsyrk is the last column of the bench:breakdown table (docs/benchmarks.md)
 GEMM_FOLD_MAX_N = 800
 GEMM_FOLD_STRIP = 24
 

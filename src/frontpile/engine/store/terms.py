@@ -23,11 +23,9 @@ from ..jit import njit
 from ..layout import I_M, I_NCHK, I_NREF, I_SINCE, I_WHY, S_DRIFT, S_ERR, WHY_ILLCOND
 
 # an update's error bound eps / den^2 is accumulated; past this the solution is checked (and refined)
-# at once.  With 1e-11 the force balance reached 1.3e-9 relative on a stress-grid trajectory with stiff
-# springs (k = 300 pN/nm, k_on0 = 1e4 /s, the one a first variant of zero_where_unloaded took, 3662554):
-# breaks with den ~ 1e-2 carried it there two events before the bound tripped.  The kept check's own
-# trajectory passes with either value; at default stiffness the bound stays near 1e-13 between the
-# periodic checks, so the tighter value rarely acts
+# at once, before breaks with small denominators (stiff springs) carry the force balance off; at
+# default stiffness the bound stays below it between the periodic checks, so it rarely acts
+# (docs/design-notes.md, "The residual check on round-off")
 ERR_REFACTOR = 1e-12
 # every flg[F_CHECK] events (frontpile.operators.cache.default_check_every: fewer checks on large interfaces,
 # where each check's two passes over the dense Sc weigh more) the relative backward error of the
@@ -220,10 +218,10 @@ def zero_where_unloaded(z, r, u):
     site breaks, r0 is back to exactly zero (each entry is added and subtracted by the same spring),
     but z0, updated term by term, keeps the round-off of the offsets it carried.  The residual check
     measures row 0 relative to its own size, which is then round-off over nothing, and refinement
-    cannot bring that down: before this, such a check rebuilt a sound inverse, O(n^3), about once per
-    trajectory at N = 1001 thin (z0 there: 5e-13 of the field).  A larger z0 is not round-off but
-    the error of the updated inverse (stiff springs, tests/test_stability.py: 2e-8 to 1e-6 of the
-    field), and is left for refinement and, failing that, the rebuild."""
+    cannot bring that down: without this the check would rebuild a sound base (docs/design-notes.md,
+    "The residual check on round-off").  A larger z0 is not round-off but the error of the updated
+    base (stiff springs, tests/test_stability.py), and is left for refinement and, failing that, the
+    rebuild."""
     for t in range(r.shape[1]):
         if r[0, t] != 0.0:
             return False
