@@ -90,7 +90,7 @@ def worker(store: str, refactor_every: int, u_max: float, seed: int, npz: str) -
     return out
 
 
-def final_checks(solver: str, p, st) -> dict:
+def final_checks(store_name: str, p, st) -> dict:
     """Force balance of the final updated solution, the drift of a final checkpoint and (dense) the
     error of the updated inverse, on the engine state ``st`` at the end of the run."""
     from frontpile.engine import layout as L
@@ -102,12 +102,12 @@ def final_checks(solver: str, p, st) -> dict:
     Sc, rb, tu, cidx, cval, cp, X = opr
     P0, Xs, gam, z, r, xbuf = inv
     u = float(stv[L.S_U])
-    mod = store.module(solver)
+    mod = store.module(store_name)
     res = r - mod.apply_K(Sc, cidx, cval, att, p.k, z)
     out = {"final_residual_pN": float(np.abs(res).max()),
            "final_backward_error": float(backward_error(res, z, r, cst[L.C_SCN])),
            "final_terms_stored": int(sti[L.I_M])}
-    if solver == "dense":  # the updated inverse against a fresh one (before refactor overwrites P0)
+    if store_name == "dense":  # the updated inverse against a fresh one (before refactor overwrites P0)
         from frontpile.engine.store.blas import mirror_upper
 
         P = P0.copy()
@@ -147,9 +147,9 @@ def drive(variants, u_max: float, seed: int, nice: int, scratch: str) -> list[di
 
     rows, logs = [], {}
     for v in variants:
-        solver, every = VARIANTS[v]
+        store, every = VARIANTS[v]
         npz = f"{scratch}/{v}.npz"
-        cmd = [sys.executable, __file__, "--worker", json.dumps([solver, every, u_max, seed, npz])]
+        cmd = [sys.executable, __file__, "--worker", json.dumps([store, every, u_max, seed, npz])]
         if nice:
             cmd = ["nice", "-n", str(nice)] + cmd
         m = machine()

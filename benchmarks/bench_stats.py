@@ -91,13 +91,13 @@ import json, sys
 import numpy as np
 from frontpile import make_params
 from frontpile.simulate import simulate
-over, kw, solver, scratch, label = json.loads(sys.argv[1])
+over, kw, store, scratch, label = json.loads(sys.argv[1])
 p = make_params(over)
 try:
     from frontpile.operators.cache import band_operator, get_operator
 except ImportError:  # a tree from before the operator cache had its name
     from frontpile.operators.store import band_operator, get_operator
-op = band_operator(p) if solver == "banded" else get_operator(p)  # the operator's store is the run's
+op = band_operator(p) if store == "banded" else get_operator(p)  # the operator's store is the run's
 simulate(p, seed=0, operator=op, **{**kw, "u_max": 5 * p.d})  # compile, factorise
 print(json.dumps({"ready": True}), flush=True)
 for line in sys.stdin:
@@ -114,12 +114,12 @@ for line in sys.stdin:
 """
 
 
-def Worker(src: str, case: str, solver: str | None, scratch: str, label: str):
+def Worker(src: str, case: str, store: str | None, scratch: str, label: str):
     """A worker on one source tree and store answering one trajectory of ``case`` per seed sent."""
     from benchlib import TreeWorker
 
     over, kw, _ = CASES[case]
-    return TreeWorker(src, WORKER, json.dumps([over, kw, solver, scratch, label]))
+    return TreeWorker(src, WORKER, json.dumps([over, kw, store, scratch, label]))
 
 
 def trajectory_row(res: dict) -> tuple[dict, dict]:
@@ -190,7 +190,7 @@ def measure(a: str, b: str, case: str, seeds: int, scratch: str, banded_seeds: i
     nb = seeds if banded_seeds is None else min(banded_seeds, seeds)
 
     names = {"A": (a, None), "B_dense": (b, "dense"), "B_banded": (b, "banded")}
-    workers = {k: Worker(src, case, solver, scratch, f"{case}_{k}") for k, (src, solver) in names.items()
+    workers = {k: Worker(src, case, store, scratch, f"{case}_{k}") for k, (src, store) in names.items()
                if nb > 0 or k != "B_banded"}
     rows = {k: [] for k in names}
     div = {"A_vs_B": [], "dense_vs_banded": []}

@@ -607,13 +607,13 @@ from frontpile.simulate import Record, simulate
 
 p = make_params({"L": 600, "k_on0": 3.0, "breaking": "bell"})
 rec = Record(profiles_at=(0.5, 1.0))
-for kw in ({}, {"solver": "banded"}, {"engine": "stepped", "dt": 0.01}):
+for kw in ({}, {"store": "banded"}, {"engine": "stepped", "dt": 0.01}):
     simulate(p, seed=1, u_max=p.L, record=rec, refactor_every=300, **kw)
 p = make_params({"L": 600})
 simulate(p, seed=0, u_max=p.L, record=rec, refactor_every=300)
 many = {}
-for info in pkgutil.iter_modules(engine.__path__):
-    mod = importlib.import_module("frontpile.engine." + info.name)
+for info in pkgutil.walk_packages(engine.__path__, "frontpile.engine."):  # the store's folder too
+    mod = importlib.import_module(info.name)
     for name, obj in vars(mod).items():
         if getattr(obj, "__module__", None) == mod.__name__ and hasattr(obj, "signatures"):
             if len(obj.signatures) > 1:

@@ -128,8 +128,9 @@ def test_memory_is_monotone_and_follows_the_path():
     for solver in ("dense", "banded"):
         thick, thin_ = (predicted_memory_mb(thin(1000, H=H), solver, "operator") for H in (1000, 100))
         assert thick >= thin_
-    # auto resolves first; a bad stage is an error
-    assert predicted_memory_mb(thin(8000), "auto") == predicted_memory_mb(thin(8000), "banded")
+    # the store is decided before (the plan): auto is not one; a bad stage is an error
+    with pytest.raises(ValueError, match="store: expected dense or banded"):
+        predicted_memory_mb(thin(8000), "auto")
     with pytest.raises(ValueError, match="stage"):
         predicted_memory_mb(thin(100), "dense", "aggregate")
 

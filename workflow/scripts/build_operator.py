@@ -21,6 +21,6 @@ t0 = time.perf_counter()
 op = build_band_operator(p) if solver == "banded" else build_operator(p)
 op.save(snakemake.output.operator)  # noqa: F821
 if solver == "banded":
-    log.info("done in %.1f s: %d free DOFs, half-bandwidth %d", time.perf_counter() - t0, op.n_b, op.w)
+    log.info("done in %.1f s: %d free DOFs, half-bandwidth %d", time.perf_counter() - t0, op.n_f, op.w)
 else:
     log.info("done in %.1f s: %d interface DOFs, %d DOFs in total", time.perf_counter() - t0, op.n_b, op.n_dof)

@@ -80,7 +80,7 @@ def prepare(p: Params, operator, *, engine: str = "exact", u_max: float, dt: flo
     default every existing spring on its own site), ``u0`` the grip displacement, ``base`` the store's
     first base for that set (default computed).  ``pauses``: the loop's return points (default
     :func:`pause_points`)."""
-    from ..operators.cache import LARGE_N, default_band_updates, default_check_every, default_n_updates
+    from . import store
     from .store.initial import initial_base
 
     if engine not in LOOPS:
@@ -92,11 +92,9 @@ def prepare(p: Params, operator, *, engine: str = "exact", u_max: float, dt: flo
     spr = springs(p, u_max, att=att, site=site)
     if base is None:
         base = initial_base(operator, p, spr.att)
-    n = operator.n_unknowns
-    if n_updates is None:
-        n_updates = default_band_updates(n, operator.w) if operator.store == "banded" else default_n_updates(n)
-    if check_every is None:
-        check_every = default_check_every(LARGE_N if operator.store == "banded" else n)
+    n_default, check_default = store.module(operator.store).batch_sizes(operator)
+    n_updates = n_default if n_updates is None else n_updates
+    check_every = check_default if check_every is None else check_every
     st = pack(p, operator, base, spr, u_max=u_max, dt=dt, prominence=0.1 * p.F0T if prominence is None else prominence,
               n_updates=n_updates, check_every=check_every, refactor_every=refactor_every,
               stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u, u0=u0)

@@ -9,6 +9,7 @@ the band factor, :mod:`frontpile.engine.store.banded`; the terms both keep are :
 ``refine(inv[0], Xs, gam, sti, z, res)``                 one step of iterative refinement
 ``compliance_block(i, cidx, cval, inv[0], Xs, gam, m)`` C_i P C_i^T
 ``system_matrix``, ``initial_solution``, ``norm_bound``  the first factorisation's pieces (Python side)
+``batch_sizes(op)``                                      the default batch sizes of a run (Python side)
 
 The compiled functions below dispatch on ``flg[F_STORE]`` (inlined where they are called, so the
 dispatch adds no call); :func:`keep_accurate`, the schedule of rebuilds and residual checks, is

@@ -227,3 +227,12 @@ def norm_bound(band, k):
     for t in range(1, absb.shape[1]):
         rows[t:] += absb[:-t, t]
     return float(rows.max()) + 2 * k
+
+
+def batch_sizes(op) -> tuple[int, int]:
+    """(stored terms before a rebuild, events between residual checks) of a run on ``op`` by default
+    (:mod:`frontpile.operators.cache`'s: the rebuild's batch grows with the half-bandwidth; a check,
+    one solve through the factor, at the large-interface interval)."""
+    from ...operators.cache import LARGE_N, default_band_updates, default_check_every
+
+    return default_band_updates(op.n_unknowns, op.w), default_check_every(LARGE_N)

@@ -308,3 +308,11 @@ def initial_solution(P0, r):
 def norm_bound(Sc, k):
     """A bound on |K_A|_inf for the backward error: the rows of Sc plus both components of a spring."""
     return float(np.abs(Sc).sum(axis=1).max()) + 2 * k
+
+
+def batch_sizes(op) -> tuple[int, int]:
+    """(stored terms before a fold, events between residual checks) of a run on ``op`` by default
+    (:mod:`frontpile.operators.cache`'s sizes for its interface DOFs)."""
+    from ...operators.cache import default_check_every, default_n_updates
+
+    return default_n_updates(op.n_unknowns), default_check_every(op.n_unknowns)
