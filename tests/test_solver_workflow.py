@@ -153,9 +153,11 @@ def test_band_operator_file_round_trip_and_kinds_are_told_apart(tmp_path):
     bo = build_band_operator(p)
     bo.save(tmp_path / "b.npz")
     back = load_band_operator(tmp_path / "b.npz", p)
-    for f in ("Sc", "rb", "cidx", "cval", "cp", "X", "b_dofs"):
+    for f in ("band", "rb", "cidx", "cval", "cp", "X", "free_dofs"):
         assert np.array_equal(getattr(back, f), getattr(bo, f)), f
-    assert (back.tu, back.n_dof, back.key, back.banded) == (bo.tu, bo.n_dof, bo.key, True)
+    with np.load(tmp_path / "b.npz") as z:  # the file's keys, as saved operators have them
+        assert np.array_equal(z["Sc"], bo.band) and np.array_equal(z["b_dofs"], bo.free_dofs)
+    assert (back.tu, back.n_dof, back.key, back.store) == (bo.tu, bo.n_dof, bo.key, "banded")
     with pytest.raises(ValueError, match="banded operator, not a dense"):
         load_operator(tmp_path / "b.npz", p)
     build_operator(p).save(tmp_path / "d.npz")
@@ -282,7 +284,7 @@ def test_the_whole_cost_keeps_every_configured_point_on_its_store(files, monkeyp
     plan = make_plan(_merged(*files))
     got = {k: p.store for k, p in plan.points.items() if p.store != _per_event_choice(make_params(p.params))}
     assert got == {k: v for k, v in FLIPPED.items() if k in plan.points}
-    assert all(p.solver_reason for p in plan.points.values())
+    assert all(p.store_reason for p in plan.points.values())
 
 
 def test_long_thin_strip_from_scratch_runs_banded_and_says_why(monkeypatch):
