@@ -13,9 +13,11 @@ the band factor, :mod:`frontpile.engine.store.banded`; the terms both keep are :
 
 The compiled functions below dispatch on ``flg[F_STORE]`` (inlined where they are called, so the
 dispatch adds no call); :func:`keep_accurate`, the schedule of rebuilds and residual checks, is
-written once over them.  A new store is one such module, one
-``STORE_*`` code in :mod:`frontpile.engine.layout`, a branch in each dispatch below (and in
-:func:`module`), and one entry in the store choice (:mod:`frontpile.operators.cost_model`).
+written once over them.  A new store is one such module in this folder, its entries in
+:data:`MODULES` and :data:`CODES`, a branch in each dispatch below, its first base in
+:mod:`.initial`, one ``STORE_*`` code in :mod:`frontpile.engine.layout`; outside the engine, its
+operator (``operators/``, with the ``store`` it is built for) and its entry in the cost model
+(:mod:`frontpile.operators.cost_model`).
 """
 
 from __future__ import annotations
