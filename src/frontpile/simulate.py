@@ -155,8 +155,8 @@ def simulate(
     st = prepare(p, op, engine=engine, u_max=u_max, dt=dt, prominence=prominence, n_updates=n_updates,
                  refactor_every=refactor_every, stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u,
                  rng_seed=trajectory_seed(p, seed))
-    setup_s = time.perf_counter() - t0  # mesh + condensation (or loading them) + initial factorisation
-    t1 = time.perf_counter()
+    t1 = st.base_done
+    setup_s = t1 - t0  # mesh + condensation (or loading them) + the first factorisation; the run is wall_s
     with one_blas_thread():  # one trajectory, one core: BLAS threads only fight over tiny products
         stop_reason = drive(st, progress=progress, max_events=MAX_EVENTS)
     sti, stv = st.sti, st.stv

@@ -142,6 +142,7 @@ class EngineState:
     pauses: tuple = ()  # the u values at which the compiled loop returns to Python
     rng_seed: int | None = None  # seeds the compiled generator on the first drive
     chunks: int = 0  # calls of the compiled loop so far
+    base_done: float = math.nan  # time.perf_counter() once the first base was ready (the set-up's end)
     F0: float = math.nan  # friction, its slope dF/du and the attached springs at the start
     slope0: float = math.nan
     n0: int = 0

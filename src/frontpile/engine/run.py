@@ -21,6 +21,7 @@ state itself call the same two functions.
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 
@@ -92,6 +93,7 @@ def prepare(p: Params, operator, *, engine: str = "exact", u_max: float, dt: flo
     spr = springs(p, u_max, att=att, site=site)
     if base is None:
         base = initial_base(operator, p, spr.att)
+    base_done = time.perf_counter()
     n_default, check_default = store.module(operator.store).batch_sizes(operator)
     n_updates = n_default if n_updates is None else n_updates
     check_every = check_default if check_every is None else check_every
@@ -100,7 +102,7 @@ def prepare(p: Params, operator, *, engine: str = "exact", u_max: float, dt: flo
               stop_after_peaks=stop_after_peaks or 0, snap_u=snap_u, u0=u0)
     affine(st.z, operator.cidx, operator.cval, operator.cp, st.wa, st.wb)
     F0, slope0, n0 = friction(spr.att, spr.site, operator.X, st.wa, st.wb, p.d, p.k, float(u0))
-    st.params, st.engine, st.u_max, st.rng_seed = p, engine, float(u_max), rng_seed
+    st.params, st.engine, st.u_max, st.rng_seed, st.base_done = p, engine, float(u_max), rng_seed, base_done
     st.F0, st.slope0, st.n0 = float(F0), float(slope0), int(n0)
     if pauses is None:
         pauses = pause_points(engine == "stepped", u_max, st.cst[C_V] * st.cst[C_DT])
