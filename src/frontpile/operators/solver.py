@@ -2,37 +2,42 @@
 
 Both are exact to round-off and give the same trajectory (same seed stream, same events, the same
 record and table columns); they differ in cost.  ``auto`` (the default) picks the one with the lower
-predicted cost per event, from a cost model whose constants are fitted to the crossover table
-(``benchmarks/bench_crossover.py`` measures it; docs/benchmarks.md shows it and what the model predicts):
+predicted cost of the run, from a cost model whose constants live in ``cost_model.json`` beside this
+module, written by ``benchmarks/fit_cost_model.py`` from the committed bench measurements (that
+script states what each constant is fitted to, and the fit's margins; docs/benchmarks.md's
+``solver:model`` block shows what the constants predict):
 
-* dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
-  into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
-  O(n_b) work of the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``; past
-  ``DENSE_BIG_NB`` (the inverse outgrows the caches) a measured power law;
+* dense (:mod:`frontpile.engine.inverse`): an event folds two Sherman-Morrison terms into the dense
+  inverse (dsyrk), ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the O(n_b) work of
+  the terms, the pools and the bookkeeping, ``POOL_S_PER_NB * n_b``; past ``DENSE_BIG_NB`` (the
+  inverse outgrows the caches) a power law, ``DENSE_BIG_S * (n_b / DENSE_BIG_NB)^DENSE_BIG_EXP``;
 * banded (:mod:`frontpile.engine.banded`): one forward and one back substitution of both components
   over the band factor plus the stored terms and the amortised rebuilds, ``BAND_S_PER_NW * n_f (w + 1)``
-  seconds (n_f free DOFs, w the half-bandwidth; the pool work is small beside it and included).
+  seconds (n_f free DOFs, w the half-bandwidth).
 
 ``auto`` picks by the whole cost of the run (:func:`choose`), not per event alone: the set-up
-(:func:`setup_seconds`: the dense store's condensation, O(n_b^2.5), unless the operator is cached,
-and its initial inverse, O(n_b^3), which a cached operator does not save; the band operator's
-assembly and factor, O(n_f w)) plus the expected events (:func:`expected_events`) times the cost per
-event.  A geometry whose dense store would not fit in memory (``DENSE_BYTES_PER_NB2 * n_b^2`` bytes
-above :func:`available_bytes`) runs banded whatever the costs.  Otherwise a run with dU = relaxed or
-total stays dense (each detached spring's compliance is a read of the dense inverse but a solve through
-the band factor, which the model does not price); a run the banded store cannot serve
-(:func:`banded_refusal`) keeps ``auto`` on dense, and a forced ``banded`` refuses in one line.
+(:func:`operator_seconds`, :func:`job_setup_seconds`: the dense store's condensation, O(n_b^2.5),
+unless the operator is cached, and its initial inverse, O(n_b^3), which a cached operator does not
+save; the band operator's assembly and factor, O(n_f w)) plus the expected events
+(:func:`expected_events`) times the cost per event.  A geometry whose dense store would not fit in
+memory (``DENSE_BYTES_PER_NB2 * n_b^2`` bytes above :func:`available_bytes`) runs banded whatever the
+costs.  Otherwise a run with dU = relaxed or total stays dense (each detached spring's compliance is
+a read of the dense inverse but a solve through the band factor, which the model does not price); a
+run the banded store cannot serve (:func:`banded_refusal`) keeps ``auto`` on dense, and a forced
+``banded`` refuses in one line.
 
-The same model gives the workflow's runtime requests (:func:`job_runtime_minutes`): every constant
-of the cost of a run is in this module, each with the table it comes from.
+The same model gives the workflow's runtime and memory requests (:func:`job_runtime_minutes`,
+:func:`operator_runtime_minutes`, :func:`predicted_memory_mb`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
+import json
 import math
 import os
+from pathlib import Path
 
 from ..params import ParameterError, Params
 
@@ -44,110 +49,61 @@ SOLVERS = ("auto", "dense", "banded")
 #: the workflow's jobs whose memory :func:`predicted_memory_mb` predicts
 STAGES = ("operator", "simulate")
 
-# fitted to the crossover table (benchmarks/bench_crossover.py, rows in benchmarks/crossover.jsonl,
-# block bench:crossover of docs/benchmarks.md; CPU ms of the worker, thin strips H = 10 d,
-# k_on0 d/V = 0.6, node Q4, cost per event in u = 1000..2000 nm).  Dense: DENSE_S_PER_NB2 n_b^2 +
-# POOL_S_PER_NB n_b through the 4000 d cell, checked against the cells below it and against the thin
-# default of bench_ab and bench_breakdown; beyond DENSE_BIG_NB (4000 d: the inverse no longer fits any
-# cache) the cost grows as n_b^DENSE_BIG_EXP from the 4000 d cell to the 5000 d one.  Banded: the cost
-# per n_f (w + 1) of its cells, rounded up.  The block solver:model of docs/benchmarks.md gives what
-# these constants predict, and where auto switches to banded.
-DENSE_S_PER_NB2 = 3.80e-11
-POOL_S_PER_NB = 4.7e-8
-DENSE_BIG_NB = 8000
-DENSE_BIG_S = 2.811e-3  # measured at n_b = DENSE_BIG_NB (4000 d)
-DENSE_BIG_EXP = 2.24  # log(4.633 / 2.811) / log(1.25): 4000 d to 5000 d
-BAND_S_PER_NW = 2.5e-9
-#: peak bytes of a dense run per n_b^2 (operator build, Sc, the inverse and its rebuild copies)
-DENSE_BYTES_PER_NB2 = 77.0
+#: the data file of the fitted constants and the fit's parameters (benchmarks/fit_cost_model.py)
+COST_MODEL_FILE = Path(__file__).with_name("cost_model.json")
+_C = json.loads(COST_MODEL_FILE.read_text(encoding="utf-8"))["constants"]
 
-# Memory (peak resident set of one trajectory run from scratch, operator build included: the memory
-# columns of the crossover table; thin strips H = 10 d, node Q4): a Python process with numpy,
-# scipy, numba and the compiled engine loaded holds ~270 MB (MEM_BASE_MB).  Dense: 508 MB at
-# L = 1000 d, 1397 MB at 2000 d (n_b = 4000), 7499 MB at 5000 d (n_b = 10000), i.e. the base plus
-# DENSE_BYTES_PER_NB2 n_b^2 (77 bytes: Sc, the inverse, the system matrix and the rebuild copies;
-# the condensation's own peak is below it).  Banded: 268 MB at 150 d, 451 MB at 5000 d
-# (n_f = 110000, w = 25), 598 MB at 10000 d (n_f = 220000): the base plus BAND_BYTES_PER_NW
-# n_f (w + 1) (57-63 bytes measured: the band, its factor and the rebuild copy, the coupling and
-# the records).  A request is MEM_MARGIN times the prediction, never below MEM_FLOOR_MB (the fixed
-# request the workflow made before, under which every job of the paper's runs fitted); a dense
-# operator job also never below the former mesh rule, MEM_MESH_MB + MEM_MB_PER_NODE per mesh node
-# (tall strips: the layered condensation works on whole columns; the banded build is an O(N)
-# assembly, inside its measured peaks).  SLURM kills a job past its
-# request, so every constant errs high.
-MEM_BASE_MB = 270.0
-BAND_BYTES_PER_NW = 64.0
-MEM_MARGIN = 1.3
-MEM_FLOOR_MB = 1000
-MEM_MESH_MB = 500.0
-MEM_MB_PER_NODE = 0.03
-
-# ---- the whole cost of a run: set-up + expected events x cost per event --------------------------
-# Tables named here are generated blocks of docs/benchmarks.md (from benchmarks/bench_results.md) and
-# docs/findings.md (from a run's tables); every constant errs high.
-#
-# Set-up of the dense store.  The condensation (operator build) grows as n_b^DENSE_COND_EXP: the
-# bench:crossover table's dense setup column, 103.9 s at 2500 d and 587.8 s at 5000 d (thin, n_b = 2 L/d):
-# log(587.8 / 103.9) / log 2 = 2.50; DENSE_COND_S is the 5000 d cell.  Thick strips condense more
-# slowly (layered condensation): bench:engines' cost-against-size table, operator build at 2000 d,
-# 40.7 s at H = 100 d against 22.5 s at H = 10 d, so a factor (H / 10 d)^DENSE_COND_H_EXP (1.82).
-# The initial inverse (every spring attached), once per job, O(n_b^3): the same table's initial
-# factorisation, 1.9 s at n_b = 4000 (both H), is DENSE_INV_S_PER_NB3 n_b^3.  Loading a saved operator
-# reads 8 n_b^2 bytes of Sc: DENSE_LOAD_S_PER_NB2 (a disk at 100 MB/s; 0.8 s at 5000 d from a page cache).
-DENSE_COND_S = 587.8
-DENSE_COND_NB = 10000
-DENSE_COND_EXP = 2.50
-DENSE_COND_H_EXP = 0.26
-DENSE_COND_MIN_S = 0.2  # bench:crossover's 150 d cell (the mesh and the Python around the condensation)
-DENSE_INV_S_PER_NB3 = 3.0e-11
-DENSE_LOAD_S_PER_NB2 = 8.0e-8
-# Set-up of the banded store: the band operator's O(n_f w) assembly plus its first factor, the
-# bench:crossover table's banded setup column, 1.4 s at 5000 d and 2.8 s at 10000 d (n_f (w + 1) =
-# 2.86e6 and 5.72e6): 4.9e-7 s per n_f (w + 1); the constant rounds it up and counts it per job too.
-BAND_SETUP_S_PER_NW = 5.0e-7
-BAND_SETUP_MIN_S = 0.2
-#
-# Events of a trajectory (:func:`expected_events`).  Loading breaks every spring about once (N events);
-# with re-attachment the sliding then takes EVENTS_PER_D (L / 150 d)^EVENTS_L_EXP events per d of
-# sliding at k_on0 d / V = 0.6 on a thin strip:
-#   - bench:stats (thin row, dense vs banded): the thin default (N = 151, u = 1.4 L = 210 d) takes
-#     2845.6 events a trajectory, (2845.6 - 151) / 210 = 12.8 per d;
-#   - findings:size_law (the thin_L_extended 5000 d row): 1.43e3 core-s per trajectory to u = L on the
-#     banded store, at its 10.9 ms per event of bench:crossover's 5000 d row, ~131,000 events: 25 per d
-#     of sliding, log(25 / 12.8) / log(5000 / 150) = 0.19;
-#   - thick strips take more per d: bench:engines' cost-against-size table, events per d of sliding at
-#     H = 100 d against H = 10 d, 2.4 at 1000 d and 2.1 at 2000 d: (H / 10 d)^EVENTS_H_EXP = 2.3;
-#   - the sliding term is taken linear in k_on0 d / V (more re-attachments, more breaks: an upper
-#     bound; none without re-attachment);
-#   - Bell breaking breaks springs anywhere, not at fronts: its sliding term grows as N.  findings:size_law's
-#     bell_L rows (150, 300, 500 d) and bell_L_extended row (1000 d), core-s per trajectory to u = L
-#     divided by the dense store's cost per event (solver:model), give 0.348, 0.346, 0.372 and 0.354
-#     events per spring and d of sliding: EVENTS_BELL_PER_N.
-EVENTS_PER_D = 12.8
-EVENTS_L_EXP = 0.19
-EVENTS_H_EXP = 0.37
-EVENTS_BELL_PER_N = 0.375
-EVENTS_X0 = 0.6  # k_on0 d / V of the calibration
-#
-# Runtime requests of the workflow's jobs (:func:`job_runtime_minutes`, :func:`operator_runtime_minutes`):
-# SAFETY x attempt x the predicted seconds, at least RUNTIME_FLOOR_MIN.  JOB_START_S: a job's start-up
-# (a local job's is about 2 s, config/config.yaml's batch-size comments; on a cluster node Snakemake
-# parses the workflow again first).  The first jobs on a fresh numba cache also compile the engine
-# (frontpile.engine.jit; the first Bell trajectory of a quick run on a 2-core machine loaded by two
-# other runs took 101 s, its three next 2 s each); the floor and the safety factor cover it: a request
-# is at least max(RUNTIME_FLOOR_MIN min, SAFETY x (JOB_START_S + compute)), above JOB_START_S + 120 s
-# + compute for every compute.  The measurements it was fitted to (findings:size_law's core-s per trajectory,
-# threshold 150-5000 d and Bell 150-1000 d) lie between 0.9 and 1.8 times the model's trajectory
-# seconds, so SAFETY = 3 keeps a request above its job and within 5x of it.
-SAFETY = 3.0
-#
+# cost per event (seconds): dense a n_b^2 + b n_b up to DENSE_BIG_NB, a power law beyond; banded per n_f (w + 1)
+DENSE_S_PER_NB2 = _C["DENSE_S_PER_NB2"]
+POOL_S_PER_NB = _C["POOL_S_PER_NB"]
+DENSE_BIG_NB = _C["DENSE_BIG_NB"]
+DENSE_BIG_S = _C["DENSE_BIG_S"]
+DENSE_BIG_EXP = _C["DENSE_BIG_EXP"]
+BAND_S_PER_NW = _C["BAND_S_PER_NW"]
+# peak memory of a run from scratch: the process's base plus the store's bytes
+MEM_BASE_MB = _C["MEM_BASE_MB"]
+DENSE_BYTES_PER_NB2 = _C["DENSE_BYTES_PER_NB2"]
+BAND_BYTES_PER_NW = _C["BAND_BYTES_PER_NW"]
+# a request is MEM_MARGIN x the prediction, never below MEM_FLOOR_MB; a dense operator job also never
+# below MEM_MESH_MB + MEM_MB_PER_NODE per mesh node (tall strips: the layered condensation works on
+# whole columns).  SLURM kills a job past its request.
+MEM_MARGIN = _C["MEM_MARGIN"]
+MEM_FLOOR_MB = _C["MEM_FLOOR_MB"]
+MEM_MESH_MB = _C["MEM_MESH_MB"]
+MEM_MB_PER_NODE = _C["MEM_MB_PER_NODE"]
+# set-up of the dense store: the condensation, DENSE_COND_S at n_b = DENSE_COND_NB, growing as
+# n_b^DENSE_COND_EXP and (H / 10 d)^DENSE_COND_H_EXP, at least DENSE_COND_MIN_S; the initial inverse
+# DENSE_INV_S_PER_NB3 n_b^3 per job; reading a saved operator DENSE_LOAD_S_PER_NB2 n_b^2
+DENSE_COND_S = _C["DENSE_COND_S"]
+DENSE_COND_NB = _C["DENSE_COND_NB"]
+DENSE_COND_EXP = _C["DENSE_COND_EXP"]
+DENSE_COND_H_EXP = _C["DENSE_COND_H_EXP"]
+DENSE_COND_MIN_S = _C["DENSE_COND_MIN_S"]
+DENSE_INV_S_PER_NB3 = _C["DENSE_INV_S_PER_NB3"]
+DENSE_LOAD_S_PER_NB2 = _C["DENSE_LOAD_S_PER_NB2"]
+# set-up of the banded store: the band operator's assembly and its first factor, per job too
+BAND_SETUP_S_PER_NW = _C["BAND_SETUP_S_PER_NW"]
+BAND_SETUP_MIN_S = _C["BAND_SETUP_MIN_S"]
+# events of a trajectory (:func:`expected_events`): N while loading, then with re-attachment
+# EVENTS_PER_D (L / 150 d)^EVENTS_L_EXP (H / 10 d)^EVENTS_H_EXP per d of sliding at k_on0 d / V =
+# EVENTS_X0, linear in k_on0 d / V (more re-attachments, more breaks: an upper bound); Bell breaking
+# breaks springs anywhere, not at fronts: EVENTS_BELL_PER_N per spring and d of sliding
+EVENTS_PER_D = _C["EVENTS_PER_D"]
+EVENTS_L_EXP = _C["EVENTS_L_EXP"]
+EVENTS_H_EXP = _C["EVENTS_H_EXP"]
+EVENTS_BELL_PER_N = _C["EVENTS_BELL_PER_N"]
+EVENTS_X0 = _C["EVENTS_X0"]
+# runtime requests: SAFETY x attempt x the predicted seconds (JOB_START_S of start-up included), at
+# least RUNTIME_FLOOR_MIN x attempt (the floor also covers the engine's first compilation on a fresh
+# numba cache)
+SAFETY = _C["SAFETY"]
+RUNTIME_FLOOR_MIN = _C["RUNTIME_FLOOR_MIN"]
+JOB_START_S = _C["JOB_START_S"]
 # auto leaves the dense store only where the banded one saves at least AUTO_MIN_SAVING_S and
 # AUTO_MIN_SAVING_FRAC of the dense run's predicted cost: a change of store gives a point a new
-# operator file and re-runs its results, which seconds of saving (within the model's error) do not pay for.
-AUTO_MIN_SAVING_S = 60.0
-AUTO_MIN_SAVING_FRAC = 0.25
-RUNTIME_FLOOR_MIN = 5
-JOB_START_S = 10.0
+# operator file and re-runs its results, which a saving within the model's error does not pay for
+AUTO_MIN_SAVING_S = _C["AUTO_MIN_SAVING_S"]
+AUTO_MIN_SAVING_FRAC = _C["AUTO_MIN_SAVING_FRAC"]
 
 
 def banded_refusal(p: Params, engine: str) -> str | None:
@@ -198,7 +154,7 @@ def available_bytes() -> float:
 
 
 def expected_events(p: Params, u_max: float) -> float:
-    """Expected events of one trajectory of ``p`` up to ``u_max`` (nm), from the measured counts above:
+    """Expected events of one trajectory of ``p`` up to ``u_max`` (nm), from the fitted counts:
     N (loading) plus, with re-attachment, a rate per d of sliding that grows slowly with L and H."""
     N = p.n_springs
     if p.k_on0 <= 0:
@@ -358,7 +314,7 @@ def operator_runtime_minutes(p: Params, store: str, attempt: int = 1) -> int:
 def predicted_memory_mb(p: Params, solver: str, stage: str = "simulate") -> int:
     """Memory (MB) to request for a workflow job of ``p`` run on the ``solver`` store ("dense" or
     "banded"; "auto" is resolved for the exact engine): ``stage`` "operator" (building the operator
-    file of that store) or "simulate" (a batch of trajectories).  From the measured peaks above:
+    file of that store) or "simulate" (a batch of trajectories).  From the fitted peaks:
     MEM_MARGIN x (MEM_BASE_MB + the store's bytes), at least MEM_FLOOR_MB; monotone in L and H."""
     if stage not in STAGES:
         raise ValueError(f"stage: expected one of {', '.join(STAGES)}, got {stage!r}")
