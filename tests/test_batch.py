@@ -56,34 +56,29 @@ def test_too_few_phase4_peaks_reruns_the_same_seed_longer():
 
 _JOB_SCRIPT = """
 import json, sys
-sys.path.insert(0, sys.argv[3])  # workflow/scripts, as the simulate rule's script has it
-import common  # noqa: F401  (what workflow/scripts/simulate.py imports, in its order)
-from frontpile import make_params
-from frontpile.batch import TABLES, run_batch  # noqa: F401
-from frontpile.band_operator import load_band_operator  # noqa: F401
-from frontpile.operator import load_operator
-spec = json.loads(sys.argv[2])
-tables, meta = run_batch(spec, operator=load_operator(sys.argv[1], make_params(spec["params"])))
-print(json.dumps({"rows": len(tables["stats"]), "sparse": sorted(m for m in sys.modules if m.startswith("scipy.sparse"))}))
+from frontpile import jobs
+jobs.main(sys.argv[1:])  # the simulate rule's command, in this process
+print(json.dumps({"sparse": sorted(m for m in sys.modules if m.startswith("scipy.sparse"))}))
 """
 
 
 def test_a_dense_simulate_job_does_not_import_scipy_sparse(tmp_path):
     """scipy.sparse builds operators; a job that loads a dense one and runs its batch never needs it
-    (about a tenth of a second of every job's start-up): a fresh process does what the simulate
-    rule's script does and lists the scipy.sparse modules it ended up with."""
+    (about a tenth of a second of every job's start-up): a fresh process runs the simulate rule's
+    command (frontpile.jobs) and lists the scipy.sparse modules it ended up with."""
     import json
     import subprocess
     import sys
-    from pathlib import Path
 
     from frontpile.operators.condensed import build_operator
 
-    s = spec(last=0)
+    s = {**spec(last=0), "store": "dense"}
     path = tmp_path / "op.npz"
     build_operator(make_params(s["params"])).save(path)
-    scripts = Path(__file__).resolve().parents[1] / "workflow" / "scripts"
-    out = subprocess.run([sys.executable, "-c", _JOB_SCRIPT, str(path), json.dumps(s), str(scripts)],
-                         capture_output=True, text=True, check=True)
+    tables = [arg for t in ("trajectories", "peaks", "profiles", "stats") for arg in (f"--{t}", str(tmp_path / f"{t}.parquet"))]
+    out = subprocess.run([sys.executable, "-c", _JOB_SCRIPT, "simulate", "--spec", json.dumps(s), "--operator", str(path),
+                          *tables, "--log", str(tmp_path / "job.log")], capture_output=True, text=True, check=True)
     got = json.loads(out.stdout.strip().splitlines()[-1])
-    assert got == {"rows": 1, "sparse": []}
+    assert got == {"sparse": []}
+    assert len(pd.read_parquet(tmp_path / "stats.parquet")) == 1
+    assert "wrote trajectories" in (tmp_path / "job.log").read_text()

@@ -332,3 +332,28 @@ def test_quick_and_full_dags_build(workdir):
             assert f"figure_{fig}" in out
         assert "paper_check" in out and "operator" in out
         assert ("figure_sensitivity" in out) == ("config/sensitivity.yaml" in args)
+
+
+# ------------------------------------------------------------------------------ the rerun decision
+def test_the_results_version_follows_the_engines_digests():
+    """frontpile.jobs.ENGINE_DIGESTS is the sha256 of tests/digests.json (the engine's results bit for
+    bit), so a change of the engine's results changes RESULTS_VERSION, the param that re-runs the
+    simulate and operator jobs (tests/test_rerun.py starts Snakemake on it)."""
+    import hashlib
+
+    from frontpile import jobs
+
+    digest = hashlib.sha256((ROOT / "tests" / "digests.json").read_bytes()).hexdigest()[:16]
+    assert jobs.ENGINE_DIGESTS == digest, (
+        f"tests/digests.json changed: set frontpile.jobs.ENGINE_DIGESTS = {digest!r} (every simulate job re-runs)")
+    assert jobs.RESULTS_VERSION == f"{jobs.RESULTS_LAYOUT}-{digest}"
+
+
+def test_the_simulate_and_operator_rules_are_commands_carrying_the_results_version():
+    """Their code is not tracked (shell:, no script:), the results version is (params)."""
+    for path, rule in (("rules/simulate.smk", "simulate"), ("rules/operators.smk", "operator"),
+                       ("study.smk", "study_simulate")):
+        text = (ROOT / "workflow" / path).read_text()
+        body = text[text.index(f"rule {rule}:"):]
+        body = body[:body.find("\nrule ", 1)] if "\nrule " in body[1:] else body
+        assert "results=RESULTS_VERSION" in body and "script:" not in body and "shell:" in body, path

@@ -84,6 +84,7 @@ rule study_simulate:
         S + "/logs/simulate/point={point}/trajs={trajs}.log",
     params:
         spec=simulate_spec,
+        results=RESULTS_VERSION,
     group:
         "short"
     resources:
@@ -91,8 +92,8 @@ rule study_simulate:
         runtime=lambda wc, attempt: runtime_minutes(STUDY.point(wc.point), wc.trajs, attempt),
         cpus_per_task=1,
     threads: 1
-    script:
-        "scripts/simulate.py"  # the paper's own batch adapter (no second copy)
+    shell:
+        SIMULATE_CMD  # the paper's own job command (rules/shared.smk), re-run by the results version
 
 
 rule study_point:

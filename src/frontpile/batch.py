@@ -1,9 +1,9 @@
 """A batch spec -> its four tables: trajectories ``first..last`` of one parameter point.
 
 A *batch spec* is the plain dict the workflow hands every ``simulate`` job (``workflow/rules/
-common.smk: simulate_spec``): ``scene``, ``point``, ``params`` (every model parameter),
-``first``/``last`` (the seeds), ``engine``, optionally ``solver`` (the exact engine's store; default
-``auto``), ``u_max`` (x L), ``stop_after_peaks``,
+shared.smk: batch_spec``, as JSON, to :mod:`frontpile.jobs`): ``scene``, ``point``, ``params``
+(every model parameter), ``first``/``last`` (the seeds), ``engine``, ``store`` (the exact engine's
+store, the plan's choice; a spec without it runs ``auto``), ``u_max`` (x L), ``stop_after_peaks``,
 ``min_phase4_peaks``, ``record`` (``curves``, ``curve_points``, ``profiles_at``, ``kymograph``) and
 ``prominence`` (x F_0T).  :func:`run_batch` runs it and returns one table per :data:`TABLES`
 (one row per curve sample, stick-slip peak, spring of a stored profile, and trajectory), every row
@@ -65,7 +65,7 @@ def run_trajectory(p, spec: Mapping, seed: int, *, u_max: float, prominence: flo
         runs += 1
         traj = simulate(p, engine=spec["engine"], seed=seed, u_max=u_max, record=record,
                         stop_after_peaks=stop, operator=operator, prominence=prominence,
-                        solver=spec.get("solver", "auto"))
+                        solver=spec.get("store", "auto"))
         u, F, _ = traj.polyline()
         peaks = analysis.find_peaks_F(u, F, prominence, traj.u_phase4)
         n4 = int(peaks["phase4"].sum())
@@ -124,12 +124,12 @@ def _tables_of(p, spec, traj, peaks, seed):
 
 
 def _store_name(spec: Mapping, operator) -> str:
-    """The store the batch ran on, for its metadata: the given operator's kind, else the spec's solver."""
+    """The store the batch ran on, for its metadata: the given operator's kind, else the spec's store."""
     if operator is not None:
         from .engine.store import kind_of  # loaded by then: the batch ran on the engine
 
         return kind_of(operator)
-    return spec.get("solver", "auto")
+    return spec.get("store", "auto")
 
 
 def process_age_s() -> float:
@@ -169,7 +169,7 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
     spec : mapping
         The batch spec (module docstring).
     operator : frontpile.operators.condensed.Operator or frontpile.operators.band.BandOperator, optional
-        The point's operator, dense or banded (when None, built for the spec's ``solver``).
+        The point's operator, dense or banded (when None, built for the spec's ``store``).
     log : logging.Logger
         Progress, one line per trajectory.
 

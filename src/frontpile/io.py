@@ -197,9 +197,11 @@ def read_scene_table(paths, scenes=None):
 
 
 # ----------------------------------------------------------------------------- a workflow job's log
-def job_logging(snakemake) -> logging.Logger:
-    """Log to snakemake.log[0] (and capture warnings and uncaught exceptions there)."""
-    path = snakemake.log[0]
+def job_logging(job) -> logging.Logger:
+    """Log to a job's log file (and capture warnings and uncaught exceptions there).
+
+    ``job`` is the file's path, or a Snakemake script's ``snakemake`` object (its ``log[0]``)."""
+    path = job if isinstance(job, (str, os.PathLike)) else job.log[0]
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     logging.basicConfig(filename=path, filemode="w", level=logging.INFO,
                         format="%(asctime)s %(levelname)s %(message)s", force=True)

@@ -85,7 +85,7 @@ def operator_of_point(wildcards):
 
 
 def simulate_spec(wildcards):
-    """The batch spec of a simulate job (rules/shared.smk: batch_spec), the scene's settings."""
+    """The batch spec of a simulate job (rules/shared.smk: batch_spec, JSON), the scene's settings."""
     p = point_of(wildcards)
     return batch_spec(p.scene, p, wildcards.trajs, config["engine"], SCENES[wildcards.scene])
 
@@ -114,17 +114,22 @@ def simulate_job_id(wildcards):
 
 
 def fail_once_params():
-    """Extra simulate params: fail_once = True for the job(s) the pattern names (else nothing)."""
+    """Extra simulate params: fail_once = the command's --fail-once for the job(s) the pattern names
+    (else an empty string; nothing at all without debug.fail_once)."""
     if not FAIL_ONCE:
         return {}
-    return {"fail_once": lambda wc: fnmatch.fnmatchcase(simulate_job_id(wc), FAIL_ONCE)}
+    return {"fail_once": lambda wc: "--fail-once" if fnmatch.fnmatchcase(simulate_job_id(wc), FAIL_ONCE) else ""}
 
 
 def fail_once_resources():
-    """Extra simulate resource: the attempt number (1, then 2 on the first retry), for the script."""
+    """Extra simulate resource: the attempt number (1, then 2 on the first retry), for the command."""
     if not FAIL_ONCE:
         return {}
     return {"attempt_no": lambda wc, attempt: attempt}
+
+
+if FAIL_ONCE:  # the simulate command (rules/shared.smk) takes the flag and the attempt
+    SIMULATE_CMD += " {params.fail_once} --attempt {resources.attempt_no}"
 
 
 if FAIL_ONCE and not any(

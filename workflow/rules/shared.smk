@@ -2,8 +2,12 @@
 # share: the batch file layout, the batch spec, the operator jobs' requests and the cluster check.
 # The including file sets DATA (the root of the Hive-partitioned tables) and PLAN (its geometries)
 # first.
+import json
+import sys
+
 from snakemake.exceptions import WorkflowError
 
+from frontpile.jobs import RESULTS_VERSION
 from frontpile.plan import operator_memory_mb, operator_runtime_minutes
 
 
@@ -13,25 +17,35 @@ def batch_file(table, scene, point, trajs):
 
 
 def batch_spec(scene, point, trajs, engine, run):
-    """The batch spec (frontpile.batch) of ``point``'s trajectories ``trajs`` ("a-b"): everything a
-    batch job depends on, and nothing else (a figure setting must not rerun it).  ``run`` holds the
-    scene's (or study's) u_max, stop_after_peaks, min_phase4_peaks and record."""
+    """The batch spec (frontpile.batch) of ``point``'s trajectories ``trajs`` ("a-b"), as JSON:
+    everything a batch job depends on, and nothing else (a figure setting must not rerun it), the
+    point's store (the plan's choice) included.  ``run`` holds the scene's (or study's) u_max,
+    stop_after_peaks, min_phase4_peaks and record."""
     first, last = (int(x) for x in trajs.split("-"))
-    return {
+    return json.dumps({
         "scene": scene,
         "point": point.point,
         "params": point.params,
         "first": first,
         "last": last,
         "engine": engine,
+        "store": point.solver,
         "u_max": run["u_max"],
         "stop_after_peaks": run["stop_after_peaks"],
         "min_phase4_peaks": run["min_phase4_peaks"],
         "record": run["record"],
         "prominence": config["analysis"]["prominence"],
-        # banded points only: a dense point's spec stays the former one, so nothing of it reruns
-        **({"solver": point.solver} if point.solver != "dense" else {}),
-    }
+    }, sort_keys=True)
+
+
+# The jobs' commands (frontpile.jobs).  Snakemake's code trigger compares a shell rule's command
+# text, not the code it runs: these texts name no path of this machine (PYTHON is filled in when a
+# job starts), and the rules' params carry RESULTS_VERSION, which changes with the engine's results.
+PYTHON = sys.executable
+_TABLE_ARGS = " ".join(f"--{t} {{output.{t}:q}}" for t in ("trajectories", "peaks", "profiles", "stats"))
+SIMULATE_CMD = ("{PYTHON} -m frontpile.jobs simulate --spec {params.spec:q} --operator {input.operator:q} "
+                + _TABLE_ARGS + " --log {log:q}")
+OPERATOR_CMD = "{PYTHON} -m frontpile.jobs operator --geometry {params.geometry:q} --out {output.operator:q} --log {log:q}"
 
 
 def operator_runtime(wildcards, attempt):

@@ -1,4 +1,7 @@
 # One job per parameter point and batch of trajectories (seeds first..last), four tidy tables.
+# The job is a command (frontpile.jobs, rules/shared.smk: SIMULATE_CMD): Snakemake tracks its text,
+# not the code it runs, so the jobs re-run when their spec or the results version changes
+# (frontpile.jobs.RESULTS_VERSION), not when the package's code is edited.
 #
 # group "short": on a cluster (profiles/slurm, `group-components: short=N`) N of these jobs go
 # into one submission, so that short batches do not each pay a scheduler round trip. Local runs
@@ -17,6 +20,7 @@ rule simulate:
         R + "/logs/simulate/scene={scene}/point={point}/trajs={trajs}.log",
     params:
         spec=simulate_spec,
+        results=RESULTS_VERSION,
         **fail_once_params(),  # only with config debug.fail_once (tests), see common.smk
     group:
         "short"
@@ -26,5 +30,5 @@ rule simulate:
         cpus_per_task=1,
         **fail_once_resources(),  # only with config debug.fail_once (tests), see common.smk
     threads: 1
-    script:
-        "../scripts/simulate.py"
+    shell:
+        SIMULATE_CMD
