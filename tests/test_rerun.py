@@ -58,7 +58,7 @@ def planned(res) -> list[str]:
 def tree(tmp_path_factory):
     """The working directory of the real run: Snakefile, workflow, config, profiles, src, results."""
     work = tmp_path_factory.mktemp("rerun")
-    ignore = shutil.ignore_patterns("__pycache__", "*.egg-info")
+    ignore = shutil.ignore_patterns("*.egg-info")  # __pycache__ kept: numba's cache of the engine (mtimes kept)
     for name in ("workflow", "config", "profiles", "src"):
         shutil.copytree(ROOT / name, work / name, ignore=ignore)
     shutil.copy2(ROOT / "Snakefile", work / "Snakefile")
