@@ -1,9 +1,9 @@
 """A batch spec -> its four tables: trajectories ``first..last`` of one parameter point.
 
 A *batch spec* is the plain dict the workflow hands every ``simulate`` job (``workflow/rules/
-common.smk: simulate_spec``): ``scene``, ``point``, ``params`` (every model parameter),
-``first``/``last`` (the seeds), ``engine``, optionally ``solver`` (the exact engine's store; default
-``auto``), ``u_max`` (x L), ``stop_after_peaks``,
+shared.smk: batch_spec``, as JSON, to :mod:`frontpile.jobs`): ``scene``, ``point``, ``params``
+(every model parameter), ``first``/``last`` (the seeds), ``engine``, ``store`` (the exact engine's
+store, the plan's choice; a spec without it runs ``auto``), ``u_max`` (x L), ``stop_after_peaks``,
 ``min_phase4_peaks``, ``record`` (``curves``, ``curve_points``, ``profiles_at``, ``kymograph``) and
 ``prominence`` (x F_0T).  :func:`run_batch` runs it and returns one table per :data:`TABLES`
 (one row per curve sample, stick-slip peak, spring of a stored profile, and trajectory), every row
@@ -136,13 +136,13 @@ def process_age_s() -> float:
 
 
 def batch_operator(p, spec: Mapping, u_max: float, n_traj: int):
-    """(operator, log line) of a batch given no operator: the store the spec names (the plan's decision;
-    the spec key is the config's ``solver``), or for ``auto`` the cost model's choice for this batch,
+    """(operator, log line) of a batch given no operator: the store the spec names (the plan's decision),
+    or for ``auto`` the cost model's choice for this batch,
     decided here once for all its trajectories."""
     from .operators.cache import operator_of
     from .operators.cost_model import choose
 
-    store = spec.get("solver", "auto")
+    store = spec.get("store", "auto")
     line = f"{store} (the spec's)"
     if store == "auto":
         choice = choose(p, spec["engine"], "auto", u_max=u_max, n_traj=n_traj)
@@ -159,7 +159,7 @@ def run_batch(spec: Mapping, operator=None, log=_log) -> tuple[dict, dict]:
         The batch spec (module docstring).
     operator : frontpile.operators.condensed.Operator or frontpile.operators.band.BandOperator, optional
         The point's operator, dense or banded: its store is the batch's (when None, the operator of
-        the spec's ``solver``, :func:`batch_operator`).
+        the spec's ``store``, :func:`batch_operator`).
     log : logging.Logger
         Progress, one line per trajectory.
 
