@@ -31,6 +31,8 @@ parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
                           paper_check.csv, data/summary, figures/     README.md (tally)
 docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
+docs/img/strip.png,       docs/pictures.py (the trajectory picture    docs/model.md
+docs/img/trajectory.png   simulates the thin default: seconds)
 ========================  ==========================================  =====================
 
 The first two sources are committed, so ``tests/test_docs.py`` checks those blocks against them.
@@ -40,8 +42,8 @@ picture are left as they are (and the script says so).
 This tool lives in docs/ beside the pages it writes: it is neither part of the installed package
 (nothing in ``frontpile`` needs it) nor a Snakemake script (no rule runs it).
 
-Usage: ``python docs/generate.py [--results DIR] [--check]``; ``--check`` writes nothing and exits
-with status 1 if a block would change.
+Usage: ``python docs/generate.py [--results DIR] [--check] [--no-pictures]``; ``--check`` writes nothing
+and exits with status 1 if a block would change; without it the pictures are redrawn too.
 """
 
 from __future__ import annotations
@@ -363,8 +365,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--results", type=Path, default=ROOT / "results",
                     help="results/ of a paper run, for the findings blocks and the picture (default: ./results)")
     ap.add_argument("--check", action="store_true", help="write nothing; exit 1 if a block would change")
+    ap.add_argument("--no-pictures", action="store_true", help="do not redraw docs/pictures.py's pictures")
     a = ap.parse_args(argv)
     try:
+        if not (a.check or a.no_pictures):
+            import pictures
+
+            pictures.draw()
         for fig in EXTENDED_FIGURES if not a.check else ():  # `make extended`'s, with or without a paper run
             copy_figure(a.results, figure=fig)
         if not (a.results / "paper_check.csv").exists():
