@@ -2,8 +2,9 @@
 
 Both are exact to round-off and give the same trajectory (same seed stream, same events, the same
 record and table columns); they differ in cost.  ``auto`` (the default) picks the one with the lower
-predicted cost per event, from a cost model whose constants are fitted to the crossover table
-(``benchmarks/bench_crossover.py`` measures it; docs/benchmarks.md shows it and what the model predicts):
+predicted cost of the whole run (below), from a cost model whose constants are fitted to the crossover
+table (``benchmarks/bench_crossover.py`` measures it; docs/benchmarks.md shows it and what the model
+predicts).  Its cost per event:
 
 * dense (:mod:`frontpile.engine.inverse`): an event adds two Sherman-Morrison terms that are folded
   into the dense inverse by dsyrk, ``DENSE_S_PER_NB2 * n_b^2`` seconds (n_b interface DOFs), plus the
