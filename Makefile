@@ -125,7 +125,7 @@ sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU cho
 # (the part one 2-core machine affords: L up to 3000 d; `make drop-overlay OVERLAY=config/extended_2core.yaml`
 # before a full `make extended`).
 EXTENDED ?=
-extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/{size_law,fronts_L}.*
+extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/fronts_L.*, size_law.* redrawn
 	$(call on_tree,--add config/extended.yaml $(foreach f,$(EXTENDED),--add $(f)))
 
 overlays: $(STAMP)  ## list the overlays run into RESULTS (results/overlays.txt), in the order applied
