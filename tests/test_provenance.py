@@ -88,3 +88,33 @@ def test_table_metadata_carries_lock_and_commit():
     p = provenance()
     assert md["lock_sha256"] == p["lock_sha256"] and md["frontpile_version"] == p["frontpile"]
     assert md["git_commit"].split("-dirty")[0] == p["commit"] and md["scene"] == "x"
+
+
+@needs_git
+def test_figures_record_version_commit_and_lock(tmp_path):
+    """figlib.Figure.save writes the run's provenance into the PNG's text and the PDF's keywords."""
+    import sys
+    import types
+
+    from PIL import Image
+
+    from frontpile.io import table_metadata
+
+    sys.path.insert(0, str(ROOT / "workflow" / "scripts" / "figures"))
+    try:
+        import figlib
+    finally:
+        sys.path.pop(0)
+    out = {"png": str(tmp_path / "f.png"), "pdf": str(tmp_path / "f.pdf")}
+    plot = {"context": "paper", "style": "ticks", "palette": "colorblind", "font_scale": 1.0, "dpi": 50,
+            "panel_width": 2, "panel_height": 2}
+    sm = types.SimpleNamespace(output=out, params=types.SimpleNamespace(figure={"title": "T", "scenes": []}, plot=plot),
+                               log=[str(tmp_path / "f.log")], input=types.SimpleNamespace())
+    F = figlib.Figure(sm)
+    F.panels(1, 1)
+    F.save()
+    want = table_metadata()
+    with Image.open(out["png"]) as im:
+        assert {k: im.text.get(k) for k in want} == want and im.text["Title"] == "T"
+    pdf = Path(out["pdf"]).read_bytes()
+    assert f"git_commit={want['git_commit']}".encode() in pdf and f"lock_sha256={want['lock_sha256']}".encode() in pdf

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from frontpile.io import provenance
+from frontpile.io import provenance, table_metadata
 from frontpile.plan import TABLES, ConfigError, make_plan, runtime_minutes, simulate_memory_mb
 
 WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
@@ -18,9 +18,10 @@ WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
 # figure or a check names exists.  Both run while the workflow is parsed, before any job.
 validate(config, schema="../schemas/config.schema.yaml")
 PLAN = make_plan(config, WORKFLOW_DIR)
-# Where the run's code came from (commit, lock hash, version), for the report's front page. Set after
-# validation and read by no rule's params, so a new commit or lock reruns nothing.
-config["provenance"] = provenance()
+# Where the run's code came from (commit, "-dirty" if the tree has changes, as the tables have it;
+# lock hash, version), for the report's front page. Set after validation and read by no rule's
+# params, so a new commit or lock reruns nothing.
+config["provenance"] = {**provenance(), "commit": table_metadata()["git_commit"]}
 R = config["outdir"].rstrip("/")
 DATA = R + "/data"  # the Hive-partitioned tables (rules/shared.smk: batch_file)
 SCENES = config["scenes"]

@@ -16,7 +16,11 @@ st, pk, pr = read_tables(inp.stats), read_tables(inp.peaks), read_tables(inp.pro
 log.info("scene %s: %d trajectories, %d peaks, %d profile rows", par.scene, len(st), len(pk), len(pr))
 fronts = fronts_table(pr)
 summary = summary_table(par.scene, par.points, st, pk, fronts, par.analysis)
-meta = provenance(scene=par.scene, points=par.points, analysis=par.analysis)
+# seeds: trajectory i of a point drew frontpile.trajectory.trajectory_seed(parameters, i), a row's bootstrap
+# frontpile.analysis.bootstrap.point_seed(analysis.bootstrap_seed, scene, point, statistic)
+meta = provenance(scene=par.scene, points=par.points, analysis=par.analysis,
+                  seeds="trajectory i: trajectory_seed(parameters, i); bootstrap: "
+                        "point_seed(analysis.bootstrap_seed, scene, point, statistic)")
 write_parquet(summary, out.summary, meta)
 write_parquet(fronts, out.fronts, meta)
 log.info("summary:\n%s", summary[[c for c in summary.columns if c.startswith("swept_") or c in

@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import seaborn as sns  # noqa: E402
 
-from frontpile.io import atomic_path, job_logging, read_scene_table, read_tables  # noqa: E402
+from frontpile.io import atomic_path, job_logging, read_scene_table, read_tables, table_metadata  # noqa: E402
 from frontpile.io import write_text_atomic as write_text  # noqa: E402
 
 __all__ = ["Figure", "kon_dv", "fmt_num", "curve_panel", "select", "profile_panel", "shear_off_panel", "log_axis"]
@@ -88,11 +88,17 @@ class Figure:
         write_text(df.to_csv(index=False), self.sm.output["csv"])
 
     def save(self, fig=None):
+        """Write the PNG and the PDF, each with the run's version, commit and lock hash in its metadata
+        (PNG text chunks; the PDF's Keywords as ``key=value; ...``): the data's parameters and seeds
+        are in the tables drawn from."""
         fig = fig or self.fig
         fig.suptitle(self.spec["title"], fontsize="medium")
+        prov = table_metadata()
+        meta = {"png": {"Title": self.spec["title"], **prov},
+                "pdf": {"Title": self.spec["title"], "Keywords": "; ".join(f"{k}={v}" for k, v in prov.items())}}
         for key in ("png", "pdf"):
             with atomic_path(self.sm.output[key], suffix=f".{key}") as tmp:
-                fig.savefig(tmp, dpi=self.plot["dpi"], format=key)
+                fig.savefig(tmp, dpi=self.plot["dpi"], format=key, metadata=meta[key])
         plt.close(fig)
         self.log.info("wrote %s", ", ".join(self.sm.output))
 
