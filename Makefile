@@ -1,5 +1,6 @@
 # frontpile: `make test` runs the test suite, `make demo` simulates one trajectory.
-# Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11).
+# Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11; that venv
+# then gets the lock's exact versions installed into it, replacing what it had).
 # The venv holds the exact versions of requirements/lock.txt (`make lock` re-resolves it), installed by uv.
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)

@@ -9,7 +9,8 @@ cores: all
 rerun-incomplete: true
 # Keep going with independent jobs when one fails; report all failures at the end.
 keep-going: true
-# Print each job's reason for running (so an incremental re-run shows why it runs).
+# Print the shell command of each job that has one (every rule here runs a script, so none does;
+# Snakemake prints each job's reason for running by itself).
 printshellcmds: true
 show-failed-logs: true
 # The greedy scheduler: cheap per scheduling round (the ILP one spends CPU on many small jobs).
