@@ -14,7 +14,8 @@ block                     source                                      page
 ========================  ==========================================  =====================
 parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``solver:model``,         :mod:`frontpile.operators.solver`, the plan of        docs/benchmarks.md,
-``cluster:requests``      config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
+``cluster:requests``,     config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
+``cluster:jobs``          (jobs: config/quick.yaml, profiles/slurm)
 ``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
 ``bench:dt``,             (written by ``python benchmarks/bench.py
 ``bench:engines``,        readme`` after ``make bench``; bench:ab,
@@ -97,6 +98,8 @@ BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
 DESIGN_RESULTS = ROOT / "benchmarks" / "design_measurements.md"
 COSTS = ROOT / "benchmarks" / "costs.json"
 PAPER_CONFIG = ROOT / "config" / "config.yaml"
+QUICK_CONFIG = ROOT / "config" / "quick.yaml"
+SLURM_PROFILE = ROOT / "profiles" / "slurm" / "config.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
 FIGURE_WIDTH_PX = 900
@@ -230,18 +233,21 @@ def mutation_blocks() -> dict[str, str]:
 CLUSTER_TOP_JOBS = 8
 
 
-def _paper_plan():
-    """The plan of config/config.yaml as a fresh results tree has it (no operator built yet), on the
-    cost model's 24 GiB machine, with the schema's defaults."""
+def _paper_plan(*overlays: Path):
+    """The plan of config/config.yaml (with ``overlays`` merged on top as Snakemake's ``--configfile``
+    does) as a fresh results tree has it (no operator built yet), on the cost model's 24 GiB machine,
+    with the schema's defaults."""
     import os
     import tempfile
 
     import yaml
-    from snakemake.utils import validate
+    from snakemake.utils import update_config, validate
 
     from frontpile.plan import make_plan
 
     cfg = yaml.safe_load(PAPER_CONFIG.read_text())
+    for f in overlays:
+        update_config(cfg, yaml.safe_load(Path(f).read_text()))
     validate(cfg, str(SCHEMA))
     old_env, old_cwd = os.environ.get("FRONTPILE_MEM_BYTES"), os.getcwd()
     os.environ["FRONTPILE_MEM_BYTES"] = str(MODEL_MEM_GIB * 2**30)
@@ -296,6 +302,30 @@ def cluster_requests_block() -> str:
     return "\n".join(lines)
 
 
+def cluster_jobs_block() -> str:
+    """The quick set's jobs by rule and its SLURM submissions under profiles/slurm's group-components
+    (each group's jobs are independent of each other, so n of them make ceil(n / size) submissions;
+    an operator job goes alone; the target ``all`` runs no code and is not submitted)."""
+    import yaml
+
+    plan = _paper_plan(QUICK_CONFIG)
+    sizes = {}
+    for item in yaml.safe_load(SLURM_PROFILE.read_text()).get("group-components", []):
+        name, _, n = str(item).partition("=")
+        sizes[name.strip()] = int(n)
+    jobs = {"short": sum(len(p.batches) for p in plan.points.values()), "summaries": len(plan.scenes),
+            "plots": len(plan.figures) + (1 if plan.checks else 0)}
+    subs = {g: -(-n // sizes.get(g, 1)) for g, n in jobs.items()}
+    n_ops = len(plan.geometries)
+    total = n_ops + sum(jobs.values())
+    return (f"The quick set (`config/quick.yaml` on `config/config.yaml`, planned by `frontpile.plan`) has "
+            f"{total} jobs besides the target `all`: {n_ops} `operator`, {jobs['short']} `simulate` (group "
+            f"`short`, {sizes.get('short', 1)} a submission: {subs['short']}), {jobs['summaries']} `aggregate` "
+            f"(`summaries`, {sizes.get('summaries', 1)} a submission: {subs['summaries']}) and {jobs['plots']} "
+            f"figure and paper-check jobs (`plots`, {sizes.get('plots', 1)} a submission: {subs['plots']}), "
+            f"so {n_ops + sum(subs.values())} submissions.")
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
     pages = {ROOT / "README.md": {"parameters": parameter_block(), "setup:costs": costs_block()},
@@ -304,7 +334,7 @@ def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
              HERE / "design-notes.md": {**bench_blocks(BENCH_RESULTS, NOTES_SECTIONS),
                                         **bench_blocks(DESIGN_RESULTS, DESIGN_SECTIONS)}}
     if (HERE / "cluster.md").exists():
-        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block(),
+        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block(), "cluster:jobs": cluster_jobs_block(),
                                       **bench_blocks(BENCH_RESULTS, CLUSTER_SECTIONS)}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))
