@@ -387,3 +387,176 @@ def test_copy_figure_downscales_the_runs_fig1(tmp_path, monkeypatch):
     with Image.open(out) as im:
         assert im.size == (900, 600)
     assert generate.copy_figure(tmp_path / "nothing") is None
+
+
+# ----------------------------------------------------------------------------------- names on the pages
+def _code_of(page: Path) -> list[str]:
+    """The code a page shows (fenced blocks and inline code spans), generated blocks left out."""
+    text = re.sub(r"<!-- ([a-z_]+:[a-z_0-9]+) -->.*?<!-- /\1 -->", "", _text(page), flags=re.S)
+    fenced = re.findall(r"```.*?```", text, flags=re.S)
+    return fenced + re.findall(r"`([^`\n]+)`", re.sub(r"```.*?```", "", text, flags=re.S))
+
+
+def _named(pattern: str, group: int = 1) -> dict[str, set[str]]:
+    """page name -> the names ``pattern`` finds in its code."""
+    rx = re.compile(pattern)
+    return {p.name: {m.group(group) for code in _code_of(p) for m in rx.finditer(code)} for p in PAGES}
+
+
+def _missing(named: dict[str, set[str]], known) -> dict[str, list[str]]:
+    return {page: sorted(n for n in names if not known(n)) for page, names in named.items()
+            if any(not known(n) for n in names)}
+
+
+def test_every_make_target_a_page_names_exists():
+    targets = set(re.findall(r"^([a-z][\w-]*):", _text(ROOT / "Makefile"), flags=re.M))
+    named = _named(r"(?<![\w-])make ([a-z][\w-]*)")
+    assert sum(map(len, named.values())) > 10, named
+    missing = _missing(named, targets.__contains__)
+    assert not missing, f"pages name make targets the Makefile does not have: {missing}"
+
+
+#: options of programs that are not this repository's nor Snakemake's, as the pages use them
+_OTHER_TOOLS_FLAGS = {"--me", "--name", "--states", "--noheader", "--format"}  # squeue, scancel
+
+
+def _known_flags() -> set[str]:
+    """Every option string of this repository's Python (argparse calls, argument lists), Snakemake's
+    command line (its plugins' included) and the few other tools the pages call."""
+    flags = set(_OTHER_TOOLS_FLAGS)
+    for top in ("src", "benchmarks", "workflow", "docs", ".ci"):  # not tests/: they name wrong ones on purpose
+        for f in (ROOT / top).rglob("*.py"):
+            flags |= set(re.findall(r"""["'](--[a-z][\w-]*)["'=]""", f.read_text(encoding="utf-8")))
+    flags |= set(re.findall(r"(?<![\w-])(--[a-z][\w-]*)", _text(ROOT / "Makefile")))
+    try:
+        from snakemake.cli import get_argument_parser
+    except ImportError:
+        pytest.skip("snakemake is not installed (the workflow extra)")
+    flags |= {o for a in get_argument_parser()._actions for o in a.option_strings}
+    return flags
+
+
+def test_every_command_line_flag_a_page_names_exists():
+    named = _named(r"(?<![\w-])(--[a-z][\w-]*)")
+    assert sum(map(len, named.values())) > 20, named
+    missing = _missing(named, _known_flags().__contains__)
+    assert not missing, f"pages name options no program here takes: {missing}"
+
+
+def _yaml_keys(node, out: set[str]) -> set[str]:
+    if isinstance(node, dict):
+        for k, v in node.items():
+            out.add(str(k))
+            _yaml_keys(v, out)
+    elif isinstance(node, list):
+        for v in node:
+            _yaml_keys(v, out)
+    return out
+
+
+def _known_config_keys() -> set[str]:
+    """Keys of the config schema and study schema (every property), the config files, the profiles."""
+    import yaml
+
+    keys: set[str] = set()
+    files = [*(ROOT / "workflow" / "schemas").glob("*.yaml"), *(ROOT / "config").rglob("*.yaml"),
+             *(ROOT / "profiles").rglob("*.yaml")]
+    for f in files:
+        _yaml_keys(yaml.safe_load(f.read_text(encoding="utf-8")), keys)
+    return keys
+
+
+def _prose_with_code(text: str) -> str:
+    """``text`` without generated blocks and fenced code (inline code kept)."""
+    text = re.sub(r"<!-- ([a-z_]+:[a-z_0-9]+) -->.*?<!-- /\1 -->", "", text, flags=re.S)
+    return re.sub(r"```.*?```", "", text, flags=re.S)
+
+
+#: a rule's directives, which the pages name like keys (`benchmark:`)
+_SNAKEMAKE_DIRECTIVES = {"input", "output", "params", "resources", "group", "script", "log", "benchmark", "threads"}
+
+
+def test_every_config_key_a_page_names_exists():
+    """A code span ``key:`` or ``key: value`` (one colon) names a config, study or profile key."""
+    rx = re.compile(r"^([a-z_][\w-]*):(?: [^:]*)?$")
+    named = {p.name: {m.group(1) for code in _code_of(p) if (m := rx.match(code.strip()))} for p in PAGES}
+    # ... and prose that calls a code span a key: "config key `solver:`", "`bench` key", "keys (`grid`"
+    said = re.compile(r"\bkeys?,? `([a-z_][\w-]*):?`|`([a-z_][\w-]*):?` keys?\b|\bkeys? \(`([a-z_][\w-]*)`")
+    for p in PAGES:
+        named[p.name] |= {"".join(m) for m in said.findall(_prose_with_code(_text(p)))}
+    # ... and the first column of the study page's two key tables (before its "What you get")
+    study = _text(DOCS / "study.md").split("## What you get")[0]
+    named["study.md"] |= set(re.findall(r"^\| `([a-z_]+)` \|", study, flags=re.M))
+    assert sum(map(len, named.values())) > 10, named
+    known = _known_config_keys() | _SNAKEMAKE_DIRECTIVES
+    missing = _missing(named, known.__contains__)
+    assert not missing, f"pages name config keys that no schema, config or profile has: {missing}"
+
+
+_REPO_PATH = re.compile(r"(?<![\w./~-])((?:src|workflow|config|benchmarks|docs|tests|profiles|requirements|\.ci)"
+                        r"/[\w./<>*{},-]*)")
+
+
+def _path_exists(path: str) -> bool:
+    """A path exists, a placeholder (<name>) or a glob standing for at least one file."""
+    path = path.rstrip(".,")
+    pattern = re.sub(r"<[^>]+>", "*", path)
+    alternatives = re.match(r"(.*)\{([^}]*)\}(.*)", pattern)
+    if alternatives:
+        head, alts, tail = alternatives.groups()
+        return all(_path_exists(head + a + tail) for a in alts.split(","))
+    if "*" in pattern:
+        return any(ROOT.glob(pattern.rstrip("/")))
+    return (ROOT / pattern).exists()
+
+
+def test_every_repository_path_a_page_names_exists():
+    named = _named(_REPO_PATH.pattern)
+    assert sum(map(len, named.values())) > 50, named
+    missing = _missing(named, _path_exists)
+    assert not missing, f"pages name repository paths that do not exist: {missing}"
+
+
+def _resolves(dotted: str) -> bool:
+    """``frontpile.a.b`` is a module of the package, or an attribute (chain) of one."""
+    import importlib
+
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        for name in parts[cut:]:
+            if not hasattr(obj, name):
+                return False
+            obj = getattr(obj, name)
+        return True
+    return False
+
+
+def test_every_frontpile_name_a_page_names_exists():
+    """Dotted names of the package a page cites (``frontpile.operators.solver.choose``) resolve."""
+    named = _named(r"\b(frontpile(?:\.[A-Za-z_]\w*)+)")
+    assert sum(map(len, named.values())) > 30, named
+    missing = _missing(named, _resolves)
+    assert not missing, f"pages name frontpile modules or functions that do not exist: {missing}"
+
+
+def test_the_page_name_checks_catch_what_they_forbid():
+    assert not _path_exists("src/frontpile/no_such_module.py") and _path_exists("workflow/report/<name>.rst")
+    assert _path_exists("src/frontpile/{io,plan}.py") and not _path_exists("src/frontpile/{io,nope}.py")
+    assert _resolves("frontpile.operators.solver.choose") and not _resolves("frontpile.operators.solver.chose")
+    assert _resolves("frontpile.trajectory.Trajectory.summary") and not _resolves("frontpile.nowhere")
+    assert "--u-max" in _known_flags() and "--u-maximum" not in _known_flags()
+    assert "u_max" in _known_config_keys() and "u_maximum" not in _known_config_keys()
+
+
+def test_cli_page_lists_every_json_key():
+    """docs/cli.md names each key `frontpile simulate --json` prints (Trajectory.summary's)."""
+    from frontpile import make_params
+    from frontpile.simulate import simulate
+
+    keys = set(simulate(make_params({"L": 100, "H": 50, "k_on0": 0})).summary())
+    spans = set(re.findall(r"`([^`\n]+)`", _text(DOCS / "cli.md")))
+    assert keys <= spans, f"docs/cli.md does not name the --json keys {sorted(keys - spans)}"
