@@ -93,6 +93,7 @@ def test_quick_set_runs(run):
 
 def test_every_figure_is_written_and_not_trivial(run):
     import matplotlib.image as mpimg
+    from PIL import Image
 
     work = run[0]
     for name in FIGURES:
@@ -103,6 +104,8 @@ def test_every_figure_is_written_and_not_trivial(run):
         assert img.shape[0] >= 200 and img.shape[1] >= 300, name
         assert img[..., :3].std() > 0.05, f"{name} is blank"
         assert pdf.read_bytes()[:5] == b"%PDF-" and pdf.stat().st_size > 10_000, name
+        with Image.open(png) as im:  # the run's provenance (figlib.Figure.save)
+            assert {"frontpile_version", "git_commit", "lock_sha256"} <= set(im.text), (name, im.text)
 
 
 def test_paper_check_covers_every_stated_number(run):
@@ -146,6 +149,10 @@ def test_tables_are_one_hive_dataset_with_provenance(run):
     assert s["n_run"] == 6 and s["F_S_lo"] <= s["F_S"] <= s["F_S_hi"] and s["F_s_lo"] <= s["F_s_mean"] <= s["F_s_hi"]
     zero = summary[(summary["scene"] == "thin_kon") & (summary["point"] == "k_on0~0")].iloc[0]
     assert zero["n_run"] == 1  # deterministic: run once
+    for table in ("summary", "fronts"):  # a scene's tables: its points, analysis, seeding rule, provenance
+        meta = read_parquet_metadata(next((work / OUT / "data" / table).rglob("*.parquet")))
+        for key in ("scene", "points", "analysis", "seeds", "frontpile_version", "git_commit", "lock_sha256"):
+            assert key in meta, (table, key)
 
 
 def test_report_has_every_figure(run):
