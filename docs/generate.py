@@ -15,7 +15,8 @@ block                     source                                      page
 parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``solver:model``,         :mod:`frontpile.operators.solver`, the plan of        docs/benchmarks.md,
 ``cluster:requests``,     config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
-``cluster:jobs``          (jobs: config/quick.yaml, profiles/slurm)
+``cluster:jobs``,         (jobs: config/quick.yaml, profiles/slurm;
+``cluster:memory``        memory: predicted_memory_mb)
 ``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
 ``bench:dt``,             (written by ``python benchmarks/bench.py
 ``bench:engines``,        readme`` after ``make bench``; bench:ab,
@@ -326,6 +327,29 @@ def cluster_jobs_block() -> str:
             f"so {n_ops + sum(subs.values())} submissions.")
 
 
+#: the interface sizes (in d) of docs/cluster.md's memory block, thin strips
+MEMORY_L_D = (150, 1000, 2000, 5000, 10000)
+
+
+def cluster_memory_block() -> str:
+    """The memory requests of frontpile.operators.solver.predicted_memory_mb for thin strips (code, not a run)."""
+    from frontpile import make_params
+    from frontpile.operators import solver
+
+    lines = [f"`predicted_memory_mb` = max({solver.MEM_FLOOR_MB} MB, {solver.MEM_MARGIN:g} x ({solver.MEM_BASE_MB:g} MB + "
+             f"the store)); dense store {solver.DENSE_BYTES_PER_NB2:g} bytes per n_b^2, banded "
+             f"{solver.BAND_BYTES_PER_NW:g} bytes per n_f (w + 1); a dense operator job at least "
+             f"{solver.MEM_MESH_MB:g} MB + {solver.MEM_MB_PER_NODE:g} MB per mesh node. Requests (mem_mb), H = 10 d:", "",
+             "| L (d) | n_b | n_f (w + 1) | dense operator | dense simulate | banded operator | banded simulate |",
+             "|---" * 7 + "|"]
+    for L_d in MEMORY_L_D:
+        p = make_params({"L": L_d * 10.0, "H": 100.0})
+        n_b, n_f, w = solver.system_shape(p)
+        mem = [solver.predicted_memory_mb(p, s, stage) for s in ("dense", "banded") for stage in ("operator", "simulate")]
+        lines.append(f"| {L_d} | {n_b:,.0f} | {n_f * (w + 1):,.0f} | " + " | ".join(f"{m:,}" for m in mem) + " |")
+    return "\n".join(lines)
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
     pages = {ROOT / "README.md": {"parameters": parameter_block(), "setup:costs": costs_block()},
@@ -335,6 +359,7 @@ def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
                                         **bench_blocks(DESIGN_RESULTS, DESIGN_SECTIONS)}}
     if (HERE / "cluster.md").exists():
         pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block(), "cluster:jobs": cluster_jobs_block(),
+                                      "cluster:memory": cluster_memory_block(),
                                       **bench_blocks(BENCH_RESULTS, CLUSTER_SECTIONS)}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))

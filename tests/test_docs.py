@@ -201,8 +201,7 @@ def test_every_block_on_a_page_is_one_the_generator_writes():
     known = (set(generate.BENCH_SECTIONS) | set(generate.NOTES_SECTIONS) | set(generate.DESIGN_SECTIONS)
              | set(generate.CLUSTER_SECTIONS) | FINDINGS_BLOCKS
              | {"parameters", "findings:tally", "solver:model", "setup:costs", "cluster:requests", "cluster:jobs",
-                "mutation:score",
-                "mutation:equivalent"})
+                "cluster:memory", "mutation:score", "mutation:equivalent"})
     for page in PAGES:
         unknown = set(generate.read_blocks(_text(page))) - known
         assert not unknown, f"{page.name} has blocks no generator writes: {unknown}"
