@@ -559,3 +559,20 @@ def test_cli_page_lists_every_json_key():
     keys = set(simulate(make_params({"L": 100, "H": 50, "k_on0": 0})).summary())
     spans = set(re.findall(r"`([^`\n]+)`", _text(DOCS / "cli.md")))
     assert keys <= spans, f"docs/cli.md does not name the --json keys {sorted(keys - spans)}"
+
+
+def test_pictures_script_draws_the_strip_and_reads_the_phases(tmp_path):
+    """docs/pictures.py: the strip picture draws (the trajectory one simulates; `make docs` runs it),
+    and Phases 1-3 of a curve without re-attachment are cut where its docstring says."""
+    import pictures
+    from PIL import Image
+
+    out = pictures.draw_strip(tmp_path / "strip.png")
+    with Image.open(out) as im:
+        assert im.width >= 800 and "Software" not in im.info
+    u = np.array([0.0, 10.0, 10.0, 50.0, 90.0, 100.0, 100.0, 120.0])
+    F = np.array([0.0, 100.0, 90.0, 99.0, 100.0, 97.0, 0.0, 0.0])
+    assert pictures._phases(u, F, first_break=10.0, u4=100.0) == (10.0, 100.0, 100.0)
+    assert pictures._phases(u, F * np.array([1, 1, 1, 1, 1, 0.5, 0, 0]), 10.0, 100.0) == (10.0, 90.0, 100.0)
+    text = _text(DOCS / "model.md")
+    assert all(f"(img/{p.name})" in text for p in pictures.PICTURES.values())
