@@ -84,7 +84,7 @@ demo: $(STAMP)  ## one trajectory of the thin default (L = 150 d, H = 10 d) -> r
 		--out $(DEMO)/traj.parquet --plot $(DEMO)/traj.png
 
 RESULTS ?= results
-docs: $(STAMP)  ## regenerate the generated blocks of README.md and docs/ (params, bench tables, findings of RESULTS=results)
+docs: $(STAMP)  ## regenerate the generated blocks of README.md and docs/ (params, bench tables, findings of RESULTS=results) and docs/img's pictures
 	$(PY) docs/generate.py --results $(RESULTS)
 
 readme: docs  ## the same as `make docs`
