@@ -576,3 +576,17 @@ def test_pictures_script_draws_the_strip_and_reads_the_phases(tmp_path):
     assert pictures._phases(u, F * np.array([1, 1, 1, 1, 1, 0.5, 0, 0]), 10.0, 100.0) == (10.0, 90.0, 100.0)
     text = _text(DOCS / "model.md")
     assert all(f"(img/{p.name})" in text for p in pictures.PICTURES.values())
+
+
+def test_glossary_defines_the_words_a_newcomer_meets():
+    """docs/glossary.md has a row (or a convention) for each term, and README and model.md link it."""
+    text = _text(DOCS / "glossary.md")
+    rows = {re.split(r"\s*\|\s*", line)[1] for line in text.splitlines() if line.startswith("| ")}
+    terms = {"Phase 1", "Phase 2", "Phase 3", "Phase 4", "F_s, F_P", "F_S", "F_0", "F_0T", "F_0B", "K_A", "store",
+             "fold", "scene", "overlay", "context row", "point, point id", "prominence", "operator", "term"}
+    assert terms <= rows, f"docs/glossary.md lacks rows for {sorted(terms - rows)}"
+    for convention in ("**Model parameters are in nm**", "**Point ids are in nm too**", "**`u_max` is in nm on the "
+                       "command line and in units of L in a config or a study**", "**`F_mean` has two windows**"):
+        assert convention in text, convention
+    for page in (README, DOCS / "model.md", DOCS / "cli.md", DOCS / "study.md"):
+        assert any(t.endswith("glossary.md") for t in _links(page)), f"{page.name} does not link the glossary"
