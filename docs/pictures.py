@@ -67,7 +67,7 @@ def draw_strip(path: Path = PICTURES["strip"]) -> Path:
     from matplotlib.patches import Rectangle
 
     fig = plt.figure(figsize=(10, 5.6))
-    ax = fig.add_axes([0.02, 0.33, 0.96, 0.62])
+    ax = fig.add_axes([0.02, 0.37, 0.96, 0.59])
     n = 12  # springs drawn (the thin default has 151)
     d, H, gap = 1.0, 2.2, 0.9  # drawing units: spacing, height, spring length
     Lw = (n - 1) * d
@@ -120,17 +120,17 @@ def draw_strip(path: Path = PICTURES["strip"]) -> Path:
     ax.text(Lw / 2, y0 + H / 2 + 0.1, "linear elastic strip: E, nu, plane stress; Q4 elements of size d / r",
             ha="center", va="center", fontsize=10, color="#1f4e79")
     ax.text(-1.4, ys - 1.35, "rigid substrate: a site (dot) every d, without end", fontsize=9, va="top")
-    ax.text(Lw + 2.5, ys - 1.35, "springs: stiffness k, zero rest length, break at |f| = f_b", fontsize=9,
-            va="top", ha="right")
+    ax.text(-1.4, ys - 1.8, "springs: stiffness k, zero rest length (drawn long to be seen), break at |f| = f_b",
+            fontsize=9, va="top")
     ax.set_xlim(-1.6, Lw + 2.7)
-    ax.set_ylim(ys - 2.4, y0 + H + 1.6)
+    ax.set_ylim(ys - 2.5, y0 + H + 1.6)
     ax.set_aspect("equal")
     ax.axis("off")
     fig.suptitle("The strip on its springs (schematic: a few springs, not to scale; the thin default has "
                  "151 springs and H = 10 d)", fontsize=10, x=0.02, y=0.995, ha="left")
     for k, (name, text) in enumerate((("node", "coupling=node (default): the spring acts on the mesh node at x_i"),
                                       ("patch", "coupling=patch: it acts on the mean over [x_i - d/2, x_i + d/2]"))):
-        bx = fig.add_axes([0.04 + 0.48 * k, 0.02, 0.44, 0.3])
+        bx = fig.add_axes([0.04 + 0.48 * k, 0.01, 0.44, 0.28])
         _coupling(bx, name, text)
     return _save(fig, path)
 
