@@ -1,5 +1,6 @@
 # frontpile: `make test` runs the test suite, `make demo` simulates one trajectory.
-# Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11).
+# Both create ./.venv on first use (override: make test VENV=/path/to/venv PYTHON=python3.11; that venv
+# then gets the lock's exact versions installed into it, replacing what it had).
 # The venv holds the exact versions of requirements/lock.txt (`make lock` re-resolves it), installed by uv.
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
@@ -83,7 +84,7 @@ demo: $(STAMP)  ## one trajectory of the thin default (L = 150 d, H = 10 d) -> r
 		--out $(DEMO)/traj.parquet --plot $(DEMO)/traj.png
 
 RESULTS ?= results
-docs: $(STAMP)  ## regenerate the generated blocks of README.md and docs/ (params, bench tables, findings of RESULTS=results)
+docs: $(STAMP)  ## regenerate the generated blocks of README.md and docs/ (params, bench tables, findings of RESULTS=results) and docs/img's pictures
 	$(PY) docs/generate.py --results $(RESULTS)
 
 readme: docs  ## the same as `make docs`
@@ -125,7 +126,7 @@ sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU cho
 # (the part one 2-core machine affords: L up to 3000 d; `make drop-overlay OVERLAY=config/extended_2core.yaml`
 # before a full `make extended`).
 EXTENDED ?=
-extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/{size_law,fronts_L}.*
+extended: $(STAMP)  ## after `paper`: F_S(L) out to L = 5000 d and fronts, thin (hours: config/extended.yaml) -> results/figures/fronts_L.*, size_law.* redrawn
 	$(call on_tree,--add config/extended.yaml $(foreach f,$(EXTENDED),--add $(f)))
 
 overlays: $(STAMP)  ## list the overlays run into RESULTS (results/overlays.txt), in the order applied

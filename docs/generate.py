@@ -14,7 +14,9 @@ block                     source                                      page
 ========================  ==========================================  =====================
 parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``solver:model``,         :mod:`frontpile.operators.cost_model`, the plan of        docs/benchmarks.md,
-``cluster:requests``      config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
+``cluster:requests``,     config/config.yaml (:mod:`frontpile.plan`)  docs/cluster.md
+``cluster:jobs``,         (jobs: config/quick.yaml, profiles/slurm;
+``cluster:memory``        memory: predicted_memory_mb)
 ``bench:accuracy``,       the sections of benchmarks/bench_results.md docs/benchmarks.md
 ``bench:dt``,             (written by ``python benchmarks/bench.py
 ``bench:engines``,        readme`` after ``make bench``; bench:ab,
@@ -31,6 +33,8 @@ parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
                           paper_check.csv, data/summary, figures/     README.md (tally)
 docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
+docs/img/strip.png,       docs/pictures.py (the trajectory picture    docs/model.md
+docs/img/trajectory.png   simulates the thin default: seconds)
 ========================  ==========================================  =====================
 
 The first two sources are committed, so ``tests/test_docs.py`` checks those blocks against them.
@@ -40,8 +44,8 @@ picture are left as they are (and the script says so).
 This tool lives in docs/ beside the pages it writes: it is neither part of the installed package
 (nothing in ``frontpile`` needs it) nor a Snakemake script (no rule runs it).
 
-Usage: ``python docs/generate.py [--results DIR] [--check]``; ``--check`` writes nothing and exits
-with status 1 if a block would change.
+Usage: ``python docs/generate.py [--results DIR] [--check] [--no-pictures]``; ``--check`` writes nothing
+and exits with status 1 if a block would change; without it the pictures are redrawn too.
 """
 
 from __future__ import annotations
@@ -95,6 +99,8 @@ BENCH_RESULTS = ROOT / "benchmarks" / "bench_results.md"
 DESIGN_RESULTS = ROOT / "benchmarks" / "design_measurements.md"
 COSTS = ROOT / "benchmarks" / "costs.json"
 PAPER_CONFIG = ROOT / "config" / "config.yaml"
+QUICK_CONFIG = ROOT / "config" / "quick.yaml"
+SLURM_PROFILE = ROOT / "profiles" / "slurm" / "config.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 FIGURE = ("figures/fig1.png", HERE / "img" / "fig1.png")
 FIGURE_WIDTH_PX = 900
@@ -228,18 +234,21 @@ def mutation_blocks() -> dict[str, str]:
 CLUSTER_TOP_JOBS = 8
 
 
-def _paper_plan():
-    """The plan of config/config.yaml as a fresh results tree has it (no operator built yet), on the
-    cost model's 24 GiB machine, with the schema's defaults."""
+def _paper_plan(*overlays: Path):
+    """The plan of config/config.yaml (with ``overlays`` merged on top as Snakemake's ``--configfile``
+    does) as a fresh results tree has it (no operator built yet), on the cost model's 24 GiB machine,
+    with the schema's defaults."""
     import os
     import tempfile
 
     import yaml
-    from snakemake.utils import validate
+    from snakemake.utils import update_config, validate
 
     from frontpile.plan import make_plan
 
     cfg = yaml.safe_load(PAPER_CONFIG.read_text())
+    for f in overlays:
+        update_config(cfg, yaml.safe_load(Path(f).read_text()))
     validate(cfg, str(SCHEMA))
     old_env, old_cwd = os.environ.get("FRONTPILE_MEM_BYTES"), os.getcwd()
     os.environ["FRONTPILE_MEM_BYTES"] = str(MODEL_MEM_GIB * 2**30)
@@ -294,6 +303,53 @@ def cluster_requests_block() -> str:
     return "\n".join(lines)
 
 
+def cluster_jobs_block() -> str:
+    """The quick set's jobs by rule and its SLURM submissions under profiles/slurm's group-components
+    (each group's jobs are independent of each other, so n of them make ceil(n / size) submissions;
+    an operator job goes alone; the target ``all`` runs no code and is not submitted)."""
+    import yaml
+
+    plan = _paper_plan(QUICK_CONFIG)
+    sizes = {}
+    for item in yaml.safe_load(SLURM_PROFILE.read_text()).get("group-components", []):
+        name, _, n = str(item).partition("=")
+        sizes[name.strip()] = int(n)
+    jobs = {"short": sum(len(p.batches) for p in plan.points.values()), "summaries": len(plan.scenes),
+            "plots": len(plan.figures) + (1 if plan.checks else 0)}
+    subs = {g: -(-n // sizes.get(g, 1)) for g, n in jobs.items()}
+    n_ops = len(plan.geometries)
+    total = n_ops + sum(jobs.values())
+    return (f"The quick set (`config/quick.yaml` on `config/config.yaml`, planned by `frontpile.plan`) has "
+            f"{total} jobs besides the target `all`: {n_ops} `operator`, {jobs['short']} `simulate` (group "
+            f"`short`, {sizes.get('short', 1)} a submission: {subs['short']}), {jobs['summaries']} `aggregate` "
+            f"(`summaries`, {sizes.get('summaries', 1)} a submission: {subs['summaries']}) and {jobs['plots']} "
+            f"figure and paper-check jobs (`plots`, {sizes.get('plots', 1)} a submission: {subs['plots']}), "
+            f"so {n_ops + sum(subs.values())} submissions.")
+
+
+#: the interface sizes (in d) of docs/cluster.md's memory block, thin strips
+MEMORY_L_D = (150, 1000, 2000, 5000, 10000)
+
+
+def cluster_memory_block() -> str:
+    """The memory requests of frontpile.operators.cost_model.predicted_memory_mb for thin strips (code, not a run)."""
+    from frontpile import make_params
+    from frontpile.operators import cost_model as solver
+
+    lines = [f"`predicted_memory_mb` = max({solver.MEM_FLOOR_MB} MB, {solver.MEM_MARGIN:g} x ({solver.MEM_BASE_MB:g} MB + "
+             f"the store)); dense store {solver.DENSE_BYTES_PER_NB2:g} bytes per n_b^2, banded "
+             f"{solver.BAND_BYTES_PER_NW:g} bytes per n_f (w + 1); a dense operator job at least "
+             f"{solver.MEM_MESH_MB:g} MB + {solver.MEM_MB_PER_NODE:g} MB per mesh node. Requests (mem_mb), H = 10 d:", "",
+             "| L (d) | n_b | n_f (w + 1) | dense operator | dense simulate | banded operator | banded simulate |",
+             "|---" * 7 + "|"]
+    for L_d in MEMORY_L_D:
+        p = make_params({"L": L_d * 10.0, "H": 100.0})
+        n_b, n_f, w = solver.system_shape(p)
+        mem = [solver.predicted_memory_mb(p, s, stage) for s in ("dense", "banded") for stage in ("operator", "simulate")]
+        lines.append(f"| {L_d} | {n_b:,.0f} | {n_f * (w + 1):,.0f} | " + " | ".join(f"{m:,}" for m in mem) + " |")
+    return "\n".join(lines)
+
+
 def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
     """Page -> block name -> body, for every block whose source is at hand."""
     pages = {ROOT / "README.md": {"parameters": parameter_block(), "setup:costs": costs_block()},
@@ -302,7 +358,8 @@ def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
              HERE / "design-notes.md": {**bench_blocks(BENCH_RESULTS, NOTES_SECTIONS),
                                         **bench_blocks(DESIGN_RESULTS, DESIGN_SECTIONS)}}
     if (HERE / "cluster.md").exists():
-        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block(),
+        pages[HERE / "cluster.md"] = {"cluster:requests": cluster_requests_block(), "cluster:jobs": cluster_jobs_block(),
+                                      "cluster:memory": cluster_memory_block(),
                                       **bench_blocks(BENCH_RESULTS, CLUSTER_SECTIONS)}
     if results is not None and (Path(results) / "paper_check.csv").exists():
         fb = findings.blocks(Path(results))
@@ -363,8 +420,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--results", type=Path, default=ROOT / "results",
                     help="results/ of a paper run, for the findings blocks and the picture (default: ./results)")
     ap.add_argument("--check", action="store_true", help="write nothing; exit 1 if a block would change")
+    ap.add_argument("--no-pictures", action="store_true", help="do not redraw docs/pictures.py's pictures")
     a = ap.parse_args(argv)
     try:
+        if not (a.check or a.no_pictures):
+            import pictures
+
+            pictures.draw()
         for fig in EXTENDED_FIGURES if not a.check else ():  # `make extended`'s, with or without a paper run
             copy_figure(a.results, figure=fig)
         if not (a.results / "paper_check.csv").exists():
