@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from frontpile.analysis import (
     PEAK_COLUMNS,
+    TAIL_GAP,
     count_fronts,
     default_prominence,
     find_fronts,
@@ -555,13 +556,52 @@ def test_freshly_attached_springs_in_a_tail_do_not_end_the_front():
     assert len(raw) >= 1 and raw["length"].max() <= 5 * D < 0.2 * clean["length"]
 
 
-def test_a_detached_run_longer_than_max_gap_ends_the_tail():
+def test_a_detached_run_longer_than_tail_gap_ends_the_tail():
     x, f, att = kendall(l=15.0)
+    full = find_fronts(x, f, att, F_B)["i_first"].iloc[0]
     cut = att.copy()
-    cut[100 - 22 : 100 - 19] = False  # three detached springs, 20 to 22 behind the tip
-    assert find_fronts(x, f, cut, F_B)["i_first"].iloc[0] == 100 - 19
-    bridged = find_fronts(x, f, cut, F_B, max_gap=3).iloc[0]
-    assert bridged["i_first"] == find_fronts(x, f, att, F_B)["i_first"].iloc[0]
+    cut[100 - 22 : 100 - 19] = False  # three detached springs, 20 to 22 behind the tip: read across
+    assert find_fronts(x, f, cut, F_B)["i_first"].iloc[0] == full
+    assert find_fronts(x, f, cut, F_B, tail_gap=2)["i_first"].iloc[0] == 100 - 19
+    long_cut = att.copy()
+    long_cut[100 - 20 - TAIL_GAP : 100 - 19] = False  # a run longer than tail_gap ends the tail
+    assert find_fronts(x, f, long_cut, F_B)["i_first"].iloc[0] == 100 - 19
+    with pytest.raises(ValueError, match="tail_gap"):
+        find_fronts(x, f, att, F_B, tail_gap=1)
+
+
+def fig2_like(seed=0):
+    """A front as the thin strip's profiles at k_on0 d / V = 0.06 draw it (Fig. 2a-b): a crack-like rise
+    over 80 springs to f_b, its tail dotted with runs of 1 to 5 detached springs (broken springs stay
+    detached for about 17 d of sliding), one spring at 0.75 f_b left attached two springs ahead of the
+    tip, then the detached zone."""
+    rng = np.random.default_rng(seed)
+    n, tip = 160, 100
+    x = D * np.arange(n)
+    f = np.where(x <= tip * D, F_B * np.exp(-(tip * D - x) / (30.0 * D)), 0.0)
+    att = x <= tip * D
+    i = tip - 3
+    while i > tip - 80:
+        run = int(rng.integers(1, 6))
+        att[i - run + 1 : i + 1] = False
+        i -= run + int(rng.integers(2, 6))
+    att[tip + 2], f[tip + 2] = True, 0.75 * F_B
+    att[tip + 1] = False
+    return x, f, att
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_a_fig2_like_rise_is_one_front(seed):
+    """The profiles a reader sees as one crack-like rise (Fig. 2a-b): one front, its tip at the top of
+    the rise, its extent over the rise; read as before (tail and edge across 2 springs, the edge test
+    on the nearest spring only) it is no front at all, or one cut short."""
+    x, f, att = fig2_like(seed)
+    fr = find_fronts(x, f, att, F_B)
+    assert len(fr) == 1
+    assert fr["x_tip"].iloc[0] == 100 * D and fr["direction"].iloc[0] == 1
+    assert fr["length"].iloc[0] >= 60 * D
+    before = find_fronts(x, f, att, F_B, tail_gap=2, edge_springs=0)
+    assert len(before) == 0 or before["length"].max() < 40 * D
 
 
 def test_the_envelope_leaves_a_monotone_profile_as_it_is():

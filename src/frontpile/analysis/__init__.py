@@ -20,7 +20,7 @@ plus an event log.  Units: nm, pN.  Each module's docstring states its definitio
 from __future__ import annotations
 
 from .bootstrap import METHOD, bootstrap_ci, mean_ci, normal_interval, point_seed, z_value
-from .fronts import FRONT_COLUMNS, count_fronts, find_fronts, front_decay_length
+from .fronts import EDGE_SPRINGS, FRONT_COLUMNS, TAIL_GAP, count_fronts, find_fronts, front_decay_length
 from .peaks import PEAK_COLUMNS, default_prominence, find_peaks_F, phase4_peak_summary, shear_off, trajectory_stats
 from .phase4 import mean_over_u, phase4_onset
 from .size_effect import (
@@ -55,6 +55,8 @@ __all__ = [
     "z_value",
     "point_seed",
     "find_fronts",
+    "TAIL_GAP",
+    "EDGE_SPRINGS",
     "count_fronts",
     "front_decay_length",
     "fit_shear_off_vs_L",

@@ -15,15 +15,18 @@ Adhesive fronts, :func:`find_fronts` / :func:`count_fronts`
     when all of
 
     (a) tip: ``i`` is attached and ``g_i >= tip_fraction * f_b`` (default 0.7);
-    (b) sharp edge ahead: no neighbour on side ``s`` (a detached zone), or the neighbour's load is
-        ``drop_fraction * f_b`` (default 0.5) or more below ``g_i``, or ``i`` is the last attached
-        spring on that side with at most ``max_gap`` springs to the end and ``ends_detached``
+    (b) sharp edge ahead: walking from ``i`` to side ``s`` across runs of at most ``tail_gap``
+        detached springs (default 8), the load falls ``drop_fraction * f_b`` (default 0.5) or more
+        below ``g_i`` or a detached zone (a longer run) begins before a spring as loaded as ``i`` and
+        within ``edge_springs`` + 1 attached springs (default 2: a lone spring left or re-attached at
+        the edge below the tip is read past), or the interface ends there and ``ends_detached``
         (default True: beyond the interface nothing holds);
     (c) continuous behind: ``i`` has a neighbour on side ``-s`` and
         ``g_i - g_behind < drop_fraction * f_b`` (this also makes a spring the tip of at most one
         front);
-    (d) decaying tail: walk from the tip away from the edge, neighbour after neighbour, stopping
-        at a detached zone, before the next spring that satisfies (a) and (b) for the
+    (d) decaying tail: walk from the tip away from the edge, neighbour after neighbour (across runs
+        of at most ``tail_gap`` detached springs), stopping at a longer detached run, before the
+        next spring that satisfies (a) and (b) for the
         same direction (the tip of the next front behind) or at the end of the interface.  Of this
         run, the contiguous part next to the tip with ``g >= tail_fraction * f_b`` (default 0.2)
         must have at least ``min_springs`` springs (default 3, tip excluded), and the run must decay
@@ -55,10 +58,19 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-__all__ = ["FRONT_COLUMNS", "MAX_GAP", "ENVELOPE", "find_fronts", "count_fronts", "front_decay_length"]
+__all__ = ["FRONT_COLUMNS", "MAX_GAP", "TAIL_GAP", "EDGE_SPRINGS", "ENVELOPE", "find_fronts", "count_fronts",
+           "front_decay_length"]
 
-#: Default of ``max_gap``: detached springs a front's tail (and its tip's edge test) looks across.
+#: Default of ``max_gap``: detached springs the continuity behind a tip (rule (c)) looks across.
 MAX_GAP = 2
+#: Default of ``tail_gap``: detached springs a front's tail walk crosses (rule (d)).  Behind a tip the
+#: strip is continuous: at low re-attachment rates (k_on0 d / V = 0.06) springs broken in the tail
+#: stay detached for about V / k_on0 = 17 d of sliding, and runs of 4 to 8 detached springs dot a tail
+#: a reader sees as one crack-like rise (Fig. 2a-b); a run this long ends the tail.
+TAIL_GAP = 8
+#: Default of ``edge_springs``: attached springs ahead of a tip, each below it, that rule (b) reads past
+#: before the drop (a spring re-attached at the edge of the detached zone, or left there loaded).
+EDGE_SPRINGS = 2
 #: Default of ``envelope``: the load read at a spring is the largest within this many springs of it.
 ENVELOPE = 2
 
@@ -95,6 +107,8 @@ def find_fronts(
     ends_detached: bool = True,
     max_gap: int = MAX_GAP,
     envelope: int = ENVELOPE,
+    tail_gap: int | None = None,
+    edge_springs: int = EDGE_SPRINGS,
 ) -> pd.DataFrame:
     """Adhesive fronts (crack-like force profiles) in one interface force profile.
 
@@ -109,10 +123,11 @@ def find_fronts(
     f_b : float
         Breaking force, the scale of every threshold.
     tip_fraction, drop_fraction, tail_fraction, min_springs, rise_tolerance, extent_fraction, \
-min_separation, ends_detached, max_gap, envelope
+min_separation, ends_detached, max_gap, envelope, tail_gap, edge_springs
         Thresholds of the rule in the module docstring (defaults 0.7, 0.5, 0.2, 3, 0.1, 0.05, 0,
-        True, :data:`MAX_GAP`, :data:`ENVELOPE`).  ``min_separation`` is a distance in the units of
-        ``x``; ``max_gap`` and ``envelope`` count springs.
+        True, :data:`MAX_GAP`, :data:`ENVELOPE`, :data:`TAIL_GAP` (0 with ``max_gap`` 0: the raw
+        reading), :data:`EDGE_SPRINGS`).  ``min_separation`` is a distance in the units of ``x``;
+        ``max_gap``, ``envelope``, ``tail_gap`` and ``edge_springs`` count springs.
 
     Returns
     -------
@@ -143,21 +158,32 @@ min_separation, ends_detached, max_gap, envelope
 
     load, g, before, after = _read_profile(g, att, max_gap, envelope)
 
-    def _neighbour(i: int, s: int) -> int:
-        """The attached neighbour of i on side s across at most max_gap detached springs (-1: none)."""
+    tail_gap = (TAIL_GAP if max_gap > 0 else 0) if tail_gap is None else tail_gap
+    if int(tail_gap) != tail_gap or tail_gap < max_gap:
+        raise ValueError(f"tail_gap must be a whole number >= max_gap ({max_gap}), got {tail_gap}")
+
+    def _neighbour(i: int, s: int, gap: int = max_gap) -> int:
+        """The attached neighbour of i on side s across at most ``gap`` detached springs (-1: none)."""
         j = int(after[i] if s > 0 else before[i])
-        return j if j >= 0 and abs(j - i) - 1 <= max_gap else -1
+        return j if j >= 0 and abs(j - i) - 1 <= gap else -1
 
     def _is_tip(i: int, s: int) -> bool:
         """Rules (a) and (b): loaded spring with a sharp edge on side s."""
         if not (att[i] and g[i] >= tip_level):
             return False
-        a = _neighbour(i, s)
-        if a >= 0:
-            return bool(g[i] - g[a] >= drop)
-        remaining = n - 1 - i if s > 0 else i  # springs between i and the end of the interface
-        further = int(after[i] if s > 0 else before[i]) >= 0
-        return bool(further or remaining > max_gap or ends_detached)
+        m = i
+        for _ in range(edge_springs + 1):
+            a = _neighbour(m, s, tail_gap)
+            if a < 0:
+                remaining = n - 1 - m if s > 0 else m  # springs between m and the end of the interface
+                further = int(after[m] if s > 0 else before[m]) >= 0
+                return bool(further or remaining > tail_gap or ends_detached)
+            if g[i] - g[a] >= drop:
+                return True
+            if g[a] >= g[i]:
+                return False
+            m = a
+        return False
 
     fronts = []
     for i in np.flatnonzero(att & (g >= tip_level)):
@@ -169,7 +195,7 @@ min_separation, ends_detached, max_gap, envelope
             m = b
             while m >= 0 and not _is_tip(m, s):
                 run.append(m)
-                m = _neighbour(m, -s)
+                m = _neighbour(m, -s, tail_gap)
             if not run:
                 continue
             loads = g[run]
