@@ -98,9 +98,100 @@ RULE_KINDS: dict[str, str] = {
         "args scene, clean {where}, defected {where}, quantity (F_max | F_S), table: the defected points' "
         "mean over the defect-free point's, interval over defect samples and trajectories; test at_most "
         "threshold ('no effect or lower': 1) or, with above: true, at_least ('much higher': e.g. 1.5)"),
+    "fronts_value": (
+        "args scene, where, u_over_L, measure (count | density | force | force_density | coverage | single), "
+        "test (at_least | within), paper (within: the value the measure is divided by): the measure's mean "
+        "over the stored profiles, interval by bootstrap over trajectories"),
+    "fronts_similar": (
+        "args scene, where, u_over_L: in each profile with two or more fronts the coefficient of variation "
+        "of the force the fronts carry; mean over profiles (bootstrap over trajectories); test at_most"),
+    "general_law": (
+        "args scene (profiles), summary_scene (F_S), where, u_over_L: F_S / F_0T over (fronts per profile x "
+        "force per front / F_0T) at each size both scenes hold, the size farthest from 1; test within"),
+    "load_spread": (
+        "args scene, where, u_over_L, bins, level: the share of the interface's bins whose mean spring load "
+        "(detached 0) is at least level f_b, mean over profiles; test at_least"),
+    "strained_share": (
+        "args scene, where, u_over_L, level, test: the share of the interface's springs attached with "
+        "f >= level f_b, mean over profiles; test as given (default at_most)"),
+    "gaps": (
+        "args scene, where, u_over_L, min_run: the share of profiles holding an interior run of at least "
+        "min_run detached springs between attached ones; test at_least"),
+    "stick_slip": (
+        "args scene(s), where, part: present (share of trajectories with a Phase-4 stick-slip peak, the "
+        "least over points; at_least) | contrast (a {where} minus b {where}; at_least) | drop_share (mean "
+        "Phase-4 slip over the Phase-4 mean force; at_least) | abrupt (not implemented)"),
+    "slip_scales": "args scene, where: spread of the Phase-4 force drops of exact curves (not implemented)",
+    "cluster_growth": "args scene, where: re-attached clusters that grow into fronts (not implemented)",
 }
 
 #: The verdicts of a ledger row.
 VERDICTS = ("holds", "fails", "undecided", "not run", "not testable")
 #: The tests a rule's :class:`Measure` may ask for.
 TESTS = ("at_least", "at_most", "within")
+
+import dataclasses  # noqa: E402
+import math  # noqa: E402
+from collections.abc import Callable  # noqa: E402
+
+
+class NotRun(RuntimeError):
+    """The data a rule reads are not in this run (its row: ``not run``, with the reason)."""
+
+
+@dataclasses.dataclass
+class Measure:
+    """What a rule measured: ``value`` with its interval [``lo``, ``hi``] and the ``test`` the statement
+    asks of it (:data:`TESTS`).  ``exact``: the value has no sampling error (one deterministic
+    trajectory: no re-attachment under threshold breaking), its interval is the value itself."""
+
+    quantity: str
+    value: float
+    lo: float = math.nan
+    hi: float = math.nan
+    test: str = "at_least"
+    note: str = ""
+    exact: bool = False
+
+    def interval(self) -> tuple[float, float]:
+        if self.exact and math.isfinite(self.value):
+            return self.value, self.value
+        return self.lo, self.hi
+
+
+def decide(m: Measure, threshold: float) -> str:
+    """holds / fails / undecided of measure ``m`` against ``threshold`` (module docstring)."""
+    if m.test not in TESTS:
+        raise ValueError(f"unknown test {m.test!r} (known: {', '.join(TESTS)})")
+    lo, hi = m.interval()
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return "undecided"
+    t = float(threshold)
+    if m.test == "at_least":
+        return "holds" if lo >= t else "fails" if hi < t else "undecided"
+    if m.test == "at_most":
+        return "holds" if hi <= t else "fails" if lo > t else "undecided"
+    a, b = 1 - t, 1 + t
+    return "holds" if a <= lo and hi <= b else "fails" if hi < a or lo > b else "undecided"
+
+
+#: rule kind -> function(tables, args) -> Measure; filled by the kinds modules through :func:`rule`.
+RULES: dict[str, Callable] = {}
+
+
+def rule(kind: str):
+    """Decorator: register ``fn(tables, args) -> Measure`` as the rule of ``kind`` (named in RULE_KINDS)."""
+    if kind not in RULE_KINDS:
+        raise KeyError(f"rule kind {kind!r} has no entry in RULE_KINDS")
+
+    def deco(fn):
+        RULES[kind] = fn
+        return fn
+    return deco
+
+
+def load_kinds() -> dict[str, Callable]:
+    """Import the modules that register the rules (kept out of import time: the plan imports checks)."""
+    from . import kinds_curves, kinds_fronts, kinds_points  # noqa: F401
+
+    return RULES

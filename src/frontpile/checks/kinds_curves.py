@@ -1,0 +1,148 @@
+"""Claims rules on F(u) and A(u): phases, contact_area, stick_slip (the catalog,
+:data:`frontpile.checks.claims.RULE_KINDS`).  Curves are the stored ones (trajectories table, sampled
+at the scene's ``curve_points``); k_on0 = 0 under threshold breaking is one deterministic trajectory,
+its readings exact."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+
+from .claims import Measure, NotRun, rule
+from .kinds_points import _point_groups, _pooled, _scene
+from .samples import samples
+from .tables import Group, Tables, boot, deterministic
+
+ZERO = 0.01  # a force below 1 % of the peak reads as zero (round-off and a last spring)
+
+
+def _curves(t: Tables, args: Mapping) -> pd.DataFrame:
+    c = t.rows("trajectories", _scene(args), args.get("where"))
+    if c.empty:
+        raise NotRun(f"no stored curves in scene {_scene(args)}")
+    return c
+
+
+def _one_curve(t: Tables, args: Mapping) -> pd.DataFrame:
+    c = _curves(t, args)
+    first = c[(c["point"] == c["point"].iloc[0]) & (c["traj"] == c["traj"].min())]
+    return first.sort_values("u_nm")
+
+
+def _phases_k0(F: np.ndarray) -> tuple[int, float, float]:
+    """(phases seen: rise, peak, drop to zero, zero to the end; max F after the drop over the peak; the
+    Phase-2 range over the peak: F within 10 % of the peak, first to last)."""
+    i = int(np.argmax(F))
+    peak = F[i]
+    rise = i > 0 and peak > F[0]
+    after = np.flatnonzero(F[i:] < ZERO * peak)
+    drop = after.size > 0
+    j = i + int(after[0]) if drop else len(F)
+    rest = F[j:]
+    zero = drop and rest.size > 1 and bool((rest < ZERO * peak).all())
+    hi = np.flatnonzero(F >= 0.9 * peak)
+    plateau = F[hi[0] : hi[-1] + 1]
+    return (int(rise) + 1 + int(drop) + int(zero), float(rest.max() / peak) if rest.size else np.nan,
+            float((plateau.max() - plateau.min()) / peak))
+
+
+@rule("phases")
+def phases(t: Tables, args: Mapping) -> Measure:
+    part = args.get("part", "four")
+    if part in ("four", "zero_after", "plateau"):
+        c = _one_curve(t, args)
+        n, after, spread = _phases_k0(c["F_pN"].to_numpy(float))
+        exact = deterministic(c)
+        if part == "four":
+            return Measure("phases of F(u): rise, peak, drop to zero, zero", n, test="at_least", exact=exact,
+                           note="one trajectory" + ("" if exact else " (not deterministic: no interval)"))
+        if part == "zero_after":
+            return Measure("largest F after the drop over the peak", after, test="at_most", exact=exact)
+        return Measure("range of F over Phase 2 (F >= 0.9 F_max) over F_max", spread, test="at_most", exact=exact)
+    q = {"fp_below_peak": "fp_over_pre4", "phase2_same": "pre4_over_F_S"}.get(part)
+    if q is None:
+        raise KeyError(f"phases: unknown part {part!r}")
+    g, s = _pooled(t, {}, {**args, "quantity": q, "table": "peaks"})
+    v, lo, hi = boot(t, [g], lambda a: a, ("phases", part, _scene(args)))
+    name = {"fp_over_pre4": "largest Phase-4 peak over the largest before Phase 4",
+            "pre4_over_F_S": "largest peak before Phase 4 over the mean Phase-4 peak"}[q]
+    return Measure(name, v, lo, hi, args.get("test", "at_most"), f"{g.n} trajectories")
+
+
+def _area_range(t: Tables, args: Mapping) -> Measure:
+    c = _curves(t, args)
+    st = samples(t, _scene(args), args.get("where"), "u_phase4")
+    u4 = {(p, tr): u for p, tr, u in zip(st["point"], st["traj"], st["num"])}
+    vals = []
+    for (p, tr), g in c.groupby(["point", "traj"]):
+        g = g[g["u_nm"] >= u4.get((p, tr), np.inf)]
+        if len(g) > 2 and g["A_nm"].mean() > 0:
+            vals.append(float((g["A_nm"].max() - g["A_nm"].min()) / g["A_nm"].mean()))
+    if not vals:
+        raise NotRun("no stored curve reaches Phase 4")
+    grp = Group(vals)
+    v, lo, hi = boot(t, [grp], lambda a: a, ("area_range", _scene(args)))
+    return Measure("range of A over Phase 4 over its mean", v, lo, hi, "at_least", f"{grp.n} curves")
+
+
+@rule("contact_area")
+def contact_area(t: Tables, args: Mapping) -> Measure:
+    part = args.get("part", "share")
+    if part == "drops":
+        c = _one_curve(t, args)
+        u, A = c["u_nm"].to_numpy(float), c["A_nm"].to_numpy(float)
+        at = float(args.get("at_u_over_L", 0.5)) * float(c["L"].iloc[0])
+        v = float(np.interp(at, u, A) / A[0])
+        return Measure(f"A at u = {args.get('at_u_over_L', 0.5):g} L over A at u = 0", v, test="at_most",
+                       exact=deterministic(c))
+    if part == "range":
+        return _area_range(t, args)
+    if part != "share":
+        raise KeyError(f"contact_area: unknown part {part!r}")
+    _, s = _pooled(t, {}, {**args, "quantity": "A_share", "table": "stats"})
+    xs, groups = _point_groups(s, "L")
+    over = args.get("over")
+    fn = (lambda *a: np.vstack(a).max(axis=0)) if over == "max" else (lambda *a: np.vstack(a).min(axis=0)) \
+        if over == "min" else None
+    if fn is None:
+        groups, fn = [Group(s["num"], s["den"])], (lambda a: a)
+    v, lo, hi = boot(t, groups, fn, ("contact_share", _scene(args)), exact=deterministic(s))
+    return Measure("attached length over L (Phase 4 mean)" + (f", {over} over points" if over else ""), v, lo, hi,
+                   args.get("test", "at_most"), f"{len(xs)} point(s)", deterministic(s))
+
+
+def _share_groups(t: Tables, args: Mapping, where=None) -> list[Group]:
+    scenes = args.get("scenes") or [_scene(args)]
+    out = []
+    for sc in scenes:
+        s = samples(t, sc, where if where is not None else args.get("where"), "stick_slip")
+        out += _point_groups(s, "L")[1] if s["point"].nunique() > 1 else [Group(s["num"], s["den"])]
+    return out
+
+
+@rule("stick_slip")
+def stick_slip(t: Tables, args: Mapping) -> Measure:
+    part = args.get("part", "present")
+    if part == "present":
+        groups = _share_groups(t, args)
+        v, lo, hi = boot(t, groups, lambda *a: np.vstack(a).min(axis=0), ("stick_slip", repr(args)))
+        return Measure("share of trajectories with a Phase-4 stick-slip peak, least over points", v, lo, hi,
+                       "at_least", f"{len(groups)} point(s)")
+    if part == "contrast":
+        a = Group(*_cols(samples(t, _scene(args), args["a"], "stick_slip")))
+        b = Group(*_cols(samples(t, _scene(args), args["b"], "stick_slip")))
+        v, lo, hi = boot(t, [a, b], lambda x, y: x - y, ("stick_slip_contrast", _scene(args)))
+        return Measure("share with a Phase-4 stick-slip peak: a minus b", v, lo, hi, "at_least",
+                       f"a {a.value():.2f} ({a.n}), b {b.value():.2f} ({b.n})")
+    if part == "drop_share":
+        d = samples(t, _scene(args), args.get("where"), "drop", "peaks")
+        f = samples(t, _scene(args), args.get("where"), "F_mean")
+        v, lo, hi = boot(t, [Group(*_cols(d)), Group(*_cols(f))], lambda x, y: x / y, ("drop_share", _scene(args)))
+        return Measure("mean Phase-4 slip over the Phase-4 mean force", v, lo, hi, "at_least")
+    raise NotRun(f"stick_slip part {part!r} has no implementation yet")
+
+
+def _cols(s: pd.DataFrame):
+    return s["num"].to_numpy(float), s["den"].to_numpy(float)
