@@ -28,4 +28,5 @@ rule all:
         all_figures(),
         R + "/paper_check.csv",
         R + "/paper_check.md",
+        R + "/paper_context.csv",
     default_target: True

@@ -390,6 +390,12 @@ properties:
       panel_height: {type: number, exclusiveMinimum: 0, default: 2.5, description: inches}
       band: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 100, default: 95,
              description: "width (%) of the percentile bands drawn around mean curves"}
+  claims:
+    type: string
+    default: config/claims.yaml
+    description: >-
+      The claims registry (the paper's statements, each with its rule and threshold; not the config
+      users edit): results/paper_check.csv|md report every entry with its verdict on this run.
   paper_check:
     type: object
     default: {}
