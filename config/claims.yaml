@@ -576,3 +576,219 @@ claims:
     kind: shape
     class: paper
     testable: true
+  # ============================================================================== Discussions
+  - id: stick_slip_from_healing
+    quote: "the stick-slip phenomenon arises along the interface due to re-attachment/healing of detached adhesive elements"
+    where: "Discussions (paragraph 1)"
+    kind: comparison
+    class: paper
+    testable: true
+  - id: energy_stick_release_slip
+    quote: "A significant amount of elastic energy is accumulated within the stick phase, which will be released during the slip phase."
+    where: "Discussions (paragraph 1)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "the run records forces, areas and profiles, not the strip's elastic energy, and 'significant' names no reference amount; a new engine output, outside what the tables hold"
+  - id: noise_earthquakes
+    quote: "Such a dynamic behavior might give rise to various issues in noise generation, earthquakes, etc."
+    where: "Discussions (paragraph 1)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "analogy (noise, earthquakes): a consequence outside the model"
+  - id: self_healing_pulse
+    quote: "as observed in earthquake rupture, the self-healing pulse of slips was suggested to lead to a large radiated energy of earthquakes"
+    where: "Discussions (paragraph 1)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "analogy to earthquake rupture (radiated energy): a quasi-static model radiates nothing"
+  - id: incremental_slips
+    quote: "small incremental slips occur during both the stick phase and the slip phase in the frictional adhesion"
+    where: "Discussions (paragraph 2)"
+    kind: shape
+    class: paper
+    testable: true
+  - id: slip_scales
+    quote: "these small incremental slips can be due to the breaking of individual adhesive bonds, a single adhesive front, or a bunch of adhesive fronts, etc., which are apparently of different time scales and size scales"
+    where: "Discussions (paragraph 2)"
+    kind: shape
+    class: paper
+    testable: true
+  - id: sites_grow_into_fronts
+    quote: "discrete tiny adhesive sites along the interface can grow into relatively large adhesive fronts and sequentially pile up accompany these incremental slips"
+    where: "Discussions (paragraph 2)"
+    kind: shape
+    class: paper
+    testable: true
+  - id: afterslips_aftershocks
+    quote: "These insights ... might help elucidate the connections between after slips detected via geodetic techniques and aftershocks"
+    where: "Discussions (paragraph 2)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "analogy (after slips, aftershocks, earthquake prediction): outside the model"
+  - id: pretension
+    quote: "the random re-attachment/healing of broken adhesive elements at a high healing rate can effectively induce substantial pretension within an elastic solid"
+    where: "Discussions (paragraph 3)"
+    kind: comparison
+    class: paper
+    testable: true
+  - id: gecko_spatula
+    quote: "which shares significant similarities with the behavior of a spatula pad interacting with surfaces through van der Waals forces"
+    where: "Discussions (paragraph 3)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "analogy to the gecko's spatula pad: outside the model"
+  - id: gecko_pretension
+    quote: "our current analysis suggests that the establishment of high pretension within a spatula pad is indeed achievable and can be robust"
+    where: "Discussions (paragraph 3)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "a conclusion about gecko spatula pads: outside the model"
+  - id: bell_stick_slip
+    quote: "the adhesive frictional force still appears to be stick and slip"
+    where: "Discussions (paragraph 4)"
+    kind: shape
+    class: paper
+    testable: true
+  - id: bell_soft_higher
+    quote: "the adhesive frictional force of softer solids can be higher than that of stiffer solids"
+    where: "Discussions (paragraph 4)"
+    kind: comparison
+    class: paper
+    testable: true
+  - id: bell_soft_depends_kon
+    quote: "depending on both the re-attachment rate and the breaking rate"
+    where: "Discussions (paragraph 4)"
+    kind: comparison
+    class: paper
+    testable: true
+  - id: bell_soft_depends_koff
+    quote: "depending on both the re-attachment rate and the breaking rate"
+    where: "Discussions (paragraph 4)"
+    kind: comparison
+    class: paper
+    testable: true
+  - id: fs_linear_bell
+    quote: "The shear-off force still linearly increases with the size of the interface in Fig. 5c."
+    where: "Discussions (paragraph 4)"
+    kind: trend
+    class: paper
+    testable: true
+  - id: bell_substantial_forces
+    quote: "we also observe substantial adhesive forces along the entire interface in Fig. 5d, which are similar as found above"
+    where: "Discussions (paragraph 4)"
+    kind: shape
+    class: paper
+    testable: true
+  # ============================================================================ Fig. 5 caption
+  - id: caption5_soft_higher
+    quote: "the adhesive frictional force of softer solids can be higher than that of stiffer solids, depending on both the re-attachment rate and the breaking rate (b)"
+    where: "Fig. 5b caption"
+    kind: comparison
+    class: paper
+    testable: true
+    repeats: bell_soft_higher
+  - id: caption5_linear
+    quote: "the shear off force linearly increases with the size of interface (c)"
+    where: "Fig. 5c caption"
+    kind: trend
+    class: paper
+    testable: true
+    repeats: fs_linear_bell
+  - id: caption5_substantial_forces
+    quote: "and substantial adhesive forces can exist along the entire interface"
+    where: "Fig. 5d caption"
+    kind: shape
+    class: paper
+    testable: true
+    repeats: bell_substantial_forces
+  # =============================================================================== Conclusion
+  - id: conclusion_exceeds_fracture
+    quote: "We find that the calculated friction force can exceed the predictions of fracture theory."
+    where: "Conclusion"
+    kind: comparison
+    class: paper
+    testable: true
+    repeats: abstract_exceeds_fracture
+  - id: conclusion_multiple_fronts
+    quote: "we have identified multiple adhesive fronts that closely pile up along the interface"
+    where: "Conclusion"
+    kind: shape
+    class: paper
+    testable: true
+    repeats: abstract_multiple_fronts
+  - id: conclusion_similar_profiles
+    quote: "These regions can exhibit similar force profiles"
+    where: "Conclusion"
+    kind: shape
+    class: paper
+    testable: true
+    repeats: abstract_similar_profiles
+  - id: conclusion_fronts_grow
+    quote: "their quantity appears to increase with the size of the interface"
+    where: "Conclusion"
+    kind: trend
+    class: paper
+    testable: true
+    repeats: abstract_fronts_grow
+  - id: conclusion_linear
+    quote: "this increase leads to a linear growth in the calculated shear-off force with the size of the interface"
+    where: "Conclusion"
+    kind: trend
+    class: paper
+    testable: true
+    repeats: abstract_linear
+  - id: conclusion_breaks_size_limit
+    quote: "which apparently breaks the size limit dictated by the classical fracture theory"
+    where: "Conclusion"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "interpretation against fracture theory's size limit, as intro_breaks_size_limit; the measurable parts are abstract_exceeds_fracture and fs_linear_thin"
+  # ================================================================================== Methods
+  - id: linear_spring_generality
+    quote: "we simplify each adhesive element as a linear spring in our analysis without losing its generality"
+    where: "Methods (paragraph 1)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "a claim of generality over adhesive-element laws: this model has linear springs only, so no run compares another law"
+  - id: kramers_generality
+    quote: "Without losing its generality, k_on is assumed to follow the Kramer's law"
+    where: "Methods (paragraph 3)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "a claim of generality over re-attachment laws: this model has the Kramers rate only (its three energies dU are options of the same law)"
+  - id: fe_mc_method
+    quote: "The model is simulated with the coupled Finite Element Analysis and the Monte Carlo method."
+    where: "Methods (paragraph 4)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "a claim about the authors' FE + Monte Carlo scheme at fixed time steps, which this model's event-driven engine does not contain (the fixed-step scheme is a baseline compared in the bench's dt study, not a paper claim)"
+  - id: fe_each_step
+    quote: "the deformation and the force within the model are calculated with Finite Element Analysis at each time step"
+    where: "Methods (paragraph 4)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "about the authors' fixed-step scheme, not the model's behaviour; this engine solves exactly between events"
+  - id: mc_next_step
+    quote: "the Monte Carlo method will be employed to determine where and when a detached adhesive spring would randomly re-attach/heal to the rigid surface at the next time step"
+    where: "Methods (paragraph 4)"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "about the authors' Monte Carlo step, not the model's behaviour; this engine draws attachment times from the exact integrated hazard"
+  - id: trajectories_stick_slip
+    quote: "we run simulations ... for 100 trajectories and also ensure the occurrence of at least one stick-slip event within each trajectory"
+    where: "Methods (paragraph 4)"
+    kind: number
+    class: requirement
+    testable: true
