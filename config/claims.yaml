@@ -64,6 +64,34 @@
 #                           "indistinguishable")
 #   "can", "may" (a possibility)  holds if it is seen in the stated share of snapshots or points
 #
+# Rule kinds and parts this registry names beyond frontpile.checks.claims' catalog as it stood when
+# the rules were written (each entry's reading states its measure in full; "profile" means a stored
+# Phase-4 profile unless the args say otherwise, fronts are frontpile.analysis.fronts' fronts):
+#   fronts_value     one point's fronts: measure count (fronts per profile) | force (force a front
+#                    carries / F_0T) | single (share of profiles with an attached spring holding
+#                    exactly one front) | coverage (summed front extents / L); test as args.test
+#   fronts_similar   per profile with >= 2 fronts, the coefficient of variation of their forces; at_most
+#   load_spread      share of the interface's tenths (bins) whose mean spring load >= level x f_b; at_least
+#   strained_share   share of the interface's springs with f >= level x f_b; test as args.test
+#   gaps             share of profiles with an interior run of >= min_run detached springs; at_least
+#   general_law      F_S / (fronts per profile x force per front), the worst over L; within
+#   stick_slip       present (share of trajectories with a Phase-4 peak; over: min across points) |
+#                    contrast (that share at point a minus at b) | abrupt (median fall / rise
+#                    displacement of Phase-4 peaks; at_most) | drop_share (mean Phase-4 slip / F_mean)
+#   slip_scales      95th over 5th percentile of the Phase-4 force drops; at_least
+#   cluster_growth   clusters born <= seed_springs wide that later belong to a front of
+#                    >= front_springs, per trajectory; at_least
+#   phases parts     zero_after (max F after the drop / F_max; at_most), plateau ((max - min) / F_max
+#                    over Phase 2; at_most), phase2_same with b.of F_S and test at_most
+#   contact_area parts  share (A_mean / A_0; args.test; over: max across points), range ((max - min) /
+#                    mean of A over Phase 4; at_least), drops with at_u_over_L (A there / A(0))
+#   fronts_compare measures  growth (count at the largest L / at the smallest), force_density (force in
+#                    fronts per length)
+#   compare extras   a.quantity / b.quantity (different quantities), pair_by (points paired on these
+#                    columns), over: max (the largest paired ratio), symmetric (max(r, 1 / r)), of:
+#                    soft_over_stiff (the ratio soft / stiff at each point first); quantity
+#                    F_peak_pre4 (largest peak before Phase 4, peaks table), F_mean_per_A_mean
+#
 # Sentences not classified, because they speak of other work, define the model or name a panel:
 # the introduction's background (Amontons' law, Bowden and Tabor, the flaw tolerance theory, the
 # authors' earlier results on defects and hierarchical structures), the experiments the paper cites
@@ -71,8 +99,9 @@
 # definition (springs, Kramers' and Bell's laws, the initial state, A_0 = L x unit width, the
 # definitions of F_S, F_s, F_P and A), the parameter lists (captions' H, L and k_on0 d / V, Extended
 # Data Table 1, whose values config/config.yaml's `model` repeats) and the captions that only name
-# panels (Figs. 1-4 and 6, Extended Data Figs. 1-5). Fig. 5's caption states results; its clauses
-# are entries below. The text's H/d = 300 for thick solids disagrees with Fig. 3's and 4's
+# panels (Figs. 1-4, Fig. 6b, Extended Data Figs. 1-5), the common belief the velocity section
+# starts from (slower sliding gives contact areas time to grow). Fig. 5's caption states results
+# and Fig. 6a's repeats a generality claim; their clauses are entries below. The text's H/d = 300 for thick solids disagrees with Fig. 3's and 4's
 # captions (H = 100 d); the project follows the captions (docs/model.md).
 version: 1
 claims:
@@ -258,7 +287,7 @@ claims:
     visible: false
     data: paper
   - id: intro_multiple_fronts
-    quote: "multiple adhesive fronts accumulating along the interface, exhibiting similar force profiles"
+    quote: "We also identify multiple adhesive fronts accumulating along the interface"
     where: "Introduction (paragraph 4)"
     kind: shape
     class: paper
@@ -277,6 +306,26 @@ claims:
     threshold: 2
     reading: "the same statement as abstract_multiple_fronts in other words, read the same way (its reading)"
     visible: true
+    data: paper
+  - id: intro_similar_profiles
+    quote: "exhibiting similar force profiles"
+    where: "Introduction (paragraph 4)"
+    kind: shape
+    class: paper
+    testable: true
+    repeats: abstract_similar_profiles
+    rule: fronts_similar
+    args:
+      scene: thin_profiles_L
+      optional_scenes: [thin_fronts_L]
+      where: {k_on0: 3}
+      u_over_L: [0.8, 1.0]
+      measure: force
+      needs:
+        thin_fronts_L: *thin_fronts_L
+    threshold: 0.3
+    reading: "the same statement as abstract_similar_profiles in other words, read the same way (its reading)"
+    visible: false
     data: paper
   - id: intro_fronts_grow
     quote: "The number of these regions generally increases with the size of the interface."
@@ -428,8 +477,8 @@ claims:
     visible: true
     data: paper
   - id: mesh_refinement
-    quote: "(the model's own requirement: the peak without re-attachment moves by a percent or two under refinement; docs/model.md)"
-    where: "Methods (paragraph 4)"
+    quote: "refining the mesh moves the peak by a percent or two towards a converged value"
+    where: "docs/model.md (Numbers the paper states; the model's own requirement, not a sentence of the paper)"
     kind: number
     class: requirement
     testable: true
@@ -1072,6 +1121,22 @@ claims:
       to"
     visible: false
     data: paper
+  - id: phases_four_thick
+    quote: "The frictional force during Phase 2, denoted as F_0B, ... in Fig. 3a when k_on0 = 0"
+    where: "Results (Adhesive friction of relatively thick elastic solids, paragraph 1)"
+    kind: shape
+    class: paper
+    testable: true
+    rule: phases
+    args:
+      scene: thick_curves
+      where: {k_on0: 0}
+      part: four
+    threshold: 4
+    reading: "the thick text names Phase 2 of Fig. 3a at k_on0 = 0: the phase structure of Fig. 1a (rise, peak, drop
+      to zero, zero) carried to thick solids, read as phases_four (4 of 4)"
+    visible: false
+    data: paper
   - id: single_front_k0_thick
     quote: "In Extended Data Figure 2, only a single adhesive front exists along the interface when k_on0 = 0."
     where: "Results (Adhesive friction of relatively thick elastic solids, paragraph 1)"
@@ -1699,6 +1764,70 @@ claims:
       to'); thin, k_on0 d/V = 0.6; the extended run's census showed 11.6 per 1000 d at 150 d and 5.6 at 500 d"
     visible: true
     data: paper
+  - id: general_law_density_constant_thick
+    quote: "rho is the average area density of the adhesive fronts piling up along the interface"
+    where: "Results (A general law of the adhesive friction, paragraph 1)"
+    kind: trend
+    class: paper
+    testable: true
+    rule: fronts_trend
+    args:
+      scene: thick_profiles_L
+      optional_scenes: [thick_fronts_L]
+      where: {k_on0: 3}
+      measure: density
+      u_over_L: [0.2, 0.2667]
+      trend: constant
+      needs:
+        thick_fronts_L: *thick_fronts_L
+    threshold: 0.3
+    reading: "as general_law_density_constant, thick, k_on0 d/V = 0.6, L = 300-1000 d: fronts per length at the
+      largest L over at the smallest within 30 % of 1"
+    visible: false
+    data: paper
+  - id: general_law_force_constant
+    quote: "F_A the average frictional force generated within a single adhesive front"
+    where: "Results (A general law of the adhesive friction, paragraph 1)"
+    kind: trend
+    class: paper
+    testable: true
+    rule: fronts_trend
+    args:
+      scene: thin_profiles_L
+      optional_scenes: [thin_fronts_L]
+      where: {k_on0: 3}
+      measure: force
+      u_over_L: [0.8, 1.0]
+      trend: constant
+      needs:
+        thin_fronts_L: *thin_fronts_L
+    threshold: 0.3
+    reading: "'F_A the average frictional force generated within a single adhesive front': a law linear in A_0 needs a
+      force per front that does not depend on it; the force a front carries at the largest L over at the
+      smallest, within 30 % of 1 ('close to'); thin, k_on0 d/V = 0.6; the extended run's census showed
+      0.56-0.85 F_0T over 150-3000 d"
+    visible: true
+    data: paper
+  - id: general_law_force_constant_thick
+    quote: "F_A the average frictional force generated within a single adhesive front"
+    where: "Results (A general law of the adhesive friction, paragraph 1)"
+    kind: trend
+    class: paper
+    testable: true
+    rule: fronts_trend
+    args:
+      scene: thick_profiles_L
+      optional_scenes: [thick_fronts_L]
+      where: {k_on0: 3}
+      measure: force
+      u_over_L: [0.2, 0.2667]
+      trend: constant
+      needs:
+        thick_fronts_L: *thick_fronts_L
+    threshold: 0.3
+    reading: "as general_law_force_constant, thick, k_on0 d/V = 0.6, L = 300-1000 d"
+    visible: false
+    data: paper
   - id: general_law_rate_dependence
     quote: "both of which are expected to depend on the re-attachment/healing rate and the sliding velocities"
     where: "Results (A general law of the adhesive friction, paragraph 1)"
@@ -2222,6 +2351,14 @@ claims:
     class: paper
     testable: false
     why_not: "a claim of generality over adhesive-element laws: this model has linear springs only, so no run compares another law"
+  - id: fig6_generality
+    quote: "Without losing generality, each adhesive element is simplified as a linear spring."
+    where: "Fig. 6a caption"
+    kind: shape
+    class: paper
+    testable: false
+    why_not: "the Methods' generality claim again (linear_spring_generality): this model has linear springs only"
+    repeats: linear_spring_generality
   - id: kramers_generality
     quote: "Without losing its generality, k_on is assumed to follow the Kramer's law"
     where: "Methods (paragraph 3)"
