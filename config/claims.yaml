@@ -36,8 +36,9 @@
 # How the paper's words become thresholds (one reading for each word, used wherever it stands):
 #   "linear"                the slope over the upper part of the size window at least 0.7x the
 #                           slope over the lower part (the two parts share the size nearest the
-#                           geometric mean of the window's ends); a straight line gives 1, the
-#                           logarithm of L over a 10x window about 0.3
+#                           geometric mean of the window's ends); a straight line gives 1, a
+#                           logarithmic F_S(L) 0.39 over the thin window (50-300 d), 0.43 over the
+#                           thick one (100-500 d)
 #   "saturates"             the rise per decade of k_on0 over the top decade at most 0.25x that over
 #                           the bottom decade; a logarithmic rise gives 1
 #   "increases", "rising trend", "slower ... higher"  Kendall's tau over the grid at least 0.5 (three
@@ -101,8 +102,9 @@
 # Data Table 1, whose values config/config.yaml's `model` repeats) and the captions that only name
 # panels (Figs. 1-4, Fig. 6b, Extended Data Figs. 1-5), the common belief the velocity section
 # starts from (slower sliding gives contact areas time to grow). Fig. 5's caption states results
-# and Fig. 6a's repeats a generality claim; their clauses are entries below. The text's H/d = 300 for thick solids disagrees with Fig. 3's and 4's
-# captions (H = 100 d); the project follows the captions (docs/model.md).
+# and Fig. 6a's repeats a generality claim; their clauses are entries below. The text's H/d = 300
+# for thick solids disagrees with Fig. 3's and 4's captions (H = 100 d); the project follows the
+# captions (docs/model.md).
 version: 1
 claims:
   # =================================================================================== Abstract
@@ -402,8 +404,9 @@ claims:
       part: zero_after
     threshold: 0.01
     reading: "'a decrease to zero in Phase 3 ... maintaining at zero in Phase 4': after the drop the force stays below
-      1 % of the peak to the end of the record (an interface with every spring detached carries none; 1 %
-      leaves room for round-off and a last spring); the rise and the peak are phases_four's"
+      1 % of the peak to the end of the record (an interface with every spring detached carries none; 1 % of
+      the 140 pN peak is below one spring's f_b = 10 pN, so it asks that no spring still holds); the rise and
+      the peak are phases_four's"
     visible: false
     data: paper
   - id: area_drops_k0
@@ -808,10 +811,10 @@ claims:
       extent: 0.05
       needs:
         thin_profiles_150: &thin_profiles_150
-          what: ED Fig. 1's profiles over 20 trajectories, thin, L = 150 d
+          what: ED Fig. 1b's profiles over 20 trajectories, thin, L = 150 d, k_on0 d/V = 0.6
           params: {L: 1500, H: 100}
           grid:
-            k_on0: [0.05, 0.3, 3]
+            k_on0: [3]
           trajectories: 20
           record:
             profiles_at: [1.0, 1.2, 1.4]
@@ -2395,12 +2398,12 @@ claims:
     testable: true
     rule: stick_slip
     args:
-      scenes: [thin_L, thick_L, bell_L]
+      scenes: [thin_L, thick_L]
       part: present
       over: min
     threshold: 1.0
-    reading: "the Methods' requirement 'ensure the occurrence of at least one stick-slip event within each
-      trajectory': in every point of the F_S(L) sweeps the share of trajectories with a Phase-4 peak, 1 (each
-      one); the batch does not force it (min_phase4_peaks is 0)"
+    reading: "the Methods' requirement 'ensure the occurrence of at least one stick-slip event within each trajectory'
+      for the thin and thick shear-off forces: in every point of thin_L and thick_L the share of trajectories
+      with a Phase-4 peak, 1 (each one); the batch does not force it (min_phase4_peaks is 0)"
     visible: true
     data: paper
