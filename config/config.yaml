@@ -267,12 +267,12 @@ plot:
 # reuses another entry's value. Figures (config/sensitivity.yaml) and captions read them from here.
 # A check whose scenes this config lacks, or has too few points for, is skipped (listed, with why).
 paper_check:
-  kendall: {scenes: [thin_curves], paper: 130.0, tolerance: 0.02}             # pN
-  peak_no_reattachment: {scenes: [thin_curves], paper: 140.0, tolerance: 0.05}  # pN
-  mesh_refinement: {scenes: [mesh_refinement], paper: "a percent or two", tolerance: 0.03}
-  exceeds_kendall: {scenes: [thin_kon], paper: 2.0, kon_dv: 0.6, tolerance: 0.0}   # F_s / F_0T - 1 > 2
-  saturation_thin: {kind: saturation, scenes: [thin_kon], paper: "grows, saturates", tolerance: 0.25}
-  saturation_thick: {kind: saturation, scenes: [thick_kon], paper: "grows, saturates", tolerance: 0.25}
+  # The context table (results/paper_context.csv|md): the window rule's slopes, which the figures draw,
+  # and the rows that read them another way. The paper's statements themselves, each with a rule that
+  # can fail, are the claims ledger (config/claims.yaml -> results/paper_check.csv|md): the checks that
+  # stood here before (the inputs' Kendall force, the peak without re-attachment, mesh refinement,
+  # F_s over Kendall, saturation, 1 / slope as the front size, velocity, defects, fronts against L) are
+  # entries there, with rules that a contrary run fails.
   # The window rule (docs/model.md): the slope of F_S / F_0T against L / d is fitted over the
   # scene's sizes from `window_d[0]` to `window_d[1]` (L / d, inclusive): from the smallest size run
   # up to the largest L the paper names for that strip (thin 300 d: Fig. 3a-c, ED Figs. 4a and 5;
@@ -281,13 +281,6 @@ paper_check:
                paper: 0.0073, tolerance: 0.3}
   slope_thick: {kind: slope, scenes: [thick_L], optional_scenes: [thick_L_long], window_d: [100, 500],
                 paper: 0.0037, tolerance: 0.3}
-  # The paper's front sizes are 1 / slope: these follow from the slopes above (same fit, same
-  # window), they are not independent checks (docs/findings.md's tally says so).
-  front_size_thin: {kind: front_size, slope_from: slope_thin, paper: 137.0, tolerance: 0.5}     # d
-  front_size_thick: {kind: front_size, slope_from: slope_thick, paper: 270.0, tolerance: 0.5}   # d
-  velocity: {scenes: [velocity], paper: "< 0 (slower is higher)", tolerance: 0.0}
-  defects: {scenes: [defects_thin, defects_thick], paper: "<= 0", tolerance: 1.0e-6}
-  fronts_grow_with_L: {scenes: [thin_profiles_L], paper: "> 0", tolerance: 0.0}
   # Context rows (holds = "context", not stated numbers): the slope of the mean largest Phase-4 peak
   # F_s against L, the paper's slope under that other reading of "the average of the peak forces";
   context_slope_F_s_thin: {kind: slope_largest_peak, slope_from: slope_thin, paper_from: slope_thin,
@@ -305,10 +298,9 @@ paper_check:
   context_slope_local_thick: {kind: slope_local, slope_from: slope_thick, window_d: [null, null],
                               paper_from: slope_thick, tolerance: 0.3}
   # and the single static front without re-attachment (Extended Data Figs. 1 and 2), measured.
-  context_front_static_thin: {kind: front_size_static, scenes: [thin_curves], paper_from: front_size_thin,
-                              tolerance: 0.5}
-  context_front_static_thick: {kind: front_size_static, scenes: [thick_curves], paper_from: front_size_thick,
-                               tolerance: 0.5}
+  # (the paper's front sizes, 1 / its slopes, in d)
+  context_front_static_thin: {kind: front_size_static, scenes: [thin_curves], paper: 137.0, tolerance: 0.5}
+  context_front_static_thick: {kind: front_size_static, scenes: [thick_curves], paper: 270.0, tolerance: 0.5}
 
 # Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
 # workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;

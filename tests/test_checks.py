@@ -132,8 +132,10 @@ def _expected(lo, hi):
 
 def _checks(**over):
     pc = config()["paper_check"]
-    pc = {k: v for k, v in pc.items() if k in ("slope_thin", "front_size_thin", "context_slope_F_s_thin",
+    pc = {k: v for k, v in pc.items() if k in ("slope_thin", "context_slope_F_s_thin",
                                                   "context_slope_wide_thin", "context_slope_local_thin")}
+    # 1 / slope (the claims ledger sets it against the static front; the rule stays for the context)
+    pc["front_size_thin"] = {"kind": "front_size", "slope_from": "slope_thin", "paper": 137.0, "tolerance": 0.5}
     for k, v in over.items():
         pc[k] = {**pc[k], **v}
     return pc

@@ -139,7 +139,7 @@ def test_L_sweeps_cover_the_papers_sizes_and_the_1000_d_points_are_the_extended_
                                                    "bell_L_extended"]
     assert plan.checks["slope_thin"]["scenes"] == ["thin_L"]
     assert eplan.checks["context_slope_wide_thin"]["scenes"] == ["thin_L", "thin_L_long"]
-    assert eplan.checks["front_size_thick"]["scenes"] == ["thick_L", "thick_L_long"]
+    assert eplan.checks["context_slope_wide_thick"]["scenes"] == ["thick_L", "thick_L_long"]
     for fig in ("fig1", "fig3"):
         assert not any(s.endswith("_long") for s in cfg["figures"][fig]["scenes"]), fig
 
@@ -259,12 +259,12 @@ def test_explicit_points_and_unknown_scene():
     with pytest.raises(ConfigError, match=r"figures\.fig1\.scenes: unknown scene 'nope'"):
         make_plan(validated(bad))
     # a check whose scene the config lacks is skipped (with the reason), not an error ...
-    gone = merged(cfg, {"paper_check": {"kendall": {"scenes": ["nope"], "tolerance": 0.1}}})
+    gone = merged(cfg, {"paper_check": {"context_front_static_thin": {"scenes": ["nope"], "tolerance": 0.1}}})
     plan = make_plan(validated(gone))
-    assert "kendall" not in plan.checks and "nope" in plan.checks_skipped["kendall"]
+    assert "context_front_static_thin" not in plan.checks and "nope" in plan.checks_skipped["context_front_static_thin"]
     # ... but a rule that does not exist is
-    bad = merged(cfg, {"paper_check": {"kendall": {"kind": "kendal"}}})
-    with pytest.raises(ConfigError, match=r"paper_check\.kendall: unknown kind 'kendal'"):
+    bad = merged(cfg, {"paper_check": {"slope_thin": {"kind": "slop"}}})
+    with pytest.raises(ConfigError, match=r"paper_check\.slope_thin: unknown kind 'slop'"):
         make_plan(validated(bad))
 
 
