@@ -174,6 +174,95 @@ scenes:
     trajectories: 1
     u_max: 1.0
     record: {profiles_at: [0.6, 0.8, 1.0]}
+  # The claims ledger's scenes (config/claims.yaml): data its rules read that the figures' scenes lack,
+  # the cheapest by the cost model (frontpile.operators.solver: predicted trajectory seconds in the
+  # comments' order of magnitude, every geometry one the scenes above build already).
+  thin_fronts_L:
+    description: "claims: Fig. 2's profiles over 20 trajectories (intervals of the fronts rows)"
+    params: {H: 100}
+    grid: {L: [1500, 3000, 5000], k_on0: [0.3, 3]}
+    trajectories: 20
+    batch_size: 20
+    u_max: 1.0
+    record: {profiles_at: [0.8, 0.9, 1.0]}
+  thick_fronts_L:
+    description: "claims: Fig. 4's and ED Fig. 3's profiles over 10 trajectories"
+    params: {H: 1000}
+    grid: {L: [3000, 5000, 10000], k_on0: [0.3, 1, 3]}
+    trajectories: 10
+    batch_size: 10
+    u_max: 0.2667
+    record: {profiles_at: [0.2, 0.2333, 0.2667]}
+  static_long_thin:
+    description: "claims: the single static front without re-attachment, thin, on an interface long enough for it"
+    params: {H: 100, k_on0: 0}
+    grid: {L: [5000]}
+    u_max: 0.3
+    record: {profiles_at: [0.05, 0.1, 0.15, 0.2]}
+  static_long_thick:
+    description: "claims: the single static front without re-attachment, thick, on an interface long enough for it"
+    params: {H: 1000, k_on0: 0}
+    grid: {L: [10000]}
+    u_max: 0.1
+    record: {profiles_at: [0.005, 0.01, 0.02, 0.03, 0.05]}
+  thin_profiles_150:
+    description: "claims: ED Fig. 1b's Phase-4 profiles over 20 trajectories, thin, L = 150 d, k_on0 d/V = 0.6"
+    params: {L: 1500, H: 100}
+    grid: {k_on0: [3]}
+    trajectories: 20
+    batch_size: 20
+    record: {profiles_at: [1.0, 1.2, 1.4]}
+  defects_thin_profiles:
+    description: "claims: ED Fig. 4a's defect samples with Phase-2 profiles, no re-attachment"
+    params: {L: 3000, H: 100, k_on0: 0}
+    points:
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    u_max: 0.5
+    record: {profiles_at: [0.05, 0.1, 0.15, 0.2]}
+  defects_thick_profiles:
+    description: "claims: ED Fig. 4b's defect samples with Phase-2 profiles, no re-attachment"
+    params: {L: 5000, H: 1000, k_on0: 0}
+    points:
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    u_max: 0.3
+    record: {profiles_at: [0.01, 0.02, 0.03, 0.05]}
+  defects_kon_thin:
+    description: "claims: defects with re-attachment (k_on0 d/V = 0.6), thin, L = 300 d, defects_thin's samples"
+    params: {L: 3000, H: 100, k_on0: 3}
+    points:
+      - {defect_fraction: 0}
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    trajectories: 20
+    batch_size: 20
+    u_max: 1.0
+    record: {profiles_at: [0.8, 0.9, 1.0]}
+  velocity_equiv:
+    description: "claims: velocities whose k_on0 d / V equals a thin_kon point's (V = 15, 30, 150, 300 nm/s)"
+    params: {L: 1500, H: 100, k_on0: 3}
+    grid: {V: [15, 30, 150, 300]}
+    trajectories: 100
+    batch_size: 50
+  velocity_profiles:
+    description: "claims: Fig. 5a's velocities with Phase-4 profiles"
+    params: {L: 1500, H: 100, k_on0: 3}
+    grid: {V: [10, 50, 250]}
+    trajectories: 20
+    batch_size: 20
+    record: {profiles_at: [1.0, 1.2, 1.4]}
+  bell_profiles_more:
+    description: "claims: Fig. 5d's Bell profiles over 10 trajectories, L = 500 d"
+    params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
+    grid: {L: [5000]}
+    trajectories: 10
+    batch_size: 5
+    u_max: 1.0
+    record: {profiles_at: [0.6, 0.8, 1.0]}
 
 # The figure registry: one rule per entry (workflow/rules/figures.smk), drawn by
 # workflow/scripts/figures/<script> from the named scenes, captioned by workflow/report/<name>.rst.
