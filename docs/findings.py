@@ -3,7 +3,10 @@
 Sources, all under the run's results/ directory, read by column name (a missing column is an
 error naming the file and the column):
 
-* ``paper_check.csv``: one row per check (:data:`CHECK_COLUMNS`);
+* ``paper_check.csv``: the claims ledger, one row per registry entry (docs/findings_claims.py: the
+  tally, the verdict lists and docs/claims.md);
+* ``paper_context.csv``: one row per context check of config ``paper_check`` (:data:`CHECK_COLUMNS`:
+  the window rule's slopes, the local slopes, the static fronts);
 * ``data/summary/scene=*/summary.parquet``: one row per parameter point (:data:`SUMMARY_COLUMNS`),
   whose Parquet metadata records ``git_commit`` and ``frontpile_version`` of the run;
 * ``figures/sensitivity.csv`` if ``make sensitivity`` ran (:data:`SENSITIVITY_COLUMNS`).
@@ -19,9 +22,9 @@ from __future__ import annotations
 import datetime as _dt
 import json
 import math
-import re
 from pathlib import Path
 
+import findings_claims
 import findings_size
 import pandas as pd
 
@@ -46,8 +49,8 @@ def _need(df: pd.DataFrame, columns, where) -> pd.DataFrame:
 
 
 def read_checks(results: Path) -> pd.DataFrame:
-    """paper_check.csv, every column of :data:`CHECK_COLUMNS` present."""
-    path = Path(results) / "paper_check.csv"
+    """paper_context.csv, every column of :data:`CHECK_COLUMNS` present."""
+    path = Path(results) / "paper_context.csv"
     df = pd.read_csv(path, keep_default_na=False, na_values=[""])
     _need(df, CHECK_COLUMNS, path)
     df["holds"] = df["holds"].astype(str)
@@ -133,25 +136,6 @@ def _ratio(r) -> str:
     return f"{o / p:.2f}" if p and math.isfinite(o) and math.isfinite(p) else ""
 
 
-def _tally(checks: pd.DataFrame) -> tuple[int, int, list[str]]:
-    stated = checks[checks["holds"].isin(["yes", "no", "n/a"])]
-    return int((stated["holds"] == "yes").sum()), len(stated), list(stated.loc[stated["holds"] != "yes", "check"])
-
-
-def _dependent(checks: pd.DataFrame) -> str:
-    """The sentence naming the stated checks that follow from others (their rule says so), or ''."""
-    rule = checks["rule"].astype(str)
-    rows = checks[rule.str.contains("not an independent check") & checks["holds"].isin(["yes", "no", "n/a"])]
-    if rows.empty:
-        return ""
-    pairs = [(r["check"], (re.search(r"follows from (\w+)", str(r["rule"])) or [None, "another check"])[1])
-             for _, r in rows.iterrows()]
-    names = " and ".join(f"`{c}`" for c, _ in pairs)
-    srcs = " and ".join(f"`{s}`" for _, s in pairs)
-    return (f" {names} follow from {srcs} (the paper's front size is 1 / slope, the same fit), so they are "
-            f"not independent checks.")
-
-
 def _checks_table(checks: pd.DataFrame) -> str:
     lines = ["| check | quantity | paper's value | ours (interval) | ours / paper | tolerance | holds |",
              "|---|---|---|---|---|---|---|"]
@@ -211,18 +195,12 @@ def blocks(results: Path) -> dict[str, str]:
     results = Path(results)
     checks = read_checks(results)
     summary, metas = read_summaries(results)
-    held, stated, missed = _tally(checks)
-    miss = ", ".join(f"`{c}`" for c in missed)
+    ledger = findings_claims.blocks(results)
     return {
         "findings:run": provenance(results, summary, metas),
-        "findings:tally": f"**{held} of {stated}** stated checks hold"
-                          + (f"; the ones that do not: {miss}." if miss else ": every one.")
-                          + f"{_dependent(checks)} "
-                          f"{int((checks['holds'] == 'context').sum())} context rows add another reading.",
-        "findings:tally_short": f"In the last run documented, **{held} of {stated}** of the paper's stated "
-                                f"checks hold{f' (not: {miss})' if miss else ''}.{_dependent(checks)}",
+        **ledger["findings"],
+        "findings:tally_short": ledger["readme"]["findings:tally"],
         "findings:checks": _checks_table(checks),
-        "findings:misses": _notes(checks, ("no", "n/a")),
         "findings:windows": _notes(checks[checks["check"].isin(WINDOW_CHECKS)], ("yes", "no", "n/a")),
         "findings:cost": _cost(summary),
         "findings:context": _notes(checks, ("context",)),

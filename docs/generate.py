@@ -29,7 +29,10 @@ parameter table           :data:`frontpile.params.PARAMETERS`         README.md
 ``mutation:equivalent``   ``python benchmarks/mutation.py``) and
                           benchmarks/mutation_equivalent.yaml
 ``findings:*``            a paper run's results/ (``--results``):     docs/findings.md,
-                          paper_check.csv, data/summary, figures/     README.md (tally)
+                          paper_check.csv (the claims ledger),        README.md (tally)
+                          paper_context.csv, data/summary, figures/
+``claims:*``              the run's paper_check.csv and the registry  docs/claims.md
+                          config/claims.yaml
 docs/img/fig1.png         results/figures/fig1.png, downscaled        README.md
 ========================  ==========================================  =====================
 
@@ -57,6 +60,7 @@ BENCHMARKS = ROOT / "benchmarks"
 sys.path.insert(0, str(HERE))
 
 import findings  # noqa: E402
+import findings_claims  # noqa: E402
 import findings_size  # noqa: E402
 
 __all__ = ["BENCH_SECTIONS", "NOTES_SECTIONS", "DESIGN_SECTIONS", "CLUSTER_SECTIONS", "costs_block", "mutation_blocks",
@@ -308,6 +312,7 @@ def expected(results: Path | None = None) -> dict[Path, dict[str, str]]:
         fb = findings.blocks(Path(results))
         pages[HERE / "findings.md"] = {k: v for k, v in fb.items() if k != "findings:tally_short"}
         pages[ROOT / "README.md"]["findings:tally"] = fb["findings:tally_short"]
+        pages[HERE / "claims.md"] = findings_claims.blocks(Path(results))["claims"]
     elif results is not None and any((Path(results) / "figures" / f).exists() for f in findings_size.FIGURES):
         summary, metas = findings.read_summaries(Path(results))  # `make extended`'s figures alone
         pages[HERE / "findings.md"] = findings_size.blocks(Path(results), summary, metas)

@@ -28,7 +28,8 @@ README = ROOT / "README.md"
 PAGES = [README, *sorted(DOCS.glob("*.md"))]
 README_LIMIT = 16_000
 BENCHMARKS_LIMIT = 25_000  # bytes of docs/benchmarks.md
-FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:checks", "findings:misses", "findings:windows",
+FINDINGS_BLOCKS = {"findings:run", "findings:tally", "findings:holds", "findings:fails", "findings:undecided",
+                   "findings:checks", "findings:windows",
                    "findings:cost", "findings:context",
                    "findings:shear_off", "findings:sensitivity", "findings:size_law", "findings:fronts",
                    "findings:external"}
@@ -200,7 +201,8 @@ def test_regenerate_check_mode_reports_nothing_to_change():
 def test_every_block_on_a_page_is_one_the_generator_writes():
     known = (set(generate.BENCH_SECTIONS) | set(generate.NOTES_SECTIONS) | set(generate.DESIGN_SECTIONS)
              | set(generate.CLUSTER_SECTIONS) | FINDINGS_BLOCKS
-             | {"parameters", "findings:tally", "solver:model", "setup:costs", "cluster:requests", "mutation:score",
+             | {"parameters", "findings:tally", "claims:tally", "claims:ledger",
+                "solver:model", "setup:costs", "cluster:requests", "mutation:score",
                 "mutation:equivalent"})
     for page in PAGES:
         unknown = set(generate.read_blocks(_text(page))) - known
@@ -260,6 +262,33 @@ def test_readme_tally_and_findings_tally_come_from_one_run():
         assert pick.search(short).groups() == pick.search(full).groups()
 
 
+def _fake_ledger(root: Path, drop: str | None = None) -> None:
+    import findings_claims
+
+    base = {"where": "Abstract", "rule": "linear", "quantity": "slope ratio", "test": "at_least", "threshold": 0.7,
+            "visible": False, "data": "paper", "repeats": "", "note": "a note", "verdict_half": "holds",
+            "verdict_double": "fails"}
+    rows = [
+        {**base, "id": "fs_linear_thin", "kind": "trend", "class": "paper", "quote": "F_S increases linearly",
+         "value": 0.4, "lo": 0.3, "hi": 0.5, "verdict": "fails", "verdict_half": "undecided"},
+        {**base, "id": "abstract_linear", "kind": "trend", "class": "paper", "quote": "linearly", "value": 0.4,
+         "lo": 0.3, "hi": 0.5, "verdict": "fails", "repeats": "fs_linear_thin"},
+        {**base, "id": "saturation_thin", "kind": "trend", "class": "paper", "quote": "saturates", "value": 0.1,
+         "lo": 0.05, "hi": 0.2, "test": "at_most", "threshold": 0.25, "verdict": "holds"},
+        {**base, "id": "fronts_grow_with_L", "kind": "trend", "class": "paper", "quote": "more fronts", "value": 1.6,
+         "lo": 0.9, "hi": 2.5, "threshold": 1.5, "verdict": "undecided"},
+        {**base, "id": "geckos", "kind": "shape", "class": "paper", "quote": "like geckos", "rule": "",
+         "value": np.nan, "lo": np.nan, "hi": np.nan, "test": "", "threshold": np.nan, "verdict": "not testable",
+         "note": "an analogy", "verdict_half": "", "verdict_double": ""},
+        {**base, "id": "kendall", "kind": "number", "class": "input", "quote": "F_0T = 130 pN", "rule": "value",
+         "value": 0.99, "lo": 0.99, "hi": 0.99, "test": "within", "threshold": 0.02, "verdict": "holds"},
+    ]
+    df = pd.DataFrame(rows).reindex(columns=list(findings_claims.LEDGER_COLUMNS))
+    if drop:
+        df = df.drop(columns=[drop])
+    df.to_csv(root / "paper_check.csv", index=False)
+
+
 def _fake_run(root: Path, drop: str | None = None) -> Path:
     from frontpile.io import write_parquet_atomic
 
@@ -278,7 +307,8 @@ def _fake_run(root: Path, drop: str | None = None) -> Path:
     if drop:
         df = df.drop(columns=[drop])
     root.mkdir(parents=True, exist_ok=True)
-    df.to_csv(root / "paper_check.csv", index=False)
+    df.to_csv(root / "paper_context.csv", index=False)
+    _fake_ledger(root)
     summ = pd.DataFrame({"L": [1500.0, 3000.0], "d": 10.0, "H": 100.0, "F0T_pN": 129.1, "n_run": [100, 30],
                          "F_S": [270.0, 340.0], "F_S_lo": [260.0, 330.0], "F_S_hi": [280.0, 350.0],
                          "F_s_mean": [450.0, 600.0], "F_s_lo": [440.0, 590.0], "F_s_hi": [460.0, 610.0],
@@ -291,11 +321,15 @@ def _fake_run(root: Path, drop: str | None = None) -> Path:
 
 def test_findings_from_a_run(tmp_path):
     b = findings.blocks(_fake_run(tmp_path / "results"))
-    assert "**1 of 3**" in b["findings:tally"] and "`slope_thin`, `velocity`" in b["findings:tally"]
+    assert "**1 of 3** hold, 1 fail, 1 are undecided" in b["findings:tally"]  # the repeat counted once
+    assert "**4** statements" in b["findings:tally"] and "1 of 1 checks of the inputs hold" in b["findings:tally"]
+    assert "[`fs_linear_thin`](claims.md#fs_linear_thin)" in b["findings:fails"]
+    assert "slope ratio = 0.4 (0.3 to 0.5); statement at least 0.7" in b["findings:fails"]
+    assert "abstract_linear" not in b["findings:fails"] and "`saturation_thin`" in b["findings:holds"]
+    assert "`fronts_grow_with_L`" in b["findings:undecided"] and "geckos" not in b["findings:undecided"]
     assert "`0123456789ab`" in b["findings:run"] and "frontpile 9.9" in b["findings:run"]
     assert "130 trajectories" in b["findings:run"] and "modification time" in b["findings:run"]
     assert "0.002 (0.001 to 0.003)" in b["findings:checks"] and "| 0.27 |" in b["findings:checks"]
-    assert "`slope_thin`" in b["findings:misses"] and "`kendall`" not in b["findings:misses"]
     assert "context_slope_F_s_thin" in b["findings:context"]
     assert "`slope_thin`" in b["findings:windows"] and "`velocity`" not in b["findings:windows"]
     assert "| thin_L | 2 | 130 | 30 | 100% |" in b["findings:cost"]
@@ -308,20 +342,16 @@ def test_findings_from_a_run(tmp_path):
     assert "findings:size_law" not in b and "findings:fronts" not in b
     assert b["findings:external"].count("**External reference:") == 2
     assert "This run's F_S (thin_L): 270 at L = 150 d, 340 at L = 300 d." in b["findings:external"]
-    assert "independent" not in b["findings:tally"]  # no check of this run follows from another
+    claims = findings_claims_blocks(tmp_path / "results")["claims"]
+    assert "### abstract_linear" in claims["claims:ledger"] and "repeats [`fs_linear_thin`]" in claims["claims:ledger"]
+    assert "Not testable: an analogy" in claims["claims:ledger"]
+    assert "**fails** (at 0.5x the threshold: undecided; at 2x: fails)" in claims["claims:ledger"]
 
 
-def test_the_tally_says_which_checks_follow_from_others(tmp_path):
-    root = _fake_run(tmp_path / "results")
-    df = pd.read_csv(root / "paper_check.csv", keep_default_na=False)
-    extra = df[df["check"] == "slope_thin"].assign(check="front_size_thin", holds="yes",
-                                                   rule="|ours / paper - 1| <= 0.5; follows from slope_thin "
-                                                        "(same fit), not an independent check")
-    pd.concat([df, extra]).to_csv(root / "paper_check.csv", index=False)
-    b = findings.blocks(root)
-    assert "**2 of 4**" in b["findings:tally"]
-    sentence = "`front_size_thin` follow from `slope_thin` (the paper's front size is 1 / slope"
-    assert sentence in b["findings:tally"] and sentence in b["findings:tally_short"]
+def findings_claims_blocks(results):
+    import findings_claims
+
+    return findings_claims.blocks(results)
 
 
 def test_size_law_and_fronts_blocks_from_a_run(tmp_path):
@@ -356,14 +386,23 @@ def test_size_law_and_fronts_blocks_from_a_run(tmp_path):
 
 @pytest.mark.parametrize("column", ["holds", "paper", "scenes"])
 def test_findings_fail_clearly_on_a_missing_column(tmp_path, column):
-    with pytest.raises(KeyError, match=rf"paper_check.csv: column\(s\) {column} missing"):
+    with pytest.raises(KeyError, match=rf"paper_context.csv: column\(s\) {column} missing"):
         findings.blocks(_fake_run(tmp_path / "results", drop=column))
+
+
+@pytest.mark.parametrize("column", ["verdict", "repeats"])
+def test_ledger_blocks_fail_clearly_on_a_missing_column(tmp_path, column):
+    root = _fake_run(tmp_path / "results")
+    _fake_ledger(root, drop=column)
+    with pytest.raises(KeyError, match=rf"paper_check.csv: column\(s\) {column} missing"):
+        findings.blocks(root)
 
 
 def test_generator_writes_findings_into_copies_of_the_pages(tmp_path, monkeypatch):
     """regenerate() with a run fills docs/findings.md and the README tally (on copies)."""
     run = _fake_run(tmp_path / "results")
-    for page in ("README.md", "docs/findings.md", "docs/benchmarks.md", "docs/design-notes.md", "docs/testing.md"):
+    for page in ("README.md", "docs/findings.md", "docs/claims.md", "docs/benchmarks.md", "docs/design-notes.md",
+                 "docs/testing.md"):
         (tmp_path / "repo" / page).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / "repo" / page).write_text(_text(ROOT / page))
     monkeypatch.setattr(generate, "ROOT", tmp_path / "repo")
