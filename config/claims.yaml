@@ -49,7 +49,7 @@
 #   plain "lower", "reduced", "higher", "can be higher", "exceed"  a ratio beyond 1 (threshold 1.0)
 #   "significantly", "notably"  at least 20 % beyond (x1.2 or x0.8): a gap seen at a glance on the
 #                           paper's panels, several times the bootstrap half-width of F_S or F_s
-#                           (2-4 % at 100 trajectories)
+#                           at 100 trajectories
 #   "much higher", "by a large margin"  at least a factor 2
 #   "aligning closely", "indistinguishable", "equivalent"  within 10 % (0.05 for an equivalence the
 #                           model is built to hold)
@@ -156,7 +156,7 @@ claims:
       tenth carries substantial force when its springs' mean load (detached springs count 0) is at least 0.1
       f_b; the share of tenths that do, mean over the Phase-4 profiles of the thin strip at k_on0 d/V = 0.6
       (Fig. 2d-f), at least 0.8 ('entire', leaving one or two tenths behind the last front); a single static
-      front (48 d of 150 d) covers about 3"
+      front covers a few tenths"
     visible: false
     data: paper
   - id: abstract_multiple_fronts
@@ -440,8 +440,8 @@ claims:
       quantity: F0T_pN
       paper: 130.0
     threshold: 0.02
-    reading: "a closed form of the inputs, f_b sqrt(E H b / (k d)) = 129.1 pN, not a result of a run: it checks that
-      the parameters are the paper's; +-2 % covers the paper's rounding to 130 pN"
+    reading: "a closed form of the inputs, f_b sqrt(E H b / (k d)), not a result of a run: it checks that the
+      parameters are the paper's; +-2 % covers the paper's rounding to 130 pN"
     visible: true
     data: paper
   - id: peak_no_reattachment
@@ -526,7 +526,7 @@ claims:
     threshold: 1.0
     reading: "'an increase ... that surpasses the prediction of Kendall's theory' in Phase 2 at small k_on0: the
       largest peak before Phase 4 (peaks table, phase4 false) at the smallest rate Fig. 1a draws (k_on0 d/V =
-      0.01) over the same at k_on0 = 0, the model's Kendall plateau (its peak is already 9 % above the closed
+      0.01) over the same at k_on0 = 0, the model's Kendall plateau (its peak already lies above the closed
       form by discretisation, so the closed form would not tell re-attachment apart); plain 'surpasses': ratio
       >= 1"
     visible: false
@@ -789,8 +789,8 @@ claims:
     threshold: 0.25
     reading: "'only a small number of adhesive springs are strained, while the remaining ... exert no force': the
       share of the interface's springs with f >= 0.05 f_b (the front extent's level, front_size_thin) in the
-      Phase-2 profile at k_on0 = 0, at most a quarter (the glossary's 'small number'); the run's static front
-      was 48 d of 150 d"
+      Phase-2 profile at k_on0 = 0, at most a quarter (the glossary's 'small number'); the static front's
+      length at this interface was visible in the context row"
     visible: true
     data: paper
   - id: two_fronts_close
@@ -977,7 +977,8 @@ claims:
     threshold: 0.3
     reading: "the paper's assumption behind 1 / slope, 'the friction force generated within each adhesive front is
       assumed to be F_0T': the force a front carries over F_0T within 30 % of 1 ('close to', the accuracy the
-      paper claims for the front size this assumption yields); the extended run's census showed 0.56-0.85"
+      paper claims for the front size this assumption yields); the extended run's census in docs/findings.md
+      showed it"
     visible: true
     data: paper
   - id: assumption_no_gap_thin
@@ -1034,8 +1035,8 @@ claims:
       table's front_length_max, frontpile.analysis.fronts), read at k_on0 = 0 in Phase 2 on an interface long
       enough that the attached part ahead of the front's end is at least the paper's front size (min_margin),
       so the interface's end does not cut the front short; the snapshot with the largest margin is read;
-      'close to' within 30 % (glossary). Thin: at L = 150 d the run's static front was 48 d (73 d at 0.01 f_b)
-      against 1 / slope = 161 d"
+      'close to' within 30 % (glossary). Thin: the paper check's context row showed the static front at L =
+      150 d beside 1 / slope (visible)"
     visible: true
     data: overlay:config/claims_extra.yaml
   - id: fronts_density_rate_thin
@@ -1449,8 +1450,8 @@ claims:
       table's front_length_max, frontpile.analysis.fronts), read at k_on0 = 0 in Phase 2 on an interface long
       enough that the attached part ahead of the front's end is at least the paper's front size (min_margin),
       so the interface's end does not cut the front short; the snapshot with the largest margin is read;
-      'close to' within 30 % (glossary). Thick: at L = 300 d the run's static front was 271 d against 1 /
-      slope = 332 d, but there the extent follows the attached length of the interface: hence the long
+      'close to' within 30 % (glossary). Thick: the context row showed the static front at L = 300 d beside 1
+      / slope (visible), but there the extent follows the attached length of the interface: hence the long
       interface"
     visible: true
     data: overlay:config/claims_extra.yaml
@@ -1721,7 +1722,8 @@ claims:
     threshold: 0.3
     reading: "'F_s = rho F_A A_0': F_S over (mean fronts per Phase-4 profile x mean force per front), the worst over
       the sizes, within 30 % ('can be given by' an estimate: the glossary's 'close to'), at k_on0 d/V = 0.6.
-      Thin, L = 150-500 d; the extended run's census showed fronts carrying 0.2-0.5 of the interface's force"
+      Thin, L = 150-500 d; the extended run's census in docs/findings.md showed the share of the force in
+      fronts"
     visible: true
     data: paper
   - id: general_law_product_thick
@@ -1764,7 +1766,8 @@ claims:
     threshold: 0.3
     reading: "'rho is the average area density of the adhesive fronts': a law linear in A_0 needs a density that does
       not depend on it; fronts per length at the largest L over at the smallest, within 30 % of 1 ('close
-      to'); thin, k_on0 d/V = 0.6; the extended run's census showed 11.6 per 1000 d at 150 d and 5.6 at 500 d"
+      to'); thin, k_on0 d/V = 0.6; the extended run's census in docs/findings.md showed fronts per length
+      against L"
     visible: true
     data: paper
   - id: general_law_density_constant_thick
@@ -1807,8 +1810,8 @@ claims:
     threshold: 0.3
     reading: "'F_A the average frictional force generated within a single adhesive front': a law linear in A_0 needs a
       force per front that does not depend on it; the force a front carries at the largest L over at the
-      smallest, within 30 % of 1 ('close to'); thin, k_on0 d/V = 0.6; the extended run's census showed
-      0.56-0.85 F_0T over 150-3000 d"
+      smallest, within 30 % of 1 ('close to'); thin, k_on0 d/V = 0.6; the extended run's census in
+      docs/findings.md showed the force per front against L"
     visible: true
     data: paper
   - id: general_law_force_constant_thick
