@@ -24,11 +24,13 @@
 #             shows (the extended run's too); false: it needs a statistic no table held yet or a
 #             scene not yet run. Thresholds come from the paper's words (the readings below), not
 #             from these outcomes, and none moves after a run.
-#   data      paper (make paper produces it) | overlay:config/claims_extra.yaml (a scene make paper
-#             does not run; args.needs describes it in config/config.yaml's units, a YAML anchor
-#             at its first use and an alias after; its rows are "not run" in a plain make paper).
-#             A rule with args.optional_scenes reads make paper's scene and, where present, the
-#             overlay's beside it (more trajectories for the intervals)
+#   data      paper (make paper produces it) | overlay:config/claims_extra.yaml (an opt-in scene;
+#             its rows are "not run" in a plain make paper). args.needs describes the scenes a rule
+#             reads beyond the figures' scenes, in config/config.yaml's units (a YAML anchor at the
+#             first use, an alias after): the cheapest of them run in make paper (config/config.yaml,
+#             priced by the cost model), the rest in the overlay. A rule with args.optional_scenes
+#             reads the first of them the run holds instead of its scene (more trajectories for the
+#             intervals), its scene otherwise
 #
 # Units in args: sizes (L, windows) in d; k_on0 in 1/s (the config's; k_on0 d / V = k_on0 / 5 at
 # V = 50 nm/s, d = 10 nm); forces in pN unless per_F0T. `where` selects points by parameter values.
@@ -803,7 +805,7 @@ claims:
     args:
       scene: thin_profiles_L
       where: {L: 150, k_on0: 3}
-      optional_scenes: [thin_curves, thin_profiles_150]
+      optional_scenes: [thin_profiles_150]
       u_over_L: [0.8, 1.4]
       static:
         scene: thin_curves
@@ -1038,7 +1040,7 @@ claims:
       'close to' within 30 % (glossary). Thin: the paper check's context row showed the static front at L =
       150 d beside 1 / slope (visible)"
     visible: true
-    data: overlay:config/claims_extra.yaml
+    data: paper
   - id: fronts_density_rate_thin
     quote: "a lower reattachment rate can not only result in a reduced density of adhesive fronts along the interface"
     where: "Results (Adhesive friction of relatively thin elastic solids, paragraph 4)"
@@ -1246,11 +1248,10 @@ claims:
     rule: strained_share
     args:
       scene: thick_curves
-      where: {k_on0: 3}
+      where: {L: 300, k_on0: 3}
       u_over_L: [0.2667, 0.2667]
       level: 0.05
       optional_scenes: [thick_fronts_L]
-      optional_where: {L: 300, k_on0: 3}
       test: at_least
       needs:
         thick_fronts_L: &thick_fronts_L
@@ -1401,7 +1402,7 @@ claims:
       (Fig. 4d-f): the smallest gap between neighbouring fronts over the static front's extent on the long
       thick interface, the least over snapshots, at most 1; 'can': holds if some snapshot has it"
     visible: false
-    data: overlay:config/claims_extra.yaml
+    data: paper
   - id: slope_thick
     quote: "With the slope of a linear fitting curve for k_on0 d/V = 0.6 being 0.0037"
     where: "Results (Adhesive friction of relatively thick elastic solids, paragraph 1)"
@@ -1454,7 +1455,7 @@ claims:
       / slope (visible), but there the extent follows the attached length of the interface: hence the long
       interface"
     visible: true
-    data: overlay:config/claims_extra.yaml
+    data: paper
   - id: thick_like_thin
     quote: "These findings on relatively thick elastic solids align closely with the observations made in relatively thin elastic solids, indicating their general applicability to elastic solids."
     where: "Results (Adhesive friction of relatively thick elastic solids, paragraph 1)"
@@ -1501,7 +1502,7 @@ claims:
     reading: "'there would still exist only a single adhesive front' on the defected interface without re-attachment:
       the share of its Phase-2 profiles (with attached springs) that hold exactly one front, every one"
     visible: false
-    data: overlay:config/claims_extra.yaml
+    data: paper
   - id: defects
     quote: "the frictional force for the interface with adhesive defects would not be over that without defects in Extended Data Figure 4"
     where: "Results (Effect of adhesive defects, paragraph 1)"
@@ -1553,7 +1554,7 @@ claims:
       with healing: mean fronts per Phase-4 profile over the three defect samples, at least 2 ('multiple');
       'backing up each other' is interpretation"
     visible: false
-    data: overlay:config/claims_extra.yaml
+    data: paper
   - id: defects_kon_much_higher
     quote: "leading to a much higher adhesive frictional force, which is consistent with results above"
     where: "Results (Effect of adhesive defects, paragraph 1)"
@@ -1579,7 +1580,7 @@ claims:
       thin L = 300 d, at least 2 ('much': a factor 2); F_max because without healing only the Phase-2 peak
       exists"
     visible: false
-    data: overlay:config/claims_extra.yaml
+    data: paper
   # ========================================================================= Results: velocity
   - id: velocity_is_rate
     quote: "lower sliding velocities would be equivalent to higher re-attachment/healing rates"
@@ -1612,9 +1613,9 @@ claims:
       /s, V) over F_S at (k_on0 = 3 x 50 / V, V = 50 nm/s), equal k_on0 d / V, the worst of the four pairs
       within 5 % (an equivalence the model is built to hold: time enters only through u = V t and the rates;
       the seeds differ, so the two are independent samples). velocity's V = 50 point is thin_kon's k_on0 = 3
-      point itself (the same seeds), which tests nothing: hence the overlay"
+      point itself (the same seeds), which tests nothing: hence the scene velocity_equiv"
     visible: false
-    data: overlay:config/claims_extra.yaml
+    data: paper
   - id: velocity_area
     quote: "upon which a larger number of adhesive elements can heal after detachment"
     where: "Results (Effect of sliding velocities, paragraph 1)"
@@ -1695,7 +1696,7 @@ claims:
       fall with V, Kendall's tau at least 0.5; 'significantly impact adhesive frictional force' is
       interpretation"
     visible: false
-    data: overlay:config/claims_extra.yaml
+    data: paper
   # ================================================================ Results: a general law
   - id: law_backing_up
     quote: "the backing up of multiple adhesive fronts ... contributes to the linear growth in the adhesive frictional force with interface size, significantly aligning with experimental findings"
@@ -1946,18 +1947,19 @@ claims:
       prominence: 0.1
       needs:
         kymograph_exact: &kymograph_exact
-          what: ED Fig. 5 over 10 trajectories with every event's force (the exact curve, not a sampled one)
+          what: ED Fig. 5 over 10 trajectories with F(u) sampled densely enough to resolve single slips
           params: {L: 3000, H: 100}
           grid:
             k_on0: [0.3, 3]
           trajectories: 10
           u_max: 1.0
-          record: {curves: true, exact_curves: true, kymograph: 200}
+          record: {curves: true, curve_points: 20000, kymograph: 200}
     threshold: 0.5
     reading: "'small incremental slips occur during both the stick phase and the slip phase' (ED Fig. 5): the share of
       stick phases holding a force drop smaller than 0.1 F_0T (the peak finder's prominence) and the share of
       slips made of more than one drop, the smaller of the two at least 0.5 ('occur' as a rule in both phases,
-      not once); the sampled kymograph curve may hide drops, the overlay's exact curves do not"
+      not once); the kymograph's 2000-point curve may hide drops, the overlay's densely sampled curves resolve
+      them"
     visible: false
     data: paper
   - id: slip_scales
@@ -1975,10 +1977,10 @@ claims:
         kymograph_exact: *kymograph_exact
     threshold: 10
     reading: "'breaking of individual adhesive bonds, a single adhesive front, or a bunch of adhesive fronts ... of
-      different size scales': the Phase-4 force drops (each contiguous slip of the exact curve) span at least
-      a factor 10 between their 5th and 95th percentiles ('different scales': an order of magnitude, from one
-      bond's ~f_b to a front's ~F_0T); the 'time scales' half is not testable in a quasi-static model (every
-      slip takes no time)"
+      different size scales': the Phase-4 force drops (each contiguous slip of the densely sampled curve) span
+      at least a factor 10 between their 5th and 95th percentiles ('different scales': an order of magnitude,
+      from one bond's ~f_b to a front's ~F_0T); the 'time scales' half is not testable in a quasi-static model
+      (every slip takes no time)"
     visible: false
     data: overlay:config/claims_extra.yaml
   - id: sites_grow_into_fronts
