@@ -81,12 +81,15 @@ def scenes_of(entries: Sequence[Mapping]) -> set[str]:
 
 
 def _with_optional(t: Tables, args: Mapping) -> dict:
-    """The args with ``scene`` replaced by the first of (scene, optional_scenes) this run holds when the
-    overlay's scene is the richer one (an optional scene present comes first: more trajectories)."""
+    """The args reading the richest scene this run holds: the last of ``optional_scenes`` present (the
+    registry lists them plainest first; each is a superset of ``scene``'s data for the rule: more
+    trajectories or more snapshots of the same points), with ``optional_where`` if the entry gives one."""
     args = dict(args)
     opt = [s for s in args.get("optional_scenes") or [] if t.has(s)]
-    if opt and "scene" in args and args.get("prefer_optional", True):
-        args["scene"] = opt[0]
+    if opt and "scene" in args:
+        args["scene"] = opt[-1]
+        if "optional_where" in args:
+            args["where"] = args["optional_where"]
     return args
 
 
