@@ -269,3 +269,29 @@ def test_velocity_enters_only_as_k_on0_d_over_V(monkeypatch, breaking, extra):
     np.testing.assert_allclose(a.ev_u, b.ev_u, rtol=1e-12)  # at the same u (to round-off of the rates)
     ug = np.linspace(0.0, 400.0, 801)
     np.testing.assert_allclose(a.F_at(ug)[0], b.F_at(ug)[0], rtol=1e-9, atol=1e-9)
+
+
+def sawtooth(small_drops: bool, n_traj: int = 4) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(curves, peaks) of a stick-slip F(u): rises over 100 nm to a peak, one slip of 0.5 F_0T, and
+    with ``small_drops`` a drop of 0.02 F_0T in every stick and every slip made of two drops."""
+    rows, peaks = [], []
+    for i in range(n_traj):
+        u = np.linspace(0.0, 1000.0, 2001)
+        phase = (u % 100.0) / 100.0
+        F = F0T * (2.0 + 0.5 * phase)
+        if small_drops:
+            F = F - 0.02 * F0T * (phase > 0.5)
+            F = F - 0.1 * F0T * (((u % 100.0) >= 0.25) & ((u % 100.0) < 1.0))  # the slip's second drop
+        for uu, ff in zip(u, F):
+            rows.append({**BASE, "point": "p", "traj": i, "u_nm": uu, "F_pN": ff, "A_nm": 300.0})
+        for k in range(1, 10):
+            peaks.append({**BASE, "point": "p", "traj": i, "u_peak": 100.0 * k - 0.5, "F_peak": 2.5 * F0T,
+                          "drop": 0.5 * F0T, "phase4": True})
+    return pd.DataFrame(rows), pd.DataFrame(peaks)
+
+
+@pytest.mark.parametrize("small, expected", [(True, "holds"), (False, "fails")])
+def test_incremental_slips(small, expected):
+    c, p = sawtooth(small)
+    t = tables({("trajectories", "kymograph"): c, ("peaks", "kymograph"): p})
+    assert verdict("incremental_slips", t, {"scene": "kymograph", "prominence": 0.1}, 0.5) == expected

@@ -146,3 +146,51 @@ def stick_slip(t: Tables, args: Mapping) -> Measure:
 
 def _cols(s: pd.DataFrame):
     return s["num"].to_numpy(float), s["den"].to_numpy(float)
+
+
+def _slip_shares(u: np.ndarray, F: np.ndarray, peaks: np.ndarray, small: float) -> tuple[int, int, int, int]:
+    """(sticks with a small drop, sticks, slips of more than one drop, slips) of one sampled curve: a
+    slip runs from a Phase-4 peak to the lowest force before the next, a stick from there to the next."""
+    dF = np.diff(F)
+    sticks = multi = n_stick = n_slip = 0
+    prev = None
+    bounds = [*peaks, u[-1]]
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        seg = np.flatnonzero((u >= a) & (u <= b))
+        if seg.size < 2:
+            continue
+        trough = seg[int(np.argmin(F[seg]))]
+        slip = np.arange(seg[0], trough)
+        n_slip += 1
+        multi += int((dF[slip] < 0).sum() > 1) if slip.size else 0
+        if prev is not None:
+            stick = np.arange(prev, seg[0])
+            n_stick += 1
+            sticks += int(((dF[stick] < 0) & (-dF[stick] < small)).any()) if stick.size else 0
+        prev = trough
+    return sticks, n_stick, multi, n_slip
+
+
+@rule("incremental_slips")
+def incremental_slips(t: Tables, args: Mapping) -> Measure:
+    """Small drops within the stick phases and slips of several drops, from the stored (sampled) curves."""
+    c = _curves(t, args)
+    p = t.rows("peaks", _scene(args), args.get("where"))
+    p = p[p["phase4"].astype(bool)]
+    rows = []
+    for (point, traj), g in c.groupby(["point", "traj"]):
+        g = g.sort_values("u_nm")
+        mine = p[(p["point"] == point) & (p["traj"] == traj)]
+        pk = np.sort(mine["u_peak"].to_numpy(float))
+        if pk.size < 2:
+            continue
+        small = float(args.get("prominence", 0.1)) * float(mine["F0T_pN"].iloc[0])
+        rows.append(_slip_shares(g["u_nm"].to_numpy(float), g["F_pN"].to_numpy(float), pk, small))
+    if not rows:
+        raise NotRun(f"no stored curve of {_scene(args)} with two Phase-4 peaks")
+    r = np.array(rows, dtype=float)
+    sticks, slips = Group(r[:, 0], r[:, 1]), Group(r[:, 2], r[:, 3])
+    v, lo, hi = boot(t, [sticks, slips], lambda a, b: np.minimum(a, b), ("incremental_slips", _scene(args)))
+    return Measure("the lesser of: share of sticks with a small drop, share of slips of several drops", v, lo, hi,
+                   "at_least", f"sticks {sticks.value():.2f}, slips {slips.value():.2f} over {sticks.n} curves "
+                   "(sampled curves: drops closer than a sample merge)")
