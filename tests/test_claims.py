@@ -295,3 +295,125 @@ def test_incremental_slips(small, expected):
     c, p = sawtooth(small)
     t = tables({("trajectories", "kymograph"): c, ("peaks", "kymograph"): p})
     assert verdict("incremental_slips", t, {"scene": "kymograph", "prominence": 0.1}, 0.5) == expected
+
+
+@pytest.mark.parametrize("slope, n, noise, expected", [(0.0073, 50, 0.02, "holds"), (0.002, 50, 0.02, "fails"),
+                                                       (0.0073, 3, 0.2, "undecided")])
+def test_slope(slope, n, noise, expected):
+    t = tables({("stats", "thin_L"): stats(SIZES, n, lambda p: F0T * (1 + slope * p["L"] / 10), noise)})
+    args = {"scene": "thin_L", "quantity": "F_S", "window": [50, 300], "paper": 0.0073}
+    assert verdict("slope", t, args, 0.3) == expected
+
+
+@pytest.mark.parametrize("defected, expected", [(139.0, "holds"), (150.0, "fails")])
+def test_defects_without_reattachment_are_exact(defected, expected):
+    pts = {"clean": {"k_on0": 0.0, "defect_fraction": 0.0},
+           **{f"s{i}": {"k_on0": 0.0, "defect_fraction": 0.1, "defect_seed": i} for i in (1, 2, 3)}}
+    df = stats(pts, 1, lambda p: 140.0 if p["defect_fraction"] == 0 else defected, 0.0)
+    t = tables({("stats", "defects_thin"): df})
+    args = {"scenes": ["defects_thin"], "clean": {"defect_fraction": 0}, "defected": {"defect_fraction": 0.1},
+            "quantity": "F_max", "over": "max"}
+    assert verdict("defects", t, args, 1.0) == expected
+
+
+@pytest.mark.parametrize("law, n, noise, expected", [
+    (lambda p: F0T * (1 + p["k_on0"] * p["d"] / p["V"]), 100, 0.02, "holds"),  # a function of k_on0 d / V
+    (lambda p: F0T * (1 + p["k_on0"] * p["d"] / p["V"]) * (p["V"] / 50) ** 0.3, 100, 0.02, "fails"),
+    (lambda p: F0T * (1 + p["k_on0"] * p["d"] / p["V"]), 3, 0.3, "undecided"),
+])
+def test_rate_equivalence(law, n, noise, expected):
+    vel = stats({f"V~{v}": {"V": float(v), "k_on0": 3.0} for v in (15, 150)}, n, law, noise, seed=1)
+    kon = stats({f"k~{k}": {"k_on0": float(k)} for k in (10, 1)}, n, law, noise, seed=2)
+    t = tables({("stats", "velocity_equiv"): vel, ("stats", "thin_kon"): kon})
+    args = {"a": {"scene": "velocity_equiv"}, "b": {"scene": "thin_kon"}, "quantity": "F_S"}
+    assert verdict("rate_equivalence", t, args, 0.05) == expected
+
+
+@pytest.mark.parametrize("share, expected", [(1.0, "holds"), (0.5, "fails")])
+def test_stick_slip_present(share, expected):
+    df = stats(RATES, 40, lambda p: F0T, 0.0)
+    df["n_peaks_phase4"] = np.where(df["traj"] < share * 40, 3, 0)
+    t = tables({("stats", "thin_kon"): df})
+    assert verdict("stick_slip", t, {"scene": "thin_kon", "part": "present"}, 0.9) == expected
+
+
+@pytest.mark.parametrize("share, expected", [(0.1, "holds"), (0.6, "fails")])
+def test_contact_area_share(share, expected):
+    df = stats(RATES, 40, lambda p: F0T, 0.0)
+    df["A_mean_nm"] = share * df["L"] * (1 + 0.01 * np.random.default_rng(0).standard_normal(len(df)))
+    t = tables({("stats", "thin_kon"): df})
+    args = {"scene": "thin_kon", "where": {"k_on0": 0.05}, "part": "share", "test": "at_most"}
+    assert verdict("contact_area", t, args, 0.25) == expected
+
+
+def _k0_curve(zero_after: bool) -> pd.DataFrame:
+    u = np.linspace(0.0, 2100.0, 1500)
+    F = np.where(u < 300, 140.0 * u / 300, np.where(u < 400, 140.0 * (400 - u) / 100, 0.0))
+    if not zero_after:
+        F = np.where(u >= 400, 30.0, F)  # a plateau: Phase 4 not at zero
+    return pd.DataFrame({**BASE, "k_on0": 0.0, "point": "k0", "traj": 0, "u_nm": u, "F_pN": F,
+                         "A_nm": np.maximum(0, 1500 - u)})
+
+
+@pytest.mark.parametrize("zero_after, expected", [(True, "holds"), (False, "fails")])
+def test_phases_four_at_k0(zero_after, expected):
+    t = tables({("trajectories", "thin_curves"): _k0_curve(zero_after)})
+    assert verdict("phases", t, {"scene": "thin_curves", "where": {"k_on0": 0}, "part": "four"}, 4) == expected
+    drops = {"scene": "thin_curves", "where": {"k_on0": 0}, "part": "drops", "at_u_over_L": 1.0}
+    assert verdict("contact_area", t, drops, 0.01) == "holds"  # A falls from L to 0 by u = L
+
+
+@pytest.mark.parametrize("a, b, n, spread, expected", [(3.0, 1.0, 20, 0.3, "holds"), (1.0, 3.0, 20, 0.3, "fails"),
+                                                       (1.6, 1.5, 3, 1.0, "undecided")])
+def test_fronts_compare(a, b, n, spread, expected):
+    fa, sa = fronts({1500: a, 3000: a}, n, spread, seed=1)
+    fb, sb = fronts({1500: b, 3000: b}, n, spread, seed=2)
+    sa["k_on0"], sb["k_on0"] = 3.0, 0.3
+    fb["point"] = fb["point"] + "_low"
+    sb["point"] = sb["point"] + "_low"
+    t = tables({("fronts", "s"): pd.concat([fa, fb]), ("summary", "s"): pd.concat([sa, sb])})
+    args = {"a": {"scene": "s", "where": {"k_on0": 3}}, "b": {"scene": "s", "where": {"k_on0": 0.3}},
+            "measure": "count", "u_over_L": [0.8, 1.0]}
+    assert verdict("fronts_compare", t, args, 1.0) == expected
+
+
+def _static_profile(front_d: int, L: float = 5000.0) -> pd.DataFrame:
+    """A k_on0 = 0 profile: one exponential front (tail to 0.05 f_b over front_d springs) at x = L / 2."""
+    n = int(L / 10)
+    x = 10.0 * np.arange(n)
+    tip = n // 2
+    f = np.where(np.arange(n) <= tip, 10.0 * np.exp(-(tip - np.arange(n)) / (front_d / np.log(20))), 0.0)
+    return pd.DataFrame({**BASE, "k_on0": 0.0, "L": L, "point": "s", "traj": 0, "snapshot": 0, "label": "profile",
+                         "u_over_L": 0.1, "x_nm": x, "f_pN": f, "attached": np.arange(n) <= tip})
+
+
+@pytest.mark.parametrize("front_d, expected", [(137, "holds"), (48, "fails")])
+def test_front_size_against_the_static_front(front_d, expected):
+    law = stats(SIZES, 50, lambda p: F0T * (1 + 0.0073 * p["L"] / 10), 0.01)
+    t = tables({("stats", "thin_L"): law, ("profiles", "static"): _static_profile(front_d)})
+    args = {"scene": "thin_L", "window": [50, 300], "static": {"scene": "static", "where": {"k_on0": 0}},
+            "extent": 0.05, "min_margin": 50}
+    assert verdict("front_size", t, args, 0.3) == expected
+    with pytest.raises(claims.NotRun, match="long enough|from the interface"):
+        RULES["front_size"](t, {**args, "min_margin": 400})  # the front reaches the interface's end
+
+
+@pytest.mark.parametrize("k, expected", [(3, "holds"), (1, "fails")])
+def test_front_spacing(k, expected):
+    t = tables({("profiles", "s"): profiles(3, lambda i, s: k), ("profiles", "static"): _static_profile(137)})
+    args = {"scene": "s", "static": {"scene": "static"}, "extent": 0.05}
+    if k == 1:
+        with pytest.raises(claims.NotRun, match="two fronts"):
+            RULES["front_spacing"](t, args)
+        return
+    assert verdict("front_spacing", t, args, 1.0) == expected  # tips 375 nm apart, the static front 1370
+
+
+@pytest.mark.parametrize("force, expected", [(1.0, "holds"), (0.4, "fails")])
+def test_general_law(force, expected):
+    f, s = fronts({1500: 2.0, 3000: 4.0}, 20, 0.0)
+    f["front_force_sum_pN"] = force * F0T * f["n_fronts"]
+    law = stats({"L~1500": {"L": 1500.0}, "L~3000": {"L": 3000.0}}, 50, lambda p: F0T * p["L"] / 750, 0.02)
+    t = tables({("fronts", "p"): f, ("summary", "p"): s, ("stats", "thin_L"): law})
+    args = {"scene": "p", "summary_scene": "thin_L", "u_over_L": [0.8, 1.0]}
+    assert verdict("general_law", t, args, 0.3) == expected
