@@ -1,4 +1,9 @@
-"""The paper checks: a registry of rules that set our summary tables against the paper's numbers.
+"""The paper check: the claims ledger and the context rows.
+
+The ledger (:mod:`.claims`: the rule kinds and verdicts; :mod:`.ledger`: evaluation and tally) tests
+every statement of the registry ``config/claims.yaml`` on the run's tables.  The context rows below
+(config ``paper_check``: the window rule's slopes the figures draw, the local and wide-window slopes,
+the static fronts) set summary tables against the paper's numbers without a verdict of their own.
 
 Where things live
 -----------------
