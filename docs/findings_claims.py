@@ -20,7 +20,7 @@ __all__ = ["LEDGER_COLUMNS", "read_ledger", "blocks"]
 LEDGER_COLUMNS = ("id", "kind", "class", "where", "quote", "rule", "quantity", "value", "lo", "hi", "test",
                   "threshold", "verdict", "verdict_half", "verdict_double", "visible", "data", "repeats", "note")
 KINDS = ("number", "trend", "comparison", "shape")
-VERDICTS = ("holds", "fails", "undecided", "not run", "not testable")
+VERDICTS = ("holds", "fails", "undecided", "not run", "not testable")  # and "not evaluated": no run
 REGISTRY = Path(__file__).resolve().parents[1] / "config" / "claims.yaml"
 
 
@@ -131,6 +131,11 @@ def _ledger_table(df: pd.DataFrame) -> str:
         body = [head, ""]
         if r["verdict"] == "not testable":
             body.append(f"Not testable: {r['note']}")
+        elif r["verdict"] == "not evaluated":
+            body.append(f"Rule `{r['rule']}`, threshold {_num(r['threshold'])}"
+                        + (" (outcome visible when written)" if str(r["visible"]).lower() == "true" else "") + ".")
+            if e.get("reading"):
+                body.append(f"Reading: {' '.join(str(e['reading']).split())}")
         else:
             body.append(f"**{r['verdict']}** (at 0.5x the threshold: {r['verdict_half'] or '-'}; at 2x: "
                         f"{r['verdict_double'] or '-'}). Rule `{r['rule']}`, threshold {_num(r['threshold'])}"
@@ -143,6 +148,29 @@ def _ledger_table(df: pd.DataFrame) -> str:
                 body.append(f"Reading: {' '.join(str(e['reading']).split())}")
         out.append("\n".join(body))
     return "\n\n".join(out)
+
+
+def registry_rows() -> pd.DataFrame:
+    """The registry alone as ledger rows (no run: testable entries 'not evaluated')."""
+    rows = []
+    for e in _readings().values():
+        rows.append({"id": e["id"], "kind": e["kind"], "class": e["class"], "where": e["where"], "quote": e["quote"],
+                     "rule": e.get("rule", ""), "quantity": "", "value": math.nan, "lo": math.nan, "hi": math.nan,
+                     "test": "", "threshold": e.get("threshold", math.nan),
+                     "verdict": "not evaluated" if e["testable"] else "not testable", "verdict_half": "",
+                     "verdict_double": "", "visible": bool(e.get("visible")), "data": e.get("data", "paper"),
+                     "repeats": e.get("repeats") or "", "note": "" if e["testable"] else e.get("why_not", "")})
+    return pd.DataFrame(rows, columns=list(LEDGER_COLUMNS))
+
+
+def registry_blocks() -> dict[str, str]:
+    """docs/claims.md's blocks from the registry alone, before any run of this commit."""
+    df = registry_rows()
+    c = counts(df).set_index(["class", "kind"]).loc[("paper", "all")]
+    tally = (f"The registry classifies {int(c['classified'])} statements of the paper about the model's behaviour "
+             f"({int(c['testable'])} testable); no run of this commit is evaluated here yet: `make paper` then "
+             f"`make docs` writes the verdicts.")
+    return {"claims:tally": tally, "claims:ledger": _ledger_table(df)}
 
 
 def blocks(results: Path) -> dict[str, dict[str, str]]:
