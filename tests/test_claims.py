@@ -417,3 +417,12 @@ def test_general_law(force, expected):
     t = tables({("fronts", "p"): f, ("summary", "p"): s, ("stats", "thin_L"): law})
     args = {"scene": "p", "summary_scene": "thin_L", "u_over_L": [0.8, 1.0]}
     assert verdict("general_law", t, args, 0.3) == expected
+
+
+@pytest.mark.parametrize("small, expected", [(False, 0.005)])
+def test_stick_slip_abrupt_reads_fall_over_rise(small, expected):
+    c, p = sawtooth(small)
+    t = tables({("trajectories", "thin_curves"): c, ("peaks", "thin_curves"): p})
+    m = RULES["stick_slip"](t, {"scene": "thin_curves", "part": "abrupt"})
+    assert m.value == pytest.approx(expected, rel=0.05)  # a 0.5 nm fall after a 99.5 nm rise
+    assert decide(m, 0.1) == "holds" and decide(m, 0.001) == "fails"

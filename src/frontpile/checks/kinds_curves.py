@@ -141,7 +141,9 @@ def stick_slip(t: Tables, args: Mapping) -> Measure:
         f = samples(t, _scene(args), args.get("where"), "F_mean")
         v, lo, hi = boot(t, [Group(*_cols(d)), Group(*_cols(f))], lambda x, y: x / y, ("drop_share", _scene(args)))
         return Measure("mean Phase-4 slip over the Phase-4 mean force", v, lo, hi, "at_least")
-    raise NotRun(f"stick_slip part {part!r} has no implementation yet")
+    if part == "abrupt":
+        return _abrupt(t, args)
+    raise KeyError(f"stick_slip: unknown part {part!r}")
 
 
 def _cols(s: pd.DataFrame):
@@ -194,3 +196,41 @@ def incremental_slips(t: Tables, args: Mapping) -> Measure:
     return Measure("the lesser of: share of sticks with a small drop, share of slips of several drops", v, lo, hi,
                    "at_least", f"sticks {sticks.value():.2f}, slips {slips.value():.2f} over {sticks.n} curves "
                    "(sampled curves: drops closer than a sample merge)")
+
+
+def _fall_over_rise(u: np.ndarray, F: np.ndarray, peaks: np.ndarray) -> list[float]:
+    """Per Phase-4 peak after the first: the displacement of the fall to the next trough over that of
+    the rise from the trough before."""
+    out, prev = [], None
+    bounds = [*peaks, u[-1]]
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        seg = np.flatnonzero((u >= a) & (u <= b))
+        if seg.size < 2:
+            continue
+        trough = seg[int(np.argmin(F[seg]))]
+        if prev is not None and u[seg[0]] > u[prev]:
+            out.append(float((u[trough] - u[seg[0]]) / (u[seg[0]] - u[prev])))
+        prev = trough
+    return out
+
+
+def _abrupt(t: Tables, args: Mapping) -> Measure:
+    """Median over the stored curves' Phase-4 peaks of the fall's displacement over the rise's."""
+    c = _curves(t, args)
+    p = t.rows("peaks", _scene(args), args.get("where"))
+    p = p[p["phase4"].astype(bool)]
+    ratios = []
+    for (point, traj), g in c.groupby(["point", "traj"]):
+        g = g.sort_values("u_nm")
+        pk = np.sort(p[(p["point"] == point) & (p["traj"] == traj)]["u_peak"].to_numpy(float))
+        ratios += _fall_over_rise(g["u_nm"].to_numpy(float), g["F_pN"].to_numpy(float), pk)
+    if not ratios:
+        raise NotRun(f"no stored curve of {_scene(args)} with two Phase-4 peaks")
+    n_curves = c.groupby(["point", "traj"]).ngroups
+    r = np.asarray(ratios)
+    v, lo, hi = float(np.median(r)), np.nan, np.nan
+    if r.size >= 5:  # the cycles are the sample (a statement about each cycle), bootstrapped
+        idx = t.rng("abrupt", _scene(args)).integers(0, r.size, size=(t.n_resamples, r.size))
+        lo, hi = np.quantile(np.median(r[idx], axis=1), [(1 - t.level) / 2, (1 + t.level) / 2])
+    return Measure("median fall over rise displacement of the Phase-4 stick-slip cycles", v, lo, hi, "at_most",
+                   f"{r.size} cycles in {n_curves} curve(s), bootstrap over cycles")
