@@ -858,3 +858,21 @@ def test_fit_window_needs_two_sizes_inside():
     assert in_window([50, 300, 300.0000001, 500], (50, 300)).tolist() == [True, True, True, False]
     with pytest.raises(ValueError, match="two distinct"):
         fit_window([500.0, 5000.0], [1.0, 2.0], 1.0, 10.0, (100, 300))
+
+
+def test_fig2b_profile_reads_as_a_front():
+    """Fig. 2b's case (thin, L = 150 d, k_on0 d / V = 0.06, u = L, trajectory 0): a crack-like rise
+    towards f_b over most of the attached interface, its tail dotted with detached runs of up to four
+    springs and a lone spring left ahead of the tip. It is one front, its tip at the top of the rise;
+    read across 2 detached springs with the edge tested on the nearest spring only, as before, it was
+    none. (Its extent stops at the first wiggle of the tail above rise_tolerance: a few springs.)"""
+    from frontpile.params import make_params
+    from frontpile.simulate import simulate
+    from frontpile.trajectory import Record
+
+    p = make_params({"L": 1500.0, "H": 100.0, "k_on0": 0.3})
+    prof = simulate(p, seed=0, u_max=1500.0, record=Record(profiles_at=(1.0,))).profiles()
+    x, f, att = prof["x_nm"].to_numpy(), prof["f_pN"].to_numpy(), prof["attached"].to_numpy()
+    fr = find_fronts(x, f, att, p.f_b)
+    assert len(fr) == 1 and fr["f_tip"].iloc[0] >= 0.85 * p.f_b and fr["x_tip"].iloc[0] >= 0.5 * p.L
+    assert count_fronts(x, f, att, p.f_b, tail_gap=2, edge_springs=0) == 0
