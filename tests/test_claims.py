@@ -426,3 +426,20 @@ def test_stick_slip_abrupt_reads_fall_over_rise(small, expected):
     m = RULES["stick_slip"](t, {"scene": "thin_curves", "part": "abrupt"})
     assert m.value == pytest.approx(expected, rel=0.05)  # a 0.5 nm fall after a 99.5 nm rise
     assert decide(m, 0.1) == "holds" and decide(m, 0.001) == "fails"
+
+
+def test_a_deterministic_point_joins_the_bootstrap_as_its_value():
+    """k_on0 = 0 runs one trajectory (the same for every seed): it resamples to itself, and a point
+    without a value (no Phase-4 peak: F_s NaN) drops out of a trend instead of voiding it."""
+    law = lambda p: F0T * (1 + np.log1p(p["k_on0"]))  # noqa: E731
+    df = pd.concat([stats({"k0": {"k_on0": 0.0}}, 1, law, 0.0), stats(RATES, 50, law, 0.02)])
+    t = tables({("stats", "thin_kon"): df})
+    args = {"scene": "thin_kon", "x": "k_on0", "quantity": "F_max", "sign": 1}
+    m = RULES["monotone"](t, args)
+    assert np.isfinite(m.lo) and decide(m, 0.5) == "holds" and "0: " in m.note
+    df.loc[df["k_on0"] == 0, "F_s"] = np.nan
+    m = RULES["monotone"](tables({("stats", "thin_kon"): df}), {**args, "quantity": "F_s_mean"})
+    assert decide(m, 0.5) == "holds" and "0: " not in m.note
+    cmp = {"a": {"scene": "thin_kon", "where": {"k_on0": 0.05}}, "b": {"scene": "thin_kon", "where": {"k_on0": 0}},
+           "quantity": "F_max"}
+    assert decide(RULES["compare"](t, cmp), 1.0) == "holds"

@@ -131,8 +131,8 @@ def stick_slip(t: Tables, args: Mapping) -> Measure:
         return Measure("share of trajectories with a Phase-4 stick-slip peak, least over points", v, lo, hi,
                        "at_least", f"{len(groups)} point(s)")
     if part == "contrast":
-        a = Group(*_cols(samples(t, _scene(args), args["a"], "stick_slip")))
-        b = Group(*_cols(samples(t, _scene(args), args["b"], "stick_slip")))
+        sa, sb = samples(t, _scene(args), args["a"], "stick_slip"), samples(t, _scene(args), args["b"], "stick_slip")
+        a, b = Group(*_cols(sa), deterministic(sa)), Group(*_cols(sb), deterministic(sb))
         v, lo, hi = boot(t, [a, b], lambda x, y: x - y, ("stick_slip_contrast", _scene(args)))
         return Measure("share with a Phase-4 stick-slip peak: a minus b", v, lo, hi, "at_least",
                        f"a {a.value():.2f} ({a.n}), b {b.value():.2f} ({b.n})")

@@ -22,7 +22,7 @@ def _pooled(t: Tables, side: Mapping, args: Mapping, quantity=None) -> tuple[Gro
     q = side.get("quantity", quantity or args.get("quantity"))
     s = samples(t, side.get("scene", _scene(args)), side.get("where", args.get("where")), q,
                 side.get("table", args.get("table")), args.get("u_over_L"), args.get("per_F0T", False))
-    return Group(s["num"], s["den"]), s
+    return Group(s["num"], s["den"], deterministic(s)), s
 
 
 def _point_groups(s: pd.DataFrame, x: str) -> tuple[np.ndarray, list[Group]]:
@@ -31,8 +31,11 @@ def _point_groups(s: pd.DataFrame, x: str) -> tuple[np.ndarray, list[Group]]:
     s["_x"] = (s["k_on0"] * s["d"] / s["V"] if x == "kdv" else s["L"] / s["d"] if x == "L" else s[x]).astype(float)
     xs, groups = [], []
     for _, g in sorted(s.groupby("point", sort=False), key=lambda kv: float(kv[1]["_x"].iloc[0])):
+        grp = Group(g["num"], g["den"], deterministic(g))
+        if not np.isfinite(grp.value()):
+            continue  # no value at this point (F_s without a Phase-4 peak at k_on0 = 0)
         xs.append(float(g["_x"].iloc[0]))
-        groups.append(Group(g["num"], g["den"]))
+        groups.append(grp)
     return np.array(xs), groups
 
 
@@ -76,7 +79,7 @@ def _keyed(s: pd.DataFrame, pair) -> dict:
     s = s.copy()
     if "kdv" in pair:
         s["kdv"] = np.round(s["k_on0"] * s["d"] / s["V"], 9)
-    return {k: Group(g["num"], g["den"]) for k, g in s.groupby(pair, sort=True)}
+    return {k: Group(g["num"], g["den"], deterministic(g)) for k, g in s.groupby(pair, sort=True)}
 
 
 def _soft_over_stiff(t: Tables, args, a_side, b_side):
@@ -254,9 +257,9 @@ def defects(t: Tables, args: Mapping) -> Measure:
         _, clean = _pooled(t, {"scene": scene, "where": args["clean"]}, args)
         _, bad = _pooled(t, {"scene": scene, "where": args["defected"]}, args)
         exact &= deterministic(clean) and deterministic(bad)
-        ref = Group(clean["num"], clean["den"])
+        ref = Group(clean["num"], clean["den"], deterministic(clean))
         for _, g in bad.groupby("point"):
-            groups += [Group(g["num"], g["den"]), ref]
+            groups += [Group(g["num"], g["den"], deterministic(g)), ref]
             parts.append(f"{scene} {g['point'].iloc[0]}: {groups[-2].value() / ref.value():.3f}")
     over = args.get("over", "max")
 

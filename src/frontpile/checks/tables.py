@@ -130,7 +130,8 @@ def deterministic(rows: pd.DataFrame) -> bool:
 class Group:
     """One sample: per-trajectory numerators and denominators; its statistic sum(num) / sum(den)."""
 
-    def __init__(self, num, den=None):
+    def __init__(self, num, den=None, exact: bool = False):
+        self.exact = bool(exact)  # a deterministic point: its one trajectory is the point's value
         self.num = np.asarray(num, dtype=float)
         self.den = np.ones_like(self.num) if den is None else np.asarray(den, dtype=float)
         ok = np.isfinite(self.num) & np.isfinite(self.den)
@@ -156,9 +157,9 @@ def boot(t: Tables, groups: Sequence[Group], combine: Callable, key, exact: bool
          ) -> tuple[float, float, float]:
     """(estimate, lo, hi) of ``combine(*group statistics)`` with the percentile interval of the
     trajectory bootstrap; no interval (NaN) where a group has fewer than two trajectories, unless
-    ``exact``."""
+    ``exact`` (a group that is ``exact`` itself resamples to its value)."""
     est = float(combine(*[np.array([g.value()]) for g in groups])[0])
-    if exact or any(g.n < 2 for g in groups):
+    if exact or all(g.exact for g in groups) or any(g.n < 2 and not g.exact for g in groups):
         return est, math.nan, math.nan
     rng = t.rng(*key) if isinstance(key, (list, tuple)) else t.rng(key)
     sims = np.asarray(combine(*[g.resample(t.n_resamples, rng) for g in groups]), dtype=float)
