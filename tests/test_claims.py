@@ -436,10 +436,10 @@ def test_a_deterministic_point_joins_the_bootstrap_as_its_value():
     t = tables({("stats", "thin_kon"): df})
     args = {"scene": "thin_kon", "x": "k_on0", "quantity": "F_max", "sign": 1}
     m = RULES["monotone"](t, args)
-    assert np.isfinite(m.lo) and decide(m, 0.5) == "holds" and "0: " in m.note
+    assert np.isfinite(m.lo) and decide(m, 0.5) == "holds" and "= 0: " in m.note
     df.loc[df["k_on0"] == 0, "F_s"] = np.nan
     m = RULES["monotone"](tables({("stats", "thin_kon"): df}), {**args, "quantity": "F_s_mean"})
-    assert decide(m, 0.5) == "holds" and "0: " not in m.note
+    assert decide(m, 0.5) == "holds" and "= 0: " not in m.note
     cmp = {"a": {"scene": "thin_kon", "where": {"k_on0": 0.05}}, "b": {"scene": "thin_kon", "where": {"k_on0": 0}},
            "quantity": "F_max"}
     assert decide(RULES["compare"](t, cmp), 1.0) == "holds"
