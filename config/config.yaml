@@ -174,6 +174,95 @@ scenes:
     trajectories: 1
     u_max: 1.0
     record: {profiles_at: [0.6, 0.8, 1.0]}
+  # The claims ledger's scenes (config/claims.yaml): data its rules read that the figures' scenes lack,
+  # the cheapest by the cost model (frontpile.operators.solver: predicted trajectory seconds in the
+  # comments' order of magnitude, every geometry one the scenes above build already).
+  thin_fronts_L:
+    description: "claims: Fig. 2's profiles over 20 trajectories (intervals of the fronts rows)"
+    params: {H: 100}
+    grid: {L: [1500, 3000, 5000], k_on0: [0.3, 3]}
+    trajectories: 20
+    batch_size: 20
+    u_max: 1.0
+    record: {profiles_at: [0.8, 0.9, 1.0]}
+  thick_fronts_L:
+    description: "claims: Fig. 4's and ED Fig. 3's profiles over 10 trajectories"
+    params: {H: 1000}
+    grid: {L: [3000, 5000, 10000], k_on0: [0.3, 1, 3]}
+    trajectories: 10
+    batch_size: 10
+    u_max: 0.2667
+    record: {profiles_at: [0.2, 0.2333, 0.2667]}
+  static_long_thin:
+    description: "claims: the single static front without re-attachment, thin, on an interface long enough for it"
+    params: {H: 100, k_on0: 0}
+    grid: {L: [5000]}
+    u_max: 0.3
+    record: {profiles_at: [0.05, 0.1, 0.15, 0.2]}
+  static_long_thick:
+    description: "claims: the single static front without re-attachment, thick, on an interface long enough for it"
+    params: {H: 1000, k_on0: 0}
+    grid: {L: [10000]}
+    u_max: 0.1
+    record: {profiles_at: [0.005, 0.01, 0.02, 0.03, 0.05]}
+  thin_profiles_150:
+    description: "claims: ED Fig. 1b's Phase-4 profiles over 20 trajectories, thin, L = 150 d, k_on0 d/V = 0.6"
+    params: {L: 1500, H: 100}
+    grid: {k_on0: [3]}
+    trajectories: 20
+    batch_size: 20
+    record: {profiles_at: [1.0, 1.2, 1.4]}
+  defects_thin_profiles:
+    description: "claims: ED Fig. 4a's defect samples with Phase-2 profiles, no re-attachment"
+    params: {L: 3000, H: 100, k_on0: 0}
+    points:
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    u_max: 0.5
+    record: {profiles_at: [0.05, 0.1, 0.15, 0.2]}
+  defects_thick_profiles:
+    description: "claims: ED Fig. 4b's defect samples with Phase-2 profiles, no re-attachment"
+    params: {L: 5000, H: 1000, k_on0: 0}
+    points:
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    u_max: 0.3
+    record: {profiles_at: [0.01, 0.02, 0.03, 0.05]}
+  defects_kon_thin:
+    description: "claims: defects with re-attachment (k_on0 d/V = 0.6), thin, L = 300 d, defects_thin's samples"
+    params: {L: 3000, H: 100, k_on0: 3}
+    points:
+      - {defect_fraction: 0}
+      - {defect_fraction: 0.1, defect_seed: 1}
+      - {defect_fraction: 0.1, defect_seed: 2}
+      - {defect_fraction: 0.1, defect_seed: 3}
+    trajectories: 20
+    batch_size: 20
+    u_max: 1.0
+    record: {profiles_at: [0.8, 0.9, 1.0]}
+  velocity_equiv:
+    description: "claims: velocities whose k_on0 d / V equals a thin_kon point's (V = 15, 30, 150, 300 nm/s)"
+    params: {L: 1500, H: 100, k_on0: 3}
+    grid: {V: [15, 30, 150, 300]}
+    trajectories: 100
+    batch_size: 50
+  velocity_profiles:
+    description: "claims: Fig. 5a's velocities with Phase-4 profiles"
+    params: {L: 1500, H: 100, k_on0: 3}
+    grid: {V: [10, 50, 250]}
+    trajectories: 20
+    batch_size: 20
+    record: {profiles_at: [1.0, 1.2, 1.4]}
+  bell_profiles_more:
+    description: "claims: Fig. 5d's Bell profiles over 10 trajectories, L = 500 d"
+    params: {H: 100, breaking: bell, k_on0: 3, k_off0: 1}
+    grid: {L: [5000]}
+    trajectories: 10
+    batch_size: 5
+    u_max: 1.0
+    record: {profiles_at: [0.6, 0.8, 1.0]}
 
 # The figure registry: one rule per entry (workflow/rules/figures.smk), drawn by
 # workflow/scripts/figures/<script> from the named scenes, captioned by workflow/report/<name>.rst.
@@ -267,12 +356,12 @@ plot:
 # reuses another entry's value. Figures (config/sensitivity.yaml) and captions read them from here.
 # A check whose scenes this config lacks, or has too few points for, is skipped (listed, with why).
 paper_check:
-  kendall: {scenes: [thin_curves], paper: 130.0, tolerance: 0.02}             # pN
-  peak_no_reattachment: {scenes: [thin_curves], paper: 140.0, tolerance: 0.05}  # pN
-  mesh_refinement: {scenes: [mesh_refinement], paper: "a percent or two", tolerance: 0.03}
-  exceeds_kendall: {scenes: [thin_kon], paper: 2.0, kon_dv: 0.6, tolerance: 0.0}   # F_s / F_0T - 1 > 2
-  saturation_thin: {kind: saturation, scenes: [thin_kon], paper: "grows, saturates", tolerance: 0.25}
-  saturation_thick: {kind: saturation, scenes: [thick_kon], paper: "grows, saturates", tolerance: 0.25}
+  # The context table (results/paper_context.csv|md): the window rule's slopes, which the figures draw,
+  # and the rows that read them another way. The paper's statements themselves, each with a rule that
+  # can fail, are the claims ledger (config/claims.yaml -> results/paper_check.csv|md): the checks that
+  # stood here before (the inputs' Kendall force, the peak without re-attachment, mesh refinement,
+  # F_s over Kendall, saturation, 1 / slope as the front size, velocity, defects, fronts against L) are
+  # entries there, with rules that a contrary run fails.
   # The window rule (docs/model.md): the slope of F_S / F_0T against L / d is fitted over the
   # scene's sizes from `window_d[0]` to `window_d[1]` (L / d, inclusive): from the smallest size run
   # up to the largest L the paper names for that strip (thin 300 d: Fig. 3a-c, ED Figs. 4a and 5;
@@ -281,13 +370,6 @@ paper_check:
                paper: 0.0073, tolerance: 0.3}
   slope_thick: {kind: slope, scenes: [thick_L], optional_scenes: [thick_L_long], window_d: [100, 500],
                 paper: 0.0037, tolerance: 0.3}
-  # The paper's front sizes are 1 / slope: these follow from the slopes above (same fit, same
-  # window), they are not independent checks (docs/findings.md's tally says so).
-  front_size_thin: {kind: front_size, slope_from: slope_thin, paper: 137.0, tolerance: 0.5}     # d
-  front_size_thick: {kind: front_size, slope_from: slope_thick, paper: 270.0, tolerance: 0.5}   # d
-  velocity: {scenes: [velocity], paper: "< 0 (slower is higher)", tolerance: 0.0}
-  defects: {scenes: [defects_thin, defects_thick], paper: "<= 0", tolerance: 1.0e-6}
-  fronts_grow_with_L: {scenes: [thin_profiles_L], paper: "> 0", tolerance: 0.0}
   # Context rows (holds = "context", not stated numbers): the slope of the mean largest Phase-4 peak
   # F_s against L, the paper's slope under that other reading of "the average of the peak forces";
   context_slope_F_s_thin: {kind: slope_largest_peak, slope_from: slope_thin, paper_from: slope_thin,
@@ -305,10 +387,9 @@ paper_check:
   context_slope_local_thick: {kind: slope_local, slope_from: slope_thick, window_d: [null, null],
                               paper_from: slope_thick, tolerance: 0.3}
   # and the single static front without re-attachment (Extended Data Figs. 1 and 2), measured.
-  context_front_static_thin: {kind: front_size_static, scenes: [thin_curves], paper_from: front_size_thin,
-                              tolerance: 0.5}
-  context_front_static_thick: {kind: front_size_static, scenes: [thick_curves], paper_from: front_size_thick,
-                               tolerance: 0.5}
+  # (the paper's front sizes, 1 / its slopes, in d)
+  context_front_static_thin: {kind: front_size_static, scenes: [thin_curves], paper: 137.0, tolerance: 0.5}
+  context_front_static_thick: {kind: front_size_static, scenes: [thick_curves], paper: 270.0, tolerance: 0.5}
 
 # Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
 # workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;
