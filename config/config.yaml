@@ -175,7 +175,7 @@ scenes:
     u_max: 1.0
     record: {profiles_at: [0.6, 0.8, 1.0]}
   # The claims ledger's scenes (config/claims.yaml): data its rules read that the figures' scenes lack,
-  # the cheapest by the cost model (frontpile.operators.solver: predicted trajectory seconds in the
+  # the cheapest by the cost model (frontpile.operators.cost_model: predicted trajectory seconds in the
   # comments' order of magnitude, every geometry one the scenes above build already).
   thin_fronts_L:
     description: "claims: Fig. 2's profiles over 20 trajectories (intervals of the fronts rows)"

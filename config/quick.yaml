@@ -85,6 +85,49 @@ scenes:
     u_max: 0.6
   bell_profiles:
     grid: {L: [1500]}
+  # the claims ledger's scenes, small: every rule that reads them runs, on too little data to decide
+  thin_fronts_L:
+    grid: {L: [1500, 3000], k_on0: [3]}
+    trajectories: 2
+    batch_size: 2
+  thick_fronts_L:
+    grid: {L: [1000, 1500], k_on0: [3]}
+    trajectories: 2
+    batch_size: 2
+  static_long_thin:
+    grid: {L: [1500]}
+  static_long_thick:
+    grid: {L: [1500]}
+  thin_profiles_150:
+    trajectories: 2
+    batch_size: 2
+  defects_thin_profiles:
+    params: {L: 1500, H: 100, k_on0: 0}
+    points:
+      - {defect_fraction: 0.1, defect_seed: 1}
+  defects_thick_profiles:
+    params: {L: 1500, H: 1000, k_on0: 0}
+    points:
+      - {defect_fraction: 0.1, defect_seed: 1}
+  defects_kon_thin:
+    params: {L: 1500, H: 100, k_on0: 3}
+    points:
+      - {defect_fraction: 0}
+      - {defect_fraction: 0.1, defect_seed: 1}
+    trajectories: 2
+    batch_size: 2
+  velocity_equiv:
+    grid: {V: [30]}
+    trajectories: 4
+    batch_size: 4
+  velocity_profiles:
+    grid: {V: [50]}
+    trajectories: 2
+    batch_size: 2
+  bell_profiles_more:
+    grid: {L: [1500]}
+    trajectories: 2
+    batch_size: 2
 
 figures:
   fig2:
