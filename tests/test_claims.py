@@ -12,7 +12,7 @@ from frontpile.checks import claims, ledger
 from frontpile.checks.claims import Measure, decide
 from frontpile.checks.tables import Tables
 
-claims.load_kinds()
+ledger.load_kinds()
 RULES = claims.RULES
 F0T = 130.0
 BASE = {"H": 100.0, "d": 10.0, "E": 5.0, "k": 0.3, "f_b": 10.0, "k_on0": 3.0, "k_off0": 1.0, "V": 50.0,

@@ -510,7 +510,8 @@ def _prose_with_code(text: str) -> str:
 
 
 #: a rule's directives, which the pages name like keys (`benchmark:`)
-_SNAKEMAKE_DIRECTIVES = {"input", "output", "params", "resources", "group", "script", "log", "benchmark", "threads"}
+_SNAKEMAKE_DIRECTIVES = {"input", "output", "params", "resources", "group", "script", "shell", "run", "log", "benchmark",
+                         "threads"}
 
 
 def test_every_config_key_a_page_names_exists():

@@ -7,14 +7,14 @@ this config lacks the entry's scenes. A rule that crashes fails the job.
 
 import pandas as pd
 
-from frontpile.checks import claims, ledger
+from frontpile.checks import ledger
 from frontpile.checks.tables import Tables
 from frontpile.io import job_logging
 from frontpile.io import write_text_atomic as write_text
 
 log = job_logging(snakemake)  # noqa: F821
 par, out = snakemake.params, snakemake.output  # noqa: F821
-claims.load_kinds()
+ledger.load_kinds()
 entries = ledger.load_registry(snakemake.input.registry)  # noqa: F821
 a = par.analysis
 tables = Tables(par.results, par.scenes, a["confidence_level"], a["n_resamples"], a["bootstrap_seed"])

@@ -196,22 +196,35 @@ min_separation, ends_detached, max_gap, envelope, tail_gap, edge_springs
             while m >= 0 and not _is_tip(m, s):
                 run.append(m)
                 m = _neighbour(m, -s, tail_gap)
-            if not run:
-                continue
-            loads = g[run]
-            below = np.flatnonzero(loads < tail_level)
-            n_tail = int(below[0]) if below.size else len(run)
-            if n_tail < min_springs or loads.min() > g[i] - drop:
-                continue
-            running_min = np.minimum.accumulate(np.concatenate([[g[i]], loads]))[:-1]
-            stop = np.flatnonzero((loads < extent_level) | (loads > running_min + rise))
-            n_ext = int(stop[0]) if stop.size else len(run)
-            members = [i] + run[:n_ext]
-            fronts.append({"i_tip": int(i), "x_tip": x[i], "f_tip": g[i], "direction": s, "n_tail": n_tail,
-                           "i_first": int(min(members)), "i_last": int(max(members))})
+            front = _front_of(i, s, run, x, g, drop, tail_level, extent_level, rise, min_springs) if run else None
+            if front is not None:
+                fronts.append(front)
     fronts.sort(key=lambda r: r["x_tip"])
     if min_separation > 0:
         fronts = _merge_close(fronts, min_separation)
+    return _front_table(fronts, x, att, load)
+
+
+def _front_of(i, s, run, x, g, drop, tail_level, extent_level, rise, min_springs) -> dict | None:
+    """The front whose tip is spring i (detached side s) and whose tail is ``run`` (the springs behind
+    the tip, nearest first), with its extent (module docstring); None where the tail is too short or
+    does not decay (rule (d))."""
+    loads = g[run]
+    below = np.flatnonzero(loads < tail_level)
+    n_tail = int(below[0]) if below.size else len(run)
+    if n_tail < min_springs or loads.min() > g[i] - drop:
+        return None
+    running_min = np.minimum.accumulate(np.concatenate([[g[i]], loads]))[:-1]
+    stop = np.flatnonzero((loads < extent_level) | (loads > running_min + rise))
+    n_ext = int(stop[0]) if stop.size else len(run)
+    members = [i] + run[:n_ext]
+    return {"i_tip": int(i), "x_tip": x[i], "f_tip": g[i], "direction": s, "n_tail": n_tail,
+            "i_first": int(min(members)), "i_last": int(max(members))}
+
+
+def _front_table(fronts: list, x, att, load) -> pd.DataFrame:
+    """The fronts found as the table :func:`find_fronts` returns (its extent's positions, length,
+    springs and summed load added)."""
     if not fronts:
         return _empty_fronts()
     out = pd.DataFrame(fronts)

@@ -188,10 +188,3 @@ def rule(kind: str):
         RULES[kind] = fn
         return fn
     return deco
-
-
-def load_kinds() -> dict[str, Callable]:
-    """Import the modules that register the rules (kept out of import time: the plan imports checks)."""
-    from . import kinds_curves, kinds_fronts, kinds_points  # noqa: F401
-
-    return RULES

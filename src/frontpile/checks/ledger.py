@@ -20,7 +20,15 @@ import pandas as pd
 from .claims import RULE_KINDS, RULES, VERDICTS, NotRun, decide
 from .tables import Tables
 
-__all__ = ["COLUMNS", "KINDS", "CLASSES", "load_registry", "scenes_of", "evaluate", "tally", "to_markdown"]
+
+def load_kinds() -> dict:
+    """Import the modules that register the rules into :data:`frontpile.checks.claims.RULES` (kept out
+    of import time: the plan imports checks); the rule kinds import :mod:`.claims`, never this module."""
+    from . import kinds_curves, kinds_fronts, kinds_points  # noqa: F401
+
+    return RULES
+
+__all__ = ["COLUMNS", "KINDS", "CLASSES", "load_kinds", "load_registry", "scenes_of", "evaluate", "tally", "to_markdown"]
 
 COLUMNS = ("id", "kind", "class", "where", "quote", "rule", "quantity", "value", "lo", "hi", "test", "threshold",
            "verdict", "verdict_half", "verdict_double", "visible", "data", "repeats", "note")
