@@ -103,9 +103,9 @@ OVERLAYS_OF = $(PY) -m frontpile.overlays --outdir $(RESULTS)
 # $(call on_tree,[--add FILE ...],[--base FILE]): Snakemake, then the report, on RESULTS with its overlays
 define on_tree
 	@args="$$($(OVERLAYS_OF) $(1))" || exit 2; \
-	echo "$(SNAKEMAKE) --profile profiles/default $$args"; \
-	$(SNAKEMAKE) --profile profiles/default $$args && \
-	$(SNAKEMAKE) --profile profiles/default $$args --report $(RESULTS)/report.html
+	echo "$(SNAKEMAKE) --profile profiles/local $$args"; \
+	$(SNAKEMAKE) --profile profiles/local $$args && \
+	$(SNAKEMAKE) --profile profiles/local $$args --report $(RESULTS)/report.html
 endef
 
 paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html (with the tree's overlays)
@@ -116,7 +116,7 @@ quick: $(STAMP)  ## quick scene set (minutes on 2 cores) -> results/quick/, repo
 	$(call on_tree,--base config/quick.yaml)
 
 bench: $(STAMP)  ## speed against error (tens of minutes on 2 cores) -> results/bench/ (tables, figures, bench.md)
-	$(SNAKEMAKE) --profile profiles/default bench
+	$(SNAKEMAKE) --profile profiles/local bench
 
 sensitivity: $(STAMP)  ## after `paper`: the F_S(L) slope under the other dU choices and a longer window -> results/figures/sensitivity.*
 	$(call on_tree,--add config/sensitivity.yaml)
@@ -138,8 +138,8 @@ drop-overlay: $(STAMP)  ## forget an overlay of RESULTS: make drop-overlay OVERL
 study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon.yaml -> results/studies/<name>/ (+ report.html)
 	@test -n "$(STUDY)" || { echo "make study: name the study file, e.g. make study STUDY=config/studies/e_kon.yaml" >&2; exit 2; }
 	@$(PY) -m frontpile.study $(STUDY) >/dev/null
-	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY)
-	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/default --config study=$(STUDY) \
+	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/local --config study=$(STUDY)
+	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/local --config study=$(STUDY) \
 		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
 
 stale: $(STAMP)  ## list files under RESULTS/data and RESULTS/operators that the config and the tree's overlays no longer produce

@@ -1,9 +1,9 @@
 # frontpile: the Snakemake workflow that regenerates every figure and number of the paper.
 #
-#   snakemake --profile profiles/default                      # the full reproduction (`make paper`)
-#   snakemake --profile profiles/default --configfile config/quick.yaml    # minutes (`make quick`)
+#   snakemake --profile profiles/local                      # the full reproduction (`make paper`)
+#   snakemake --profile profiles/local --configfile config/quick.yaml    # minutes (`make quick`)
 #   snakemake --report results/report.html                    # browsable figures + paper check
-#   snakemake --profile profiles/default bench                # speed against error -> results/bench/
+#   snakemake --profile profiles/local bench                # speed against error -> results/bench/
 #
 # Table of contents only: the rules live in workflow/rules/, the scripts in workflow/scripts/.
 

@@ -2,8 +2,8 @@
 
 The Snakemake target runs each part as one job (workflow/rules/bench.smk, config ``bench:``):
 
-    snakemake --profile profiles/default bench          # full (~22 min on 2 cores)
-    snakemake --profile profiles/default bench --configfile config/bench_quick.yaml   # smoke run
+    snakemake --profile profiles/local bench          # full (~22 min on 2 cores)
+    snakemake --profile profiles/local bench --configfile config/bench_quick.yaml   # smoke run
 
 Parts (each one job on one core; the time-step and engine parts interleave their schemes seed by
 seed, so that load changes hit all alike; costs are CPU seconds, :func:`benchlib.timed`):

@@ -1,6 +1,6 @@
 # Smoke run of the speed-against-error bench: tiny strips, a few seeds, every part, table and figure
 # (about half a minute on 2 cores; the numbers mean nothing). Overlaid on config/config.yaml:
-#   snakemake --profile profiles/default bench --configfile config/bench_quick.yaml
+#   snakemake --profile profiles/local bench --configfile config/bench_quick.yaml
 # Outputs go to results/bench_quick/, so a smoke run never disturbs the full bench's results/bench/.
 bench:
   outdir: results/bench_quick

@@ -310,7 +310,7 @@ paper_check:
   context_front_static_thick: {kind: front_size_static, scenes: [thick_curves], paper_from: front_size_thick,
                                tolerance: 0.5}
 
-# Speed against error (`snakemake --profile profiles/default bench`; never part of `all`):
+# Speed against error (`snakemake --profile profiles/local bench`; never part of `all`):
 # workflow/rules/bench.smk, measuring code in benchmarks/. Every part is one job on one core;
 # within a part the compared schemes run interleaved. Points are on top of `model` above.
 bench:

@@ -2,7 +2,7 @@
 # (thin_L_long, thick_L_long: 100 trajectories each, as every F_S point) and thin strips out to
 # L = 5000 d, k_on0 d/V = 0.6, u up to L as in the thin_L scenes. An opt-in overlay, not part of
 # `make paper`; after `make paper`, into the same results/ tree:
-#   snakemake --profile profiles/default --configfile config/extended.yaml        (make extended)
+#   snakemake --profile profiles/local --configfile config/extended.yaml        (make extended)
 # The paper run's figure size_law (config/config.yaml) and the widest-window context rows of the
 # paper check read these scenes whenever they exist; fig1, fig3 and the checks need none of them.
 # It adds the scenes thin_L_long, thick_L_long (L = 1000 d), thin_L_extended (L = 1000, 2000, 3000,

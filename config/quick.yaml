@@ -2,7 +2,7 @@
 # interfaces (thick solids at L = 100-150 d so that their operators build in seconds). It runs in
 # about 2-3 minutes on 2 idle cores; the numbers it gives are not the paper's (too few L and
 # trajectories), so some paper checks fail by design.
-# Overlaid on config/config.yaml:  snakemake --profile profiles/default --configfile config/quick.yaml
+# Overlaid on config/config.yaml:  snakemake --profile profiles/local --configfile config/quick.yaml
 # Its outputs go to results/quick/, so it never disturbs a full reproduction in results/.
 outdir: results/quick
 

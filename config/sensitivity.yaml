@@ -1,6 +1,6 @@
 # The F_S(L) slope against the modelling choices docs/model.md leaves open (an opt-in study, not part of
 # `make paper`). Overlaid on config/config.yaml, into the same results/ tree, after `make paper`:
-#   snakemake --profile profiles/default --configfile config/sensitivity.yaml     (make sensitivity)
+#   snakemake --profile profiles/local --configfile config/sensitivity.yaml     (make sensitivity)
 # It adds three scenes at the paper's k_on0 d/V = 0.6 and L = 150-1000 d, and the figure
 # results/figures/sensitivity.{png,pdf,csv} that sets their slopes beside the paper run's:
 #   - thin_L_dU, thick_L_dU: the two other attachment energies of docs/model.md (dU = relaxed: the energy

@@ -1,7 +1,7 @@
 """Fixtures shared by several test files.
 
 ``quick_local_run``: one real local run of the quick scene set (config/quick.yaml, the repository's
-Snakefile, profiles/default, 2 cores) in a temporary working directory holding a copy of config/.
+Snakefile, profiles/local, 2 cores) in a temporary working directory holding a copy of config/.
 It is session-scoped because it takes minutes: tests/test_workflow_e2e.py checks its outputs and
 incremental re-runs, and tests/slurm/test_slurm.py compares a SLURM run of the same set with it.
 Tests must not change anything under its results/.
@@ -58,7 +58,7 @@ def quick_local_run(tmp_path_factory) -> QuickRun:
     work = tmp_path_factory.mktemp("quick")
     shutil.copytree(ROOT / "config", work / "config")
     cmd = [snakemake_exe(), "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
-           "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", "--configfile", "config/quick.yaml"]
+           "--profile", str(ROOT / "profiles" / "local"), "--cores", "2", "--configfile", "config/quick.yaml"]
     t0 = time.perf_counter()
     res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=QUICK_TIMEOUT_S)
     elapsed = time.perf_counter() - t0

@@ -150,9 +150,24 @@ def test_output_directory_that_is_a_file_is_rejected(fake_sim, capsys, tmp_path)
     assert "--out" in one_error_line(capsys.readouterr().err)
 
 
-def test_no_command_is_a_usage_error(capsys):
+def test_no_command_prints_the_help_with_the_usage_status(capsys):
     assert cli.main([]) == 2
-    assert "simulate" in one_error_line(capsys.readouterr().err)
+    out, err = capsys.readouterr()
+    assert out.startswith("usage: frontpile") and "simulate one trajectory" in out and err == ""
+
+
+@pytest.mark.parametrize("module", ["frontpile", "frontpile.cli"])
+def test_python_m_runs_the_command_line(module):
+    """`python -m frontpile` and `python -m frontpile.cli` are the console script."""
+    res = subprocess.run([sys.executable, "-m", module, "params"], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.splitlines()[0].split()[:3] == ["name", "default", "unit"]
+    bare = subprocess.run([sys.executable, "-m", module], capture_output=True, text=True, timeout=120)
+    assert bare.returncode == 2 and bare.stdout.startswith("usage: frontpile"), bare.stderr
+    run = subprocess.run([sys.executable, "-m", module, "simulate", "--set", "L=100", "--set", "H=20",
+                          "--u-max", "20", "--json"], capture_output=True, text=True, timeout=900)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["u_end_nm"] == 20.0
 
 
 def test_help_exits_0(capsys):

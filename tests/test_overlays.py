@@ -63,7 +63,7 @@ def test_a_missing_overlay_is_one_line_naming_it(tmp_path, capsys):
 def _snakemake(work, *args, timeout=600):
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
-           "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", *args]
+           "--profile", str(ROOT / "profiles" / "local"), "--cores", "2", *args]
     return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout)
 
 

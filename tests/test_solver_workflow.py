@@ -96,6 +96,7 @@ def test_point_ids_seeds_and_params_do_not_depend_on_the_solver():
                    (q.point, q.swept, q.params, q.canon, q.n_traj, q.batches), (s, key)
             assert p.geometry.removesuffix("_solver~banded") == q.geometry
     assert {p.solver for p in plans["banded"].points.values()} == {"banded"}
+    assert ref.scenes["b"] == ["k_on0~1_V~50", "k_on0~3_V~20"]  # points alone: exactly the two listed
 
 
 # ------------------------------------------------------------------------------ memory
@@ -184,7 +185,7 @@ def tiny_run(tmp_path_factory):
                for t in ("trajectories", "stats") for s in ("tiny_dense", "tiny_banded")]
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
-           "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", "--configfile", "config/config.yaml",
+           "--profile", str(ROOT / "profiles" / "local"), "--cores", "2", "--configfile", "config/config.yaml",
            "solver.yaml", "--", *targets]
     res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, (res.stdout + res.stderr)[-6000:]

@@ -111,6 +111,19 @@ def test_points_geometries_and_batches_are_the_paper_planners(tmp_path):
     assert study.point("k_on0~0_E~5_H~100").n_traj == 1  # deterministic: one trajectory
 
 
+@pytest.mark.parametrize("varied, n", [
+    ({"points": [{"k_on0": 1}, {"E": 10}]}, 2),  # points alone: those two, not the defaults besides
+    ({"grid": {"k_on0": [1, 3], "E": [5, 10]}}, 4),
+    ({"grid": {"k_on0": [1, 3]}, "points": [{"k_on0": 1, "E": 10}, {"k_on0": 3}]}, 3),
+])
+def test_a_study_plans_exactly_its_grid_product_and_its_points(tmp_path, varied, n):
+    study = load_study(write_study(tmp_path, {"name": "s", "params": {"L": 1500, "H": 100}, **varied}),
+                       MODEL, SCHEMAS)
+    assert len(study.points) == n, [p.point for p in study.points]
+    if "grid" not in varied:
+        assert "k_on0~3_E~5" not in [p.point for p in study.points]  # the study's params alone
+
+
 def synthetic_summary(varied: dict):
     """A summary table over the product of ``varied`` with made-up statistics (some NaN)."""
     import itertools
@@ -158,7 +171,7 @@ def test_summary_table_names_a_missing_statistic():
 def snakemake(work, study, *args, timeout=TIMEOUT_S):
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
-           str(work), "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", "--config", f"study={study}",
+           str(work), "--profile", str(ROOT / "profiles" / "local"), "--cores", "2", "--config", f"study={study}",
            *args]
     return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=timeout)
 
@@ -207,7 +220,7 @@ def test_bad_study_starts_no_job(fresh_work):
 
 
 def test_slurm_profile_plans_the_study_alone(fresh_work):
-    """`--profile profiles/slurm --workflow-profile none`, as the paper (dry run: nothing is submitted)."""
+    """`--profile profiles/slurm` alone, as the paper (dry run: nothing is submitted)."""
     import snakemake_executor_plugin_slurm  # noqa: F401  (locked: requirements/lock.in)
 
     from frontpile.operators.solver import RUNTIME_FLOOR_MIN
@@ -216,7 +229,7 @@ def test_slurm_profile_plans_the_study_alone(fresh_work):
 
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(ROOT / "workflow" / "study.smk"), "--directory",
-           str(work), "--profile", str(ROOT / "profiles" / "slurm"), "--workflow-profile", "none", "--dry-run",
+           str(work), "--profile", str(ROOT / "profiles" / "slurm"), "--dry-run",
            "--config", "study=config/studies/tiny.yaml"]
     res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=TIMEOUT_S)
     assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
@@ -261,7 +274,7 @@ def test_the_paper_workflow_reuses_the_study_operator(tiny_run):
     (operator,) = (work / "results" / "operators").glob("*.npz")
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(work),
-           "--profile", str(ROOT / "profiles" / "default"), "--cores", "1", "--dry-run",
+           "--profile", str(ROOT / "profiles" / "local"), "--cores", "1", "--dry-run",
            "--configfile", "config/config.yaml", "geo.yaml", "--", str(operator.relative_to(work))]
     res = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=TIMEOUT_S)
     assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]

@@ -268,6 +268,21 @@ def test_explicit_points_and_unknown_scene():
         make_plan(validated(bad))
 
 
+@pytest.mark.parametrize("scene, ids", [
+    ({"params": {"L": 1500, "H": 100}, "points": [{"k_on0": 1}, {"E": 10}]}, ["k_on0~1_E~5", "k_on0~3_E~10"]),
+    ({"grid": {"k_on0": [1, 3], "V": [10, 20]}}, ["k_on0~1_V~10", "k_on0~1_V~20", "k_on0~3_V~10", "k_on0~3_V~20"]),
+    ({"grid": {"k_on0": [1, 3]}, "points": [{"k_on0": 0.5, "E": 10}, {"k_on0": 3}]},
+     ["k_on0~1_E~5", "k_on0~3_E~5", "k_on0~0.5_E~10"]),  # the grid's k_on0 = 3 given again: one point
+])
+def test_a_scene_plans_exactly_its_grid_product_and_its_points(scene, ids):
+    """Points alone plan those points (an empty grid adds no point of the scene's params alone); a
+    grid plans its product; both plan the product, then the points, a repeated point once."""
+    cfg = validated({"scenes": {"s": scene}, "figures": {"f": {"script": "x.py", "scenes": ["s"], "title": "t"}}})
+    plan = make_plan(cfg)
+    assert plan.scenes["s"] == ids
+    assert len(plan.points) == len(ids)
+
+
 def test_physically_invalid_point_is_named():
     cfg = merged(load(), {"scenes": {"thin_L": {"grid": {"L": [1500, 1505]}}}})
     with pytest.raises(ConfigError, match=r"scenes\.thin_L \(point L=1505\).*parameter L"):

@@ -43,7 +43,7 @@ FIGURES = registered_figures()
 def snakemake(workdir, *args, timeout=900):
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(ROOT / "Snakefile"), "--directory",
-           str(workdir), "--profile", str(ROOT / "profiles" / "default"), "--cores", "2", *args]
+           str(workdir), "--profile", str(ROOT / "profiles" / "local"), "--cores", "2", *args]
     return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
 
 

@@ -1,10 +1,10 @@
 # frontpile: one parametric study of your own (docs/study.md), on its own: no paper scene, figure
 # or check is planned.  From the repository's root:
 #
-#   snakemake -s workflow/study.smk --profile profiles/default --config study=config/studies/e_kon.yaml
-#   snakemake -s workflow/study.smk --profile profiles/default --config study=config/studies/e_kon.yaml \
+#   snakemake -s workflow/study.smk --profile profiles/local --config study=config/studies/e_kon.yaml
+#   snakemake -s workflow/study.smk --profile profiles/local --config study=config/studies/e_kon.yaml \
 #       --report results/studies/e_kon/report.html                        # (`make study` runs both)
-#   on SLURM:  --profile profiles/slurm --workflow-profile none           (as the paper, docs/cluster)
+#   on SLURM:  --profile profiles/slurm                                   (as the paper, docs/cluster)
 #
 # The study file sits on top of config/config.yaml (model defaults, engine, analysis, plot style).
 # It is validated while this file is parsed (frontpile.study.load_study: one line naming the

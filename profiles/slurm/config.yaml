@@ -1,12 +1,12 @@
 # Snakemake 9 profile for running frontpile's workflow on a SLURM cluster.
 #
-#   snakemake --profile profiles/slurm --workflow-profile none ...
+#   snakemake --profile profiles/slurm ...
 #                                (the plugin is in requirements/lock.txt: `make venv` installs it)
 #
-# `--workflow-profile none` matters: snakemake otherwise also applies profiles/default (the local
-# profile: a workflow's profiles/default is used implicitly and wins over --profile key by key),
-# and its `cores: all` would override `cores: 1` below; the workflow then stops with an error
-# before submitting anything (check_cluster_cores in workflow/rules/common.smk).
+# This profile is all a cluster run takes: the local settings (`cores: all` and the rest) are in
+# profiles/local, which the Makefile names, and the workflow has no profiles/default (the profile
+# snakemake applies implicitly to every run). A run of more than one core on SLURM stops with an
+# error before submitting anything (check_cluster_cores in workflow/rules/shared.smk).
 #
 # Keys are snakemake's command-line options without the leading "--"; anything given on the
 # command line overrides this file. Tested with snakemake 9.27.1 and
@@ -85,7 +85,7 @@ slurm-init-seconds-before-status-checks: 5
 keep-going: true
 # Print the log file of a failed job (the SLURM log of a failed submission is kept anyway).
 show-failed-logs: true
-# The greedy scheduler: cheap per scheduling round (as in profiles/default).
+# The greedy scheduler: cheap per scheduling round (as in profiles/local).
 scheduler: greedy
 # Cluster file systems can lag: wait this long for an output file to appear on the submit host.
 latency-wait: 60

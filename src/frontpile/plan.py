@@ -181,7 +181,9 @@ def _scene_points(name: str, scene: dict, model: dict) -> list[tuple[dict, dict]
     for key, values in grid.items():
         if not values:
             raise ConfigError(f"config: scenes.{name}.grid.{key}: empty grid (give at least one value)")
-    for combo in itertools.product(*(grid[k] for k in keys)):
+    # the product of an empty grid is one empty combination (the scene's params alone): a scene of
+    # explicit points alone plans those points only
+    for combo in itertools.product(*(grid[k] for k in keys)) if keys else ():
         out.append(dict(zip(keys, combo)))
     for i, pt in enumerate(scene.get("points") or []):
         if not pt:

@@ -1,8 +1,8 @@
 """The quick scene set on a real single-node SLURM.
 
 Starts the cluster with .ci/slurm/start.sh unless one is already up, runs the repository's
-Snakefile on config/quick.yaml with `--executor slurm --profile profiles/slurm
---workflow-profile none` (the README's command), with one
+Snakefile on config/quick.yaml with `--executor slurm --profile profiles/slurm` alone
+(docs/cluster.md's command: nothing else is applied implicitly), with one
 simulate job made to fail on its first attempt (config debug.fail_once, see
 workflow/rules/common.smk), and checks that
   * Snakemake reports that job's failure, retries it, and the run still ends with exit 0;
@@ -191,10 +191,6 @@ def test_quick_set_on_slurm_matches_local_and_retries(slurm_cluster, quick_local
         [
             "--executor", "slurm",
             "--profile", str(PROFILE),
-            # as the README says: without this, snakemake also applies profiles/default (the
-            # local profile, implicitly used as the workflow profile), whose cores: all the
-            # workflow refuses on SLURM (workflow/rules/common.smk, check_cluster_cores)
-            "--workflow-profile", "none",
             "--configfile", "config/quick.yaml", "fail_once.yaml",
             "--default-resources", *_default_resources(),
             # poll early: most jobs take seconds (the profile's 5 s suits a real cluster)

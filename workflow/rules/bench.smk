@@ -1,4 +1,4 @@
-# Speed against error: `snakemake --profile profiles/default bench`.
+# Speed against error: `snakemake --profile profiles/local bench`.
 # Never part of `all`. Four measuring jobs (one per part, each on one core; the time-step and
 # engine parts interleave their schemes seed by seed), then the figures and the Markdown report.
 # The measuring code lives in benchmarks/ (bench.py and the modules it names; BENCH_PARTS below

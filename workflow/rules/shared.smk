@@ -47,9 +47,9 @@ def operator_mem_mb(wildcards):
 # ------------------------------------------------------------ cluster runs: groups on one core
 # The SLURM plugin runs the jobs of a group one after another (profiles/slurm, `cores`), so a
 # group must be sized for one core: then it asks for 1 CPU and the sum of its jobs' runtimes.
-# `snakemake --profile profiles/slurm` also applies profiles/default (snakemake uses a workflow's
-# profiles/default implicitly, and it wins over --profile), whose `cores: all` would size groups
-# for all of this host's cores, with a --time too short for their jobs. Stop before submitting.
+# A run that takes the local profile's `cores: all` (profiles/local) or --cores N > 1 with the SLURM
+# executor would size groups for N cores, with a --time too short for their jobs. Stop before
+# submitting.
 def check_cluster_cores():
     plugin = workflow.executor_plugin
     name = getattr(plugin, "name", "") or ""
@@ -59,6 +59,6 @@ def check_cluster_cores():
         raise WorkflowError(
             f"--executor slurm with cores={cores}: the SLURM plugin runs a group's jobs one after "
             "another, so groups must be sized for one core. Run with "
-            "`--profile profiles/slurm --workflow-profile none` (profiles/default, the local "
-            "profile, sets cores: all and is applied implicitly) or pass --cores 1."
+            "`--profile profiles/slurm` alone (profiles/local, the local profile, sets cores: all) "
+            "or pass --cores 1."
         )

@@ -1,5 +1,7 @@
-# Default profile of frontpile's workflow: a local run on this machine.
-#   snakemake --profile profiles/default [--configfile config/quick.yaml]
+# Local profile of frontpile's workflow: a run on this machine. The Makefile names it
+# (`--profile profiles/local`); Snakemake never applies it by itself (the workflow has no
+# profiles/default, the one profile Snakemake would apply implicitly to every run).
+#   snakemake --profile profiles/local [--configfile config/quick.yaml]
 # Keys are snakemake's command-line options without the leading "--"; the command line wins.
 # Resources (memory, runtime) are set per rule in workflow/rules/, not here.
 
@@ -9,7 +11,7 @@ cores: all
 rerun-incomplete: true
 # Keep going with independent jobs when one fails; report all failures at the end.
 keep-going: true
-# Print each job's reason for running (so an incremental re-run shows why it runs).
+# Print the shell command of each job that runs one (snakemake's `--printshellcmds`).
 printshellcmds: true
 show-failed-logs: true
 # The greedy scheduler: cheap per scheduling round (the ILP one spends CPU on many small jobs).
