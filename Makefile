@@ -100,20 +100,29 @@ SNAKEMAKE := $(VENV)/bin/snakemake
 # each overlay target, frontpile.overlays), and every target below runs Snakemake with the config plus
 # all of them, in the order applied. `make drop-overlay OVERLAY=...` removes one from the tree.
 OVERLAYS_OF = $(PY) -m frontpile.overlays --outdir $(RESULTS)
-# $(call on_tree,[--add FILE ...],[--base FILE]): Snakemake, then the report, on RESULTS with its overlays
+# CONFIG: your own config file(s), on top of the tracked config and the tree's overlays, e.g.
+# `make paper CONFIG=my.yaml`. The workflow records it in the tree as an overlay once it has planned
+# the run (FRONTPILE_REGISTER, rules/common.smk), so later targets on the tree keep it. DRY=1: a dry
+# run (snakemake -n) shows what the change re-runs; nothing runs and nothing is recorded.
+CONFIG ?=
+DRY ?=
+# $(call on_tree,[--add FILE ...],[BASE FILE]): Snakemake, then the report, on RESULTS with its overlays.
+# The tree records its base config file (FRONTPILE_BASE, as the overlays), so `make stale`, `make prune`
+# and the overlay targets on it (RESULTS=results/quick) judge and run it against the config it was made with.
 define on_tree
-	@args="$$($(OVERLAYS_OF) $(1))" || exit 2; \
-	echo "$(SNAKEMAKE) --profile profiles/local $$args"; \
-	$(SNAKEMAKE) --profile profiles/local $$args && \
-	$(SNAKEMAKE) --profile profiles/local $$args --report $(RESULTS)/report.html
+	@args="$$($(OVERLAYS_OF) $(1) $(foreach f,$(2),--base $(f)) $(foreach f,$(CONFIG),--with $(f)))" || exit 2; \
+	echo "$(SNAKEMAKE) --profile profiles/local $$args$(if $(DRY), --dry-run)"; \
+	$(if $(DRY),$(SNAKEMAKE) --profile profiles/local $$args --dry-run,\
+	FRONTPILE_BASE="$(2)" FRONTPILE_REGISTER="$(CONFIG)" $(SNAKEMAKE) --profile profiles/local $$args && \
+	$(SNAKEMAKE) --profile profiles/local $$args --report $(RESULTS)/report.html)
 endef
 
-paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html (with the tree's overlays)
+paper: $(STAMP)  ## full reproduction: every figure and the paper check -> results/, report -> results/report.html (with the tree's overlays; CONFIG=my.yaml: yours on top; DRY=1: what would run)
 	$(call on_tree,)
 
 quick: RESULTS = results/quick
 quick: $(STAMP)  ## quick scene set (minutes on 2 cores) -> results/quick/, report -> results/quick/report.html
-	$(call on_tree,--base config/quick.yaml)
+	$(call on_tree,,config/quick.yaml)
 
 bench: $(STAMP)  ## speed against error (tens of minutes on 2 cores) -> results/bench/ (tables, figures, bench.md)
 	$(SNAKEMAKE) --profile profiles/local bench
@@ -142,7 +151,7 @@ study: $(STAMP)  ## your own sweep, alone: make study STUDY=config/studies/e_kon
 	$(SNAKEMAKE) -s workflow/study.smk --profile profiles/local --config study=$(STUDY) \
 		--report $$($(PY) -m frontpile.study $(STUDY))/report.html
 
-stale: $(STAMP)  ## list files under RESULTS/data and RESULTS/operators that the config and the tree's overlays no longer produce
+stale: $(STAMP)  ## list files under RESULTS/data and RESULTS/operators that the tree's config (its recorded base, e.g. RESULTS=results/quick) and overlays no longer produce
 	$(PY) workflow/stale.py --outdir $(RESULTS)
 
 prune: $(STAMP)  ## move those files to RESULTS/stale/<UTC time>/ (nothing is deleted)

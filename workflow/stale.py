@@ -10,11 +10,14 @@ deleted) to ``<outdir>/stale/<UTC time>/``, keeping their paths.
 
     python workflow/stale.py                       # list: config/config.yaml + the tree's overlays
     python workflow/stale.py --move                # move them aside
-    python workflow/stale.py --outdir results/quick -- --configfile config/quick.yaml
+    python workflow/stale.py --outdir results/quick   # the quick tree, by the base it recorded
 
-The config is the Snakefile's plus the overlays the results tree was run with (``<outdir>/overlays.txt``,
-:mod:`frontpile.overlays`), appended to any ``--configfile`` list given, so an overlay's outputs are
-not stale while the tree holds it.  Everything after ``--`` goes to Snakemake (config files,
+The config is the Snakefile's plus the base config files and overlays the results tree was run with
+(``<outdir>/overlays.txt``, :mod:`frontpile.overlays`; ``make quick`` records ``config/quick.yaml``),
+appended to any ``--configfile`` list given, so an overlay's outputs are not stale while the tree
+holds it.  A config whose ``outdir`` is not the tree judged (a tree that recorded no base, judged
+against the paper's config) stops with one line before anything is listed or moved.
+Everything after ``--`` goes to Snakemake (config files,
 ``--directory``, ``--snakefile``); the paths printed are relative to the workflow's working directory.
 """
 
@@ -39,10 +42,36 @@ def workdir(smk_args: list[str]) -> Path:
     return Path(smk_args[smk_args.index("--directory") + 1]) if "--directory" in smk_args else ROOT
 
 
+def config_outdir(smk_args: list[str]) -> str:
+    """The ``outdir`` the Snakefile's config plus the ``--configfile`` list of ``smk_args`` give."""
+    import yaml
+
+    base = workdir(smk_args)
+    files = ["config/config.yaml"]
+    names = ("--configfile", "--configfiles")
+    for i, a in enumerate(smk_args):
+        if a in names:
+            j = i + 1
+            while j < len(smk_args) and not smk_args[j].startswith("-"):
+                files.append(smk_args[j])
+                j += 1
+    out = "results"
+    for f in files:
+        path = Path(f) if Path(f).is_absolute() else base / f
+        data = yaml.safe_load(path.read_text()) if path.is_file() else None
+        if isinstance(data, dict) and data.get("outdir"):
+            out = str(data["outdir"])
+    return out.rstrip("/")
+
+
 def stale_files(outdir: str, smk_args: list[str]) -> list[str]:
     from frontpile.overlays import merge_args
 
     smk_args = merge_args(smk_args, outdir, workdir(smk_args))
+    judged = config_outdir(smk_args)
+    if judged != outdir.rstrip("/"):
+        raise SystemExit(f"stale: error: the config given writes to {judged}/, not to the tree {outdir}/: "
+                         f"name its config (-- --configfile FILE) or let its target record it (make quick)")
     cmd = [snakemake_exe(), "--list-untracked", "--quiet", "all", *smk_args]
     if "--snakefile" not in smk_args and "-s" not in smk_args:
         cmd += ["--snakefile", str(ROOT / "Snakefile")]

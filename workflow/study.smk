@@ -14,6 +14,7 @@ import sys
 import types
 from pathlib import Path
 
+from frontpile import budget
 from frontpile.batch import TABLES
 from frontpile.io import provenance
 from frontpile.plan import runtime_minutes, simulate_memory_mb
@@ -32,7 +33,9 @@ if not config.get("study"):
 try:
     STUDY = load_study(config["study"], config.get("model") or {}, Path(workflow.basedir) / "schemas",
                        config.get("engine", "exact"), config.get("solver", "auto"))
-except StudyError as e:  # one line, and no job starts
+    # a point no job may have (memory per job, core-hours: config `limits`, frontpile.budget)
+    budget.check_points(STUDY.points, config.get("limits"), lambda pt: f"{config['study']}: point {pt.point}")
+except (StudyError, budget.SizeError) as e:  # one line, and no job starts
     sys.stderr.write(f"{e}\n")
     sys.exit(1)
 
@@ -166,6 +169,28 @@ rule study_figure:
         "scripts/study/figure.py"
 
 
-# On a cluster, as the paper's workflow: groups sized for one core (rules/shared.smk).
+def job_price(job):
+    """Cost-model seconds of one job of the study (frontpile.budget.job_seconds)."""
+    wc = job.wildcards
+    if job.rule.name == "study_simulate":
+        return budget.job_seconds("simulate", STUDY.point(wc.point), wc.trajs)
+    if job.rule.name == "operator":
+        return budget.job_seconds("operator", geometry=STUDY.geometries[wc.geometry])
+    return budget.job_seconds(job.rule.name)
+
+
+CLOCK = {}  # the run's start (frontpile.budget.announce), for the line at its end
+
+
+# On a cluster, as the paper's workflow: groups sized for one core (rules/shared.smk); then the estimate.
 onstart:
     check_cluster_cores()
+    CLOCK.update(budget.announce(workflow, job_price))
+
+
+onsuccess:
+    budget.took(CLOCK, True)
+
+
+onerror:
+    budget.took(CLOCK, False)

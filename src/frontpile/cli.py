@@ -158,6 +158,18 @@ def _output_path(option: str, text: str | None, suffixes: tuple[str, ...]) -> Pa
     return path
 
 
+def _refuse_size(params: Params, engine: str, solver: str, u_max: float | None) -> None:
+    """A run whose predicted memory exceeds this machine's (frontpile.budget) is refused, naming the
+    parameter that makes it large (L, H or refine) and the figure."""
+    from .budget import size_refusal
+    from .operators.solver import choose_solver
+
+    store = choose_solver(params, engine, solver, u_max=u_max, cached=False) if engine == "exact" else "dense"
+    why = size_refusal(params, store, "simulate", hours=False)
+    if why:
+        raise UsageError(why.removeprefix("simulate: "))
+
+
 def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
     """Check every input of ``simulate`` before any work; raise ParameterError/UsageError naming it."""
     overrides: dict[str, str] = {}
@@ -174,6 +186,7 @@ def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
         from .operators.solver import choose_solver
 
         choose_solver(params, args.engine, "banded")  # refuses, naming the culprit, before any work
+    _refuse_size(params, args.engine, args.solver, u_max)
     return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), args.solver)
 
 

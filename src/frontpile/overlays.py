@@ -10,11 +10,18 @@ base config plus all of them, so their points stay planned, counted and out of t
     python -m frontpile.overlays --add config/sensitivity.yaml     # register it, then the same
     python -m frontpile.overlays --drop config/sensitivity.yaml    # forget it (its files stay)
     python -m frontpile.overlays --outdir results/quick --base config/quick.yaml --list
+    python -m frontpile.overlays --with my.yaml                    # my.yaml last, not registered (a preview)
+
+A tree also remembers its *base* config files (``--base``: ``make quick`` gives ``config/quick.yaml``;
+recorded here for a tree that exists, else by the workflow once it has planned the run), as
+``base: FILE`` lines of the same registry, so a later call on that tree without ``--base`` (``make
+stale``, ``make prune``, an overlay target, ``workflow/stale.py``) judges and runs it against the
+config it was made with; a ``--base`` that differs from the recorded one replaces it.
 
 The printed arguments are one ``--configfile`` list (Snakemake keeps only the last ``--configfile``
-option given): the ``--base`` files, then the overlays.  Nothing is printed when there is neither.
-The registry is rewritten atomically.  An overlay file that does not exist is a one-line error,
-naming it, before anything is written.
+option given): the base files, then the overlays, then any ``--with`` files.  Nothing is printed
+when there is none.  The registry is rewritten atomically.  An overlay file that does not exist is
+a one-line error, naming it, before anything is written.
 """
 
 from __future__ import annotations
@@ -24,11 +31,13 @@ import os
 import sys
 from pathlib import Path
 
-__all__ = ["REGISTRY", "OverlayError", "registry_path", "read", "add", "drop", "configfiles",
-           "snakemake_args", "merge_args", "main"]
+__all__ = ["REGISTRY", "OverlayError", "registry_path", "read", "recorded_bases", "set_bases", "add", "drop",
+           "configfiles", "snakemake_args", "merge_args", "main"]
 
 #: the registry's file name under the results tree
 REGISTRY = "overlays.txt"
+#: prefix of a registry line naming a base config file of the tree
+BASE = "base:"
 PROG = "overlays"
 
 
@@ -45,17 +54,30 @@ def _norm(path: str | Path) -> str:
     return os.path.normpath(str(path))
 
 
+def _lines(outdir: str | Path, base: str | Path | None) -> tuple[list[str], list[str]]:
+    """(base files, overlays) of the registry, each in order and once."""
+    reg = registry_path(outdir, base)
+    bases_, entries = [], []
+    if reg.is_file():
+        for line in reg.read_text(encoding="utf-8").splitlines():
+            line = line.split("#", 1)[0].strip()
+            into = bases_ if line.startswith(BASE) else entries
+            line = line.removeprefix(BASE).strip()
+            if line and line not in into:
+                into.append(line)
+    return bases_, entries
+
+
+def recorded_bases(outdir: str | Path, base: str | Path | None = None) -> list[str]:
+    """The base config files the tree was made with (``--base``), [] if none was recorded."""
+    return _lines(outdir, base)[0]
+
+
 def read(outdir: str | Path, base: str | Path | None = None, check: bool = True) -> list[str]:
     """The overlays of the tree, in the order applied ([] for a tree without a registry).  With
     ``check``, an entry whose file is gone raises :class:`OverlayError` naming it."""
     reg = registry_path(outdir, base)
-    if not reg.is_file():
-        return []
-    entries = []
-    for line in reg.read_text(encoding="utf-8").splitlines():
-        line = line.split("#", 1)[0].strip()
-        if line and line not in entries:
-            entries.append(line)
+    entries = _lines(outdir, base)[1]
     if check:
         for e in entries:
             if not (Path(base or ".") / e).is_file():
@@ -64,12 +86,13 @@ def read(outdir: str | Path, base: str | Path | None = None, check: bool = True)
     return entries
 
 
-def _write(outdir: str | Path, base: str | Path | None, entries: list[str]) -> None:
+def _write(outdir: str | Path, base: str | Path | None, entries: list[str], bases_: list[str] | None = None) -> None:
     reg = registry_path(outdir, base)
     reg.parent.mkdir(parents=True, exist_ok=True)
+    bases_ = _lines(outdir, base)[0] if bases_ is None else bases_
     tmp = reg.with_name(f".{reg.name}.{os.getpid()}.tmp")
     text = ("# overlays run into this results tree, in the order applied (frontpile.overlays)\n"
-            + "".join(f"{e}\n" for e in entries))
+            + "".join(f"{BASE} {b}\n" for b in bases_) + "".join(f"{e}\n" for e in entries))
     try:
         tmp.write_text(text, encoding="utf-8")
         os.replace(tmp, reg)
@@ -90,6 +113,14 @@ def add(outdir: str | Path, overlays, base: str | Path | None = None) -> list[st
     return new
 
 
+def set_bases(outdir: str | Path, files, base: str | Path | None = None) -> list[str]:
+    """Record ``files`` as the tree's base config files (in place of any recorded before)."""
+    files = [_norm(f) for f in files]
+    if files != recorded_bases(outdir, base):
+        _write(outdir, base, read(outdir, base, check=False), files)
+    return files
+
+
 def drop(outdir: str | Path, overlay: str | Path, base: str | Path | None = None) -> list[str]:
     """Remove ``overlay`` from the registry (its result files stay: ``make stale`` lists them)."""
     o = _norm(overlay)
@@ -102,15 +133,17 @@ def drop(outdir: str | Path, overlay: str | Path, base: str | Path | None = None
     return new
 
 
-def configfiles(outdir: str | Path, bases=(), base: str | Path | None = None) -> list[str]:
-    """The config files a Snakemake call on the tree takes: ``bases``, then the tree's overlays."""
-    bases = [_norm(b) for b in bases]
-    return bases + [o for o in read(outdir, base) if o not in bases]
+def configfiles(outdir: str | Path, bases=(), base: str | Path | None = None, extra=()) -> list[str]:
+    """The config files a Snakemake call on the tree takes: ``bases`` (none given: those the tree
+    recorded), then the tree's overlays, then ``extra`` (files taken once, not registered)."""
+    bases = [_norm(b) for b in bases] or recorded_bases(outdir, base)
+    files = bases + [o for o in read(outdir, base) if o not in bases]
+    return files + [e for e in (_norm(x) for x in extra) if e not in files]
 
 
-def snakemake_args(outdir: str | Path, bases=(), base: str | Path | None = None) -> list[str]:
+def snakemake_args(outdir: str | Path, bases=(), base: str | Path | None = None, extra=()) -> list[str]:
     """``["--configfile", ...]`` for :func:`configfiles`, or [] when there are none."""
-    files = configfiles(outdir, bases, base)
+    files = configfiles(outdir, bases, base, extra)
     return ["--configfile", *files] if files else []
 
 
@@ -120,7 +153,7 @@ def merge_args(smk_args: list[str], outdir: str | Path, base: str | Path | None 
     args = list(smk_args)
     names = ("--configfile", "--configfiles")
     idx = [i for i, a in enumerate(args) if a in names]
-    if not idx:
+    if not idx:  # no config file given: the tree's recorded base files, then its overlays
         return args + snakemake_args(outdir, (), base)
     i = idx[-1]
     j = i + 1
@@ -139,11 +172,16 @@ def main(argv: list[str] | None = None) -> int:
     g.add_argument("--add", action="append", default=[], metavar="FILE", help="register an overlay (repeatable)")
     g.add_argument("--drop", metavar="FILE", help="forget an overlay (its files stay; make stale lists them)")
     g.add_argument("--list", action="store_true", help="print the tree's overlays, one a line")
+    ap.add_argument("--with", dest="extra", action="append", default=[], metavar="FILE",
+                    help="take FILE last without registering it (a preview; repeatable)")
     a = ap.parse_args(argv)
     try:
-        for b in a.base:
+        for b in [*a.base, *a.extra]:
             if not Path(b).is_file():
                 raise OverlayError(f"config file {_norm(b)}: no such file")
+        if a.base and Path(a.outdir).is_dir() and not (a.drop or a.list):
+            set_bases(a.outdir, a.base)  # an existing tree remembers the config it is made with (a new
+            # one is recorded by the workflow once planned: rules/common.smk, register_overlays)
         if a.drop:
             left = drop(a.outdir, a.drop)
             print(f"{PROG}: dropped {_norm(a.drop)} from {a.outdir} (left: {', '.join(left) or 'none'}); its "
@@ -154,7 +192,7 @@ def main(argv: list[str] | None = None) -> int:
         if a.list:
             print("\n".join(read(a.outdir)))
             return 0
-        print(" ".join(snakemake_args(a.outdir, a.base)))
+        print(" ".join(snakemake_args(a.outdir, a.base, extra=a.extra)))
     except OverlayError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2

@@ -13,8 +13,10 @@ The points are expanded, named, validated and batched by the paper's planner
 :func:`summary_table` turns the per-point summary rows of the paper's aggregation into the study's
 ``summary.csv`` columns; :func:`plot_study` draws the sweep figure.
 
-Run as ``python -m frontpile.study STUDY.yaml`` it validates the file and prints the study's
-output folder (used by ``make study``); a bad file prints one line and exits with status 2.
+Run as ``python -m frontpile.study STUDY.yaml`` it validates the file, refuses a point no job may
+have (:func:`frontpile.budget.check_points`: memory per job, core-hours, the config's ``limits``) and
+prints the study's output folder (used by ``make study``); a bad file prints one line and exits
+with status 2.
 """
 
 from __future__ import annotations
@@ -334,10 +336,13 @@ def main(argv=None) -> int:
     ap.add_argument("--schemas", default="workflow/schemas")
     a = ap.parse_args(argv)
     cfg = yaml.safe_load(Path(a.config).read_text()) or {}
+    from .budget import SizeError, check_points
+
     try:
         st = load_study(a.study, cfg.get("model") or {}, a.schemas, cfg.get("engine", "exact"),
                         cfg.get("solver", "auto"))
-    except StudyError as e:
+        check_points(st.points, cfg.get("limits"), lambda pt: f"{a.study}: point {pt.point}")
+    except (StudyError, SizeError) as e:
         print(e, file=sys.stderr)
         return 2
     print(f"{str(cfg.get('outdir', 'results')).rstrip('/')}/studies/{st.name}")

@@ -6,6 +6,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from frontpile import budget
 from frontpile.io import provenance
 from frontpile.plan import TABLES, ConfigError, make_plan, runtime_minutes, simulate_memory_mb
 
@@ -18,6 +19,8 @@ WORKFLOW_DIR = Path(workflow.basedir) / "workflow"
 # figure or a check names exists.  Both run while the workflow is parsed, before any job.
 validate(config, schema="../schemas/config.schema.yaml")
 PLAN = make_plan(config, WORKFLOW_DIR)
+# A point no job may have (memory per job, core-hours: config `limits`, frontpile.budget) stops here.
+budget.check_points(PLAN.points.values(), config["limits"])
 # Where the run's code came from (commit, lock hash, version), for the report's front page. Set after
 # validation and read by no rule's params, so a new commit or lock reruns nothing.
 config["provenance"] = provenance()
@@ -150,6 +153,46 @@ def scene_inputs(scenes, tables=("summary", "fronts")):
     return out
 
 
-# On a cluster: groups sized for one core (rules/shared.smk).
+def job_price(job):
+    """Cost-model seconds of one job of this workflow (frontpile.budget.job_seconds)."""
+    wc = job.wildcards
+    if job.rule.name == "simulate":
+        return budget.job_seconds("simulate", point_of(wc), wc.trajs)
+    if job.rule.name == "operator":
+        return budget.job_seconds("operator", geometry=PLAN.geometries[wc.geometry])
+    return budget.job_seconds(job.rule.name)
+
+
+def register_overlays(outdir):
+    """Record in the tree the base config the Makefile names in FRONTPILE_BASE (`make quick`) and
+    register the config files of FRONTPILE_REGISTER (a user's own, `make paper CONFIG=...`): here,
+    once the workflow is parsed and planned, so a config that stops the run before any job is never
+    recorded (and a dry run records nothing)."""
+    import os
+
+    from frontpile.overlays import add, set_bases
+
+    bases, files = (os.environ.get(k, "").split() for k in ("FRONTPILE_BASE", "FRONTPILE_REGISTER"))
+    if bases:
+        set_bases(outdir, bases)
+    if files:
+        add(outdir, files)
+
+
+CLOCK = {}  # the run's start (frontpile.budget.announce), for the line at its end
+
+
+# On a cluster: groups sized for one core (rules/shared.smk).  Then, before the first job: register
+# the user's config (register_overlays) and print the estimate.
 onstart:
     check_cluster_cores()
+    register_overlays(R)
+    CLOCK.update(budget.announce(workflow, job_price))
+
+
+onsuccess:
+    budget.took(CLOCK, True)
+
+
+onerror:
+    budget.took(CLOCK, False)

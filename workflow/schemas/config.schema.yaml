@@ -398,6 +398,29 @@ properties:
     description: >-
       docs/model.md's "Numbers the paper states": per check its rule (kind), the scenes it reads, the
       paper's value and the tolerance (the values live in config/config.yaml, nowhere else)
+  limits:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      what one point may cost (frontpile.budget): a point whose predicted memory per job or compute
+      exceeds these stops the run while it is parsed, before any job, in one line naming it
+    properties:
+      job_mem_mb:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: >
+          memory one job may have, MB (the cost model's prediction of the operator build and of a
+          batch is compared with it); null = the memory of the machine the workflow is parsed on
+          (FRONTPILE_MEM_BYTES overrides it). On a cluster set your nodes' memory per job.
+      point_core_hours:
+        type: number
+        exclusiveMinimum: 0
+        default: 20
+        description: >
+          predicted core-hours of one point (every trajectory and job of it, its operator built once)
+          above which it is refused; 20 is ten times the largest point of config/extended.yaml
   debug:
     type: object
     additionalProperties: false
