@@ -45,6 +45,24 @@ def test_merge_appends_to_the_given_configfile_list(tmp_path):
     assert overlays.merge_args(["--dry-run"], "res", tmp_path) == ["--dry-run", "--configfile", "s.yaml"]
 
 
+def test_a_tree_records_its_base_and_a_preview_records_nothing(tmp_path, monkeypatch):
+    for name in ("q.yaml", "s.yaml", "my.yaml"):
+        (tmp_path / name).write_text("{}\n")
+    overlays.add("res", ["s.yaml"], tmp_path)
+    assert overlays.set_bases("res", ["q.yaml"], tmp_path) == ["q.yaml"]
+    assert overlays.read("res", tmp_path) == ["s.yaml"] and overlays.recorded_bases("res", tmp_path) == ["q.yaml"]
+    # a call without --base takes the recorded one; --with comes last and is not registered
+    assert overlays.snakemake_args("res", (), tmp_path, extra=["my.yaml"]) == ["--configfile", "q.yaml", "s.yaml", "my.yaml"]
+    assert overlays.merge_args(["--dry-run"], "res", tmp_path) == ["--dry-run", "--configfile", "q.yaml", "s.yaml"]
+    overlays.drop("res", "s.yaml", tmp_path)
+    assert overlays.recorded_bases("res", tmp_path) == ["q.yaml"]  # dropping an overlay keeps the base
+    monkeypatch.chdir(tmp_path)
+    assert overlays.main(["--outdir", "res", "--with", "my.yaml"]) == 0
+    assert overlays.read("res") == []
+    assert overlays.main(["--outdir", "new", "--base", "q.yaml"]) == 0
+    assert not (tmp_path / "new").exists()  # a tree not made yet: the workflow records its base once planned
+
+
 def test_a_missing_overlay_is_one_line_naming_it(tmp_path, capsys):
     os.chdir(tmp_path)
     assert overlays.main(["--add", "config/nope.yaml"]) == 2
@@ -188,3 +206,86 @@ def test_request_report_sets_each_request_against_its_job(quick_local_run, tmp_p
     assert res2.returncode == 1, res2.stdout[-2000:]
     stretched = df2[(df2.scene == row.scene) & (df2.point == row.point) & (df2.trajs == row.trajs)]
     assert (stretched.ratio < 1).all() and len(stretched) == 1
+
+
+# ------------------------------------------------------------------------------ a user's own config
+def _planned_simulate_jobs(res) -> set[tuple[str, str, str]]:
+    """(scene, point, trajs) of every simulate job a Snakemake dry run lists."""
+    import re
+
+    out = res.stdout + res.stderr
+    jobs = set()
+    for block in re.split(r"\n(?=\[|(?:local)?rule )", out):
+        if re.match(r"(?:local)?rule simulate:", block.strip()):
+            m = re.search(r"wildcards: scene=(\S+), point=(\S+), trajs=(\S+)", block)
+            jobs.add(m.groups())
+    return jobs
+
+
+def _tree_with_make(quick_local_run, tmp_path) -> Path:
+    """A copy of the quick run's tree with the repository's Makefile, Snakefile, workflow and profiles
+    beside it (linked), so the documented make command runs on it as in a checkout."""
+    work = tmp_path / "tree"
+    shutil.copytree(quick_local_run.work, work, symlinks=True, ignore=shutil.ignore_patterns("locks", "incomplete"))
+    for name in ("Makefile", "Snakefile", "workflow", "profiles", "pyproject.toml", "requirements"):
+        (work / name).symlink_to(ROOT / name)
+    return work
+
+
+@pytest.mark.slow
+def test_a_users_config_previews_only_what_it_touches(quick_local_run, tmp_path):
+    """`make quick CONFIG=my.yaml DRY=1` (README, "Changing a parameter", on the quick tree): a model
+    default and a scene's grid changed in a file of the user's; the dry run lists exactly the batches of
+    the points the change gives new parameters and of the new points, the tracked config is unchanged
+    and nothing is recorded."""
+    import hashlib
+
+    from snakemake.utils import update_config, validate
+
+    from frontpile.plan import make_plan
+
+    work = _tree_with_make(quick_local_run, tmp_path)
+    change = {"model": {"k_off0": 2}, "scenes": {"thin_kon": {"grid": {"k_on0": [0, 0.3, 3, 10, 5]}}}}
+    (work / "my.yaml").write_text(yaml.safe_dump(change))
+    tracked = {f: hashlib.sha256(f.read_bytes()).hexdigest() for f in sorted((ROOT / "config").glob("*.yaml"))}
+    res = subprocess.run(["make", "quick", "CONFIG=my.yaml", "DRY=1", f"VENV={ROOT / '.venv'}", "PIP=1"], cwd=work,
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-4000:]
+    assert "--configfile config/quick.yaml my.yaml --dry-run" in res.stdout  # the command it ran, printed
+
+    def plan(*files):
+        cfg: dict = {}
+        for f in ("config/config.yaml", *files):
+            update_config(cfg, yaml.safe_load((work / f).read_text()))
+        validate(cfg, str(ROOT / "workflow" / "schemas" / "config.schema.yaml"))
+        return make_plan(cfg)
+
+    before, after = plan("config/quick.yaml"), plan("config/quick.yaml", "my.yaml")
+    touched = {(s, pid, b) for (s, pid), p in after.points.items() for b in p.batches
+               if (s, pid) not in before.points or before.points[(s, pid)].params != p.params}
+    untouched = {(s, pid) for (s, pid), p in after.points.items() if (s, pid) in before.points} - {t[:2] for t in touched}
+    assert ("thin_kon", "k_on0~5", "0-5") in touched and untouched  # a new point; the Bell scenes set k_off0
+    assert _planned_simulate_jobs(res) == touched
+    assert {s for s, _ in untouched} >= {"bell_E"}
+    assert _jobs(res).count("operator") == 0  # no geometry changed
+    assert {f: hashlib.sha256(f.read_bytes()).hexdigest() for f in tracked} == tracked
+    assert "my.yaml" not in overlays.read(OUT, work)  # a preview records nothing
+
+
+@pytest.mark.slow
+def test_stale_judges_the_quick_tree_by_its_recorded_base(quick_local_run, tmp_path):
+    """A tree that recorded no base is not judged against the paper's config (which would list, and
+    `prune` move, the whole quick tree): one line, nothing moved; once the tree records
+    config/quick.yaml (`make quick` does, as the overlays tool for a tree that exists), stale.py
+    without any config file lists nothing."""
+    work = _tree_with_make(quick_local_run, tmp_path)
+    stale = [sys.executable, str(ROOT / "workflow" / "stale.py"), "--outdir", OUT, "--move", "--", "--directory", str(work)]
+    files = sorted(p for p in (work / OUT / "data").rglob("*.parquet"))
+    res = subprocess.run(stale, capture_output=True, text=True, timeout=300)
+    assert res.returncode != 0 and "not to the tree results/quick/" in res.stderr, res.stdout + res.stderr
+    assert sorted(p for p in (work / OUT / "data").rglob("*.parquet")) == files and not (work / OUT / "stale").exists()
+    rec = subprocess.run([sys.executable, "-m", "frontpile.overlays", "--outdir", OUT, "--base", "config/quick.yaml"],
+                         cwd=work, capture_output=True, text=True, timeout=120)
+    assert rec.returncode == 0 and overlays.recorded_bases(OUT, work) == ["config/quick.yaml"], rec.stderr
+    res = subprocess.run(stale, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0 and "nothing under" in res.stdout, res.stdout + res.stderr

@@ -40,6 +40,10 @@ retries: 2
 # simulate's and operator's runtime and mem_mb come from the engine's cost model (frontpile.operators.solver:
 # expected events x cost per event + set-up, x a safety factor; memory from measured peaks); every
 # rule asks for one CPU. So these are only portable fallbacks.
+# >>> CHANGE: the memory one job may have on your nodes. A point predicted above it is refused while
+#     the workflow is parsed (config `limits.job_mem_mb`; unset, the memory of the host that parses
+#     the workflow, here the login node): put {limits: {job_mem_mb: <MB>}} in a config file of yours
+#     (docs/cluster.md, "What a job may have").
 default-resources:
   # >>> CHANGE: your cluster's partition (sinfo -s lists them); without it SLURM takes its default <<<
   # - slurm_partition=batch

@@ -212,7 +212,7 @@ def _fmt_min(s: float) -> str:
     return f"{s:.0f} s" if s < 90 else f"{s / 60:,.1f} min"
 
 
-def announce(workflow, price, stream=sys.stdout) -> dict:
+def announce(workflow, price, stream=None) -> dict:
     """Print the estimate of the jobs Snakemake is about to run (``price(job)``: model seconds of one
     job) before the first one, and return the clock :func:`took` reads.  Runs the probe only when
     the unscaled estimate exceeds a minute of wall time."""
@@ -231,7 +231,7 @@ def announce(workflow, price, stream=sys.stdout) -> dict:
     print(f"frontpile: estimate {len(seconds)} jobs, {core / 60:,.1f} core-min, about {_fmt_min(wall)} wall "
           f"on {cores} core(s) (cost model x probe factor {pr.factor:.2f}: fold {pr.syrk_factor:.2f}, "
           f"trajectory {traj}, shared cores {pr.wall_over_cpu:.2f}; probe {pr.seconds:.1f} s)",
-          file=stream, flush=True)
+          file=stream or sys.stdout, flush=True)
     clock["estimate_wall"] = wall
     return clock
 
@@ -241,7 +241,7 @@ def _children_cpu() -> float:
     return r.ru_utime + r.ru_stime
 
 
-def took(clock: dict, ok: bool, stream=sys.stdout) -> None:
+def took(clock: dict, ok: bool, stream=None) -> None:
     """Print what the run took: wall time since :func:`announce`, and the CPU time of its jobs."""
     if not clock:
         return
@@ -249,7 +249,7 @@ def took(clock: dict, ok: bool, stream=sys.stdout) -> None:
     cpu = _children_cpu() - clock["children"]
     est = f" (estimated {_fmt_min(clock['estimate_wall'])})" if "estimate_wall" in clock else ""
     print(f"frontpile: {'finished' if ok else 'stopped'} after {_fmt_min(wall)} wall{est}, "
-          f"{cpu / 60:,.1f} core-min in its jobs", file=stream, flush=True)
+          f"{cpu / 60:,.1f} core-min in its jobs", file=stream or sys.stdout, flush=True)
 
 
 def main(argv=None) -> int:
