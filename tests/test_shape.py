@@ -68,7 +68,8 @@ def test_readme_is_a_front_door():
 
 
 def test_package_root_is_small():
-    root = sorted(f.name for f in PKG.glob("*.py"))
+    # __main__.py is the entry point of `python -m frontpile` (the command line), not a module of code
+    root = sorted(f.name for f in PKG.glob("*.py") if f.name != "__main__.py")
     assert len(root) <= MAX_ROOT_MODULES, f"src/frontpile/: {len(root)} modules at the root (limit {MAX_ROOT_MODULES}): {root}"
 
 

@@ -30,8 +30,8 @@ import subprocess
 import sys
 import time
 
-from .operators import solver as _solver
-from .params import PARAMETERS, make_params
+from ..operators import solver as _solver
+from ..params import PARAMETERS, make_params
 
 __all__ = ["SizeError", "culprit", "size_refusal", "check_points", "Probe", "probe", "job_seconds",
            "estimate", "announce", "took", "PROBE_REF_SYRK_S_PER_N2", "PROBE_REF_TRAJ_S"]
@@ -129,7 +129,7 @@ def _engine_compiled() -> bool:
     """Whether numba's cache holds the compiled engine (its index files beside the sources)."""
     from pathlib import Path
 
-    cache = Path(__file__).parent / "engine" / "__pycache__"
+    cache = Path(__file__).parents[1] / "engine" / "__pycache__"
     return cache.is_dir() and sum(1 for _ in cache.glob("*.nbi")) >= 20
 
 
@@ -137,7 +137,7 @@ def _probe_here(with_trajectory: bool) -> dict:
     import numpy as np
     from scipy.linalg.blas import dsyrk
 
-    from .simulate import one_blas_thread, simulate
+    from ..simulate import one_blas_thread, simulate
 
     out, w, c = {}, 0.0, 0.0
     with one_blas_thread():
@@ -260,7 +260,3 @@ def main(argv=None) -> int:
         return 2
     print(json.dumps(_probe_here("--trajectory" in argv)))
     return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
