@@ -210,14 +210,17 @@ def test_request_report_sets_each_request_against_its_job(quick_local_run, tmp_p
 
 # ------------------------------------------------------------------------------ a user's own config
 def _planned_simulate_jobs(res) -> set[tuple[str, str, str]]:
-    """(scene, point, trajs) of every simulate job a Snakemake dry run lists."""
+    """(scene, point, trajs) of every simulate job a Snakemake dry run lists (grouped jobs indented)."""
     import re
 
-    out = res.stdout + res.stderr
-    jobs = set()
-    for block in re.split(r"\n(?=\[|(?:local)?rule )", out):
-        if re.match(r"(?:local)?rule simulate:", block.strip()):
-            m = re.search(r"wildcards: scene=(\S+), point=(\S+), trajs=(\S+)", block)
+    jobs, rule = set(), None
+    for line in (res.stdout + res.stderr).splitlines():
+        m = re.match(r"^(?:local)?rule (\S+):$", line.strip())
+        if m:
+            rule = m.group(1)
+            continue
+        m = re.match(r"^wildcards: scene=(\S+), point=(\S+), trajs=(\S+)$", line.strip())
+        if m and rule == "simulate":
             jobs.add(m.groups())
     return jobs
 

@@ -12,12 +12,15 @@ stops the run in one line naming the point, the parameter that sets its size, an
 **Estimate** (:func:`announce`, the workflow's ``onstart``, before the first job).  The jobs Snakemake
 is about to run are priced by the cost model (the same seconds as the cluster requests, without
 their safety factor) plus a measured start-up per job, and scaled by a calibration probe
-(:func:`probe`, a few seconds): a dense rank-2 fold (BLAS ``dsyrk``, the dense store's cost per
-event) and a short trajectory of the thin default, each timed here against the rate the cost model
-was fitted at (:data:`PROBE_REF_SYRK_S_PER_N2`, :data:`PROBE_REF_TRAJ_S`, measured on the machine of
-the fit: an AMD EPYC of 2 cores).  The wall time is the core time over the cores the run uses (the
-profile's cores, at most the CPUs this process may run on), never below the longest job.  The run's
-end (:func:`took`) prints the wall time and the CPU time of the jobs.
+(:func:`probe`, a few seconds): a dense fold of rank 16 (BLAS ``dsyrk``, what the dense store's
+cost per event grows with) and four trajectories of the thin default, each timed in CPU seconds
+against the rate the cost model was fitted at (:data:`PROBE_REF_SYRK_S_PER_N2`,
+:data:`PROBE_REF_TRAJ_S`, the fastest of five probes on the machine type of the fit, an AMD EPYC of
+2 cores, while it was shared), times the sharing of the cores by other work (:attr:`Probe.sharing`:
+the load average per CPU, or the probe's own wall over CPU time if larger).  The wall time is the
+core time over the cores the run uses (the profile's cores, at most the CPUs this process may run
+on), never below the longest job.  The run's end (:func:`took`) prints the wall time and the CPU
+time of the jobs.
 """
 
 from __future__ import annotations
@@ -116,13 +119,21 @@ class Probe:
     traj_factor: float  # likewise the short trajectory (nan: not run, the engine not compiled yet)
     wall_over_cpu: float  # the probe's wall time over its CPU time (> 1: the cores are shared)
     seconds: float  # what the probe took
+    load_per_cpu: float = 0.0  # the machine's 1-minute load average per CPU before the run
+
+    @property
+    def sharing(self) -> float:
+        """How much slower a job runs for the other work on the machine: a job beside a load of l per
+        CPU gets 1 / (1 + l) of its core (the probe's own wall over CPU time sees less of it: a short
+        process is favoured by the scheduler), at least what the probe saw."""
+        return max(1.0, self.wall_over_cpu, 1.0 + self.load_per_cpu)
 
     @property
     def factor(self) -> float:
         """The scale of the cost model's seconds here: the mean of the two rates (the fold's alone when
-        no trajectory ran), times the sharing of the cores seen while it ran."""
+        no trajectory ran), times :attr:`sharing`."""
         parts = [f for f in (self.syrk_factor, self.traj_factor) if f == f]
-        return sum(parts) / len(parts) * max(1.0, self.wall_over_cpu)
+        return sum(parts) / len(parts) * self.sharing
 
 
 def _engine_compiled() -> bool:
@@ -165,6 +176,7 @@ def _probe_here(with_trajectory: bool) -> dict:
 def probe() -> Probe:
     """Time the fold and (once the engine is compiled) the short trajectory in a fresh process, one BLAS thread."""
     traj = _engine_compiled()
+    load = os.getloadavg()[0] / (os.cpu_count() or 1)  # before the probe adds to it
     t0 = time.perf_counter()
     res = subprocess.run([sys.executable, "-m", "frontpile.budget", "--probe", *(["--trajectory"] if traj else [])],
                          capture_output=True, text=True, timeout=600)
@@ -173,7 +185,8 @@ def probe() -> Probe:
     m = json.loads(res.stdout.strip().splitlines()[-1])
     return Probe(syrk_factor=m["syrk_s_per_n2"] / PROBE_REF_SYRK_S_PER_N2,
                  traj_factor=m["traj_s"] / PROBE_REF_TRAJ_S if "traj_s" in m else float("nan"),
-                 wall_over_cpu=m["wall_s"] / max(m["cpu_s"], 1e-9), seconds=time.perf_counter() - t0)
+                 wall_over_cpu=m["wall_s"] / max(m["cpu_s"], 1e-9), seconds=time.perf_counter() - t0,
+                 load_per_cpu=load)
 
 
 def job_seconds(kind: str, point=None, trajs: str | None = None, geometry: dict | None = None) -> float:
@@ -230,7 +243,8 @@ def announce(workflow, price, stream=None) -> dict:
     traj = "not run (engine not compiled yet)" if pr.traj_factor != pr.traj_factor else f"{pr.traj_factor:.2f}"
     print(f"frontpile: estimate {len(seconds)} jobs, {core / 60:,.1f} core-min, about {_fmt_min(wall)} wall "
           f"on {cores} core(s) (cost model x probe factor {pr.factor:.2f}: fold {pr.syrk_factor:.2f}, "
-          f"trajectory {traj}, shared cores {pr.wall_over_cpu:.2f}; probe {pr.seconds:.1f} s)",
+          f"trajectory {traj}, sharing {pr.sharing:.2f}: load {pr.load_per_cpu:.2f} per CPU, probe wall/CPU "
+          f"{pr.wall_over_cpu:.2f}; probe {pr.seconds:.1f} s)",
           file=stream or sys.stdout, flush=True)
     clock["estimate_wall"] = wall
     return clock
