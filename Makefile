@@ -103,14 +103,15 @@ OVERLAYS_OF = $(PY) -m frontpile.overlays --outdir $(RESULTS)
 # CONFIG: your own config file(s), on top of the tracked config and the tree's overlays, e.g.
 # `make paper CONFIG=my.yaml`. The workflow records it in the tree as an overlay once it has planned
 # the run (FRONTPILE_REGISTER, rules/common.smk), so later targets on the tree keep it. DRY=1: a dry
-# run (snakemake -n) shows what the change re-runs; nothing runs and nothing is recorded.
+# run (snakemake -n) shows what the change (or an overlay target: make extended DRY=1) re-runs;
+# nothing runs and nothing is recorded.
 CONFIG ?=
 DRY ?=
 # $(call on_tree,[--add FILE ...],[BASE FILE]): Snakemake, then the report, on RESULTS with its overlays.
 # The tree records its base config file (FRONTPILE_BASE, as the overlays), so `make stale`, `make prune`
 # and the overlay targets on it (RESULTS=results/quick) judge and run it against the config it was made with.
 define on_tree
-	@args="$$($(OVERLAYS_OF) $(1) $(foreach f,$(2),--base $(f)) $(foreach f,$(CONFIG),--with $(f)))" || exit 2; \
+	@args="$$($(OVERLAYS_OF) $(if $(DRY),$(subst --add,--with,$(1)),$(1)) $(foreach f,$(2),--base $(f)) $(foreach f,$(CONFIG),--with $(f)))" || exit 2; \
 	echo "$(SNAKEMAKE) --profile profiles/local $$args$(if $(DRY), --dry-run)"; \
 	$(if $(DRY),$(SNAKEMAKE) --profile profiles/local $$args --dry-run,\
 	FRONTPILE_BASE="$(2)" FRONTPILE_REGISTER="$(CONFIG)" $(SNAKEMAKE) --profile profiles/local $$args && \
