@@ -17,7 +17,7 @@ cost per event grows with) and four trajectories of the thin default, each timed
 against the rate the cost model was fitted at (:data:`PROBE_REF_SYRK_S_PER_N2`,
 :data:`PROBE_REF_TRAJ_S`, the fastest of five probes on the machine type of the fit, an AMD EPYC of
 2 cores, while it was shared), times the sharing of the cores by other work (:attr:`Probe.sharing`:
-the load average per CPU, or the probe's own wall over CPU time if larger).  The wall time is the
+the wall over CPU time of as many probes side by side as the run uses cores).  The wall time is the
 core time over the cores the run uses (the profile's cores, at most the CPUs this process may run
 on), never below the longest job.  The run's end (:func:`took`) prints the wall time and the CPU
 time of the jobs.
@@ -123,10 +123,10 @@ class Probe:
 
     @property
     def sharing(self) -> float:
-        """How much slower a job runs for the other work on the machine: a job beside a load of l per
-        CPU gets 1 / (1 + l) of its core (the probe's own wall over CPU time sees less of it: a short
-        process is favoured by the scheduler), at least what the probe saw."""
-        return max(1.0, self.wall_over_cpu, 1.0 + self.load_per_cpu)
+        """How much slower a job runs for the other work on the machine: the probes' wall over CPU
+        time, run side by side as the run's jobs will be (the load average per CPU is shown beside it
+        but not used: the scheduler may split the machine by session, not by process)."""
+        return max(1.0, self.wall_over_cpu)
 
     @property
     def factor(self) -> float:
@@ -144,7 +144,7 @@ def _engine_compiled() -> bool:
     return cache.is_dir() and sum(1 for _ in cache.glob("*.nbi")) >= 20
 
 
-def _probe_here(with_trajectory: bool) -> dict:
+def _probe_here(with_trajectory: bool, folds: int = PROBE_FOLDS) -> dict:
     import numpy as np
     from scipy.linalg.blas import dsyrk
 
@@ -156,10 +156,10 @@ def _probe_here(with_trajectory: bool) -> dict:
         mat = np.asfortranarray(rng.standard_normal((PROBE_N, PROBE_N)))
         terms = np.asfortranarray(rng.standard_normal((PROBE_N, PROBE_RANK)) * 1e-3)
         w0, c0 = time.perf_counter(), time.process_time()
-        for _ in range(PROBE_FOLDS):
+        for _ in range(folds):
             mat = dsyrk(1.0, terms, beta=1.0, c=mat, overwrite_c=1)
         c, w = time.process_time() - c0, time.perf_counter() - w0
-        out["syrk_s_per_n2"] = c / PROBE_FOLDS / PROBE_N ** 2
+        out["syrk_s_per_n2"] = c / folds / PROBE_N ** 2
     if with_trajectory:
         p = make_params({"L": 1500, "H": 100})
         simulate(make_params({"L": 100, "H": 20}), u_max=20.0)  # loads the compiled engine
@@ -173,20 +173,28 @@ def _probe_here(with_trajectory: bool) -> dict:
     return out
 
 
-def probe() -> Probe:
-    """Time the fold and (once the engine is compiled) the short trajectory in a fresh process, one BLAS thread."""
+def probe(copies: int = 1) -> Probe:
+    """Time the fold and (once the engine is compiled) the short trajectory in fresh processes of one
+    BLAS thread: ``copies`` of them side by side (the cores the run will use), the first with the
+    trajectory; the sharing is their mean wall over CPU time."""
     traj = _engine_compiled()
-    load = os.getloadavg()[0] / (os.cpu_count() or 1)  # before the probe adds to it
+    load = os.getloadavg()[0] / (os.cpu_count() or 1)
     t0 = time.perf_counter()
-    res = subprocess.run([sys.executable, "-m", "frontpile.budget", "--probe", *(["--trajectory"] if traj else [])],
-                         capture_output=True, text=True, timeout=600)
-    if res.returncode != 0:
-        raise RuntimeError(f"the calibration probe failed: {(res.stderr or res.stdout).strip().splitlines()[-1:]}")
-    m = json.loads(res.stdout.strip().splitlines()[-1])
-    return Probe(syrk_factor=m["syrk_s_per_n2"] / PROBE_REF_SYRK_S_PER_N2,
+    cmd = [sys.executable, "-m", "frontpile.budget", "--probe"]
+    # the copies without the trajectory fold for longer, so that they run beside all of the first one
+    procs = [subprocess.Popen(cmd + (["--trajectory"] if traj and i == 0 else ["--long"] if traj else []),
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for i in range(max(1, copies))]
+    runs = []
+    for pr in procs:
+        out, err = pr.communicate(timeout=600)
+        if pr.returncode != 0:
+            raise RuntimeError(f"the calibration probe failed: {(err or out).strip().splitlines()[-1:]}")
+        runs.append(json.loads(out.strip().splitlines()[-1]))
+    m = runs[0]
+    return Probe(syrk_factor=min(r["syrk_s_per_n2"] for r in runs) / PROBE_REF_SYRK_S_PER_N2,
                  traj_factor=m["traj_s"] / PROBE_REF_TRAJ_S if "traj_s" in m else float("nan"),
-                 wall_over_cpu=m["wall_s"] / max(m["cpu_s"], 1e-9), seconds=time.perf_counter() - t0,
-                 load_per_cpu=load)
+                 wall_over_cpu=sum(r["wall_s"] / max(r["cpu_s"], 1e-9) for r in runs) / len(runs),
+                 seconds=time.perf_counter() - t0, load_per_cpu=load)
 
 
 def job_seconds(kind: str, point=None, trajs: str | None = None, geometry: dict | None = None) -> float:
@@ -238,13 +246,13 @@ def announce(workflow, price, stream=None) -> dict:
     _, wall = estimate(seconds, cores, 1.0, compile_s)
     if wall < 60.0:
         return clock
-    pr = probe()
+    pr = probe(cores)
     core, wall = estimate(seconds, cores, pr.factor, compile_s)
     traj = "not run (engine not compiled yet)" if pr.traj_factor != pr.traj_factor else f"{pr.traj_factor:.2f}"
     print(f"frontpile: estimate {len(seconds)} jobs, {core / 60:,.1f} core-min, about {_fmt_min(wall)} wall "
           f"on {cores} core(s) (cost model x probe factor {pr.factor:.2f}: fold {pr.syrk_factor:.2f}, "
-          f"trajectory {traj}, sharing {pr.sharing:.2f}: load {pr.load_per_cpu:.2f} per CPU, probe wall/CPU "
-          f"{pr.wall_over_cpu:.2f}; probe {pr.seconds:.1f} s)",
+          f"trajectory {traj}, sharing {pr.sharing:.2f}: wall/CPU of {cores} probe(s) side by side, "
+          f"load {pr.load_per_cpu:.2f} per CPU; probe {pr.seconds:.1f} s)",
           file=stream or sys.stdout, flush=True)
     clock["estimate_wall"] = wall
     return clock
@@ -267,10 +275,11 @@ def took(clock: dict, ok: bool, stream=None) -> None:
 
 
 def main(argv=None) -> int:
-    """``python -m frontpile.budget --probe [--trajectory]``: the probe's raw times, one JSON line."""
+    """``python -m frontpile.budget --probe [--trajectory | --long]``: the probe's raw times, one JSON line
+    (``--long``: three times the folds, to run beside a copy with the trajectory)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if "--probe" not in argv:
         print("usage: python -m frontpile.budget --probe [--trajectory]", file=sys.stderr)
         return 2
-    print(json.dumps(_probe_here("--trajectory" in argv)))
+    print(json.dumps(_probe_here("--trajectory" in argv, PROBE_FOLDS * (3 if "--long" in argv else 1))))
     return 0
