@@ -1,12 +1,12 @@
 # Snakemake 9 profile for running frontpile's workflow on a SLURM cluster.
 #
-#   snakemake --profile profiles/slurm --workflow-profile none ...
+#   snakemake --profile profiles/slurm ...
 #                                (the plugin is in requirements/lock.txt: `make venv` installs it)
 #
-# `--workflow-profile none` matters: snakemake otherwise also applies profiles/default (the local
-# profile: a workflow's profiles/default is used implicitly and wins over --profile key by key),
-# and its `cores: all` would override `cores: 1` below; the workflow then stops with an error
-# before submitting anything (check_cluster_cores in workflow/rules/common.smk).
+# This profile is all a cluster run takes: the local settings (`cores: all` and the rest) are in
+# profiles/local, which the Makefile names, and the workflow has no profiles/default (the profile
+# snakemake applies implicitly to every run). A run of more than one core on SLURM stops with an
+# error before submitting anything (check_cluster_cores in workflow/rules/shared.smk).
 #
 # Keys are snakemake's command-line options without the leading "--"; anything given on the
 # command line overrides this file. Tested with snakemake 9.27.1 and
@@ -40,6 +40,10 @@ retries: 2
 # simulate's and operator's runtime and mem_mb come from the engine's cost model (frontpile.operators.cost_model:
 # expected events x cost per event + set-up, x a safety factor; memory from measured peaks); every
 # rule asks for one CPU. So these are only portable fallbacks.
+# >>> CHANGE: the memory one job may have on your nodes. A point predicted above it is refused while
+#     the workflow is parsed (config `limits.job_mem_mb`; unset, the memory of the host that parses
+#     the workflow, here the login node): put {limits: {job_mem_mb: <MB>}} in a config file of yours
+#     (docs/cluster.md, "What a job may have").
 default-resources:
   # >>> CHANGE: your cluster's partition (sinfo -s lists them); without it SLURM takes its default <<<
   # - slurm_partition=batch
@@ -85,7 +89,7 @@ slurm-init-seconds-before-status-checks: 5
 keep-going: true
 # Print the log file of a failed job (the SLURM log of a failed submission is kept anyway).
 show-failed-logs: true
-# The greedy scheduler: cheap per scheduling round (as in profiles/default).
+# The greedy scheduler: cheap per scheduling round (as in profiles/local).
 scheduler: greedy
 # Cluster file systems can lag: wait this long for an output file to appear on the submit host.
 latency-wait: 60

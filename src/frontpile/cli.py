@@ -11,11 +11,11 @@ before any work is done; bad input, and a model state the simulator cannot solve
 ``frontpile: error: <message naming the culprit>`` on stderr and exit with status 2, never a
 traceback.  :func:`main` returns the exit status.
 
-A run shows a :class:`ProgressBar` on stderr: a callable ``bar(done)`` that the simulator calls now
-and then with the work done so far (a fraction of ``total``).  It draws nothing during the first
-``delay`` seconds, so short runs stay silent, and it redraws at most every ``min_interval`` seconds.
-It is shown only if stderr is a terminal or the environment sets ``FRONTPILE_PROGRESS=1``;
-``FRONTPILE_PROGRESS=0`` silences it everywhere.  The CLI never creates one with ``--json``.
+``frontpile`` alone prints this help on stdout and exits with status 2 (no command ran).
+``python -m frontpile`` and ``python -m frontpile.cli`` are the same command.
+
+A run shows a :class:`ProgressBar` on stderr if stderr is a terminal or ``FRONTPILE_PROGRESS=1``
+(``FRONTPILE_PROGRESS=0`` silences it everywhere; never with ``--json``).
 """
 
 from __future__ import annotations
@@ -170,10 +170,15 @@ def validate_simulate(args: argparse.Namespace) -> SimulateRequest:
     u_max = _positive_float("--u-max", args.u_max, "nm")
     out = _output_path("--out", args.out, OUT_SUFFIXES)
     plot = _output_path("--plot", args.plot, PLOT_SUFFIXES)
+    from .budget import size_refusal
     from .operators.cost_model import choose
 
     # the run's store, decided once (a --solver banded the engine cannot run is refused here, before any work)
     choice = choose(params, args.engine, args.solver, u_max=u_max)
+    # a run larger than this machine's memory on that store is refused, naming L, H or refine (frontpile.budget)
+    too_big = size_refusal(params, choice.store, "simulate", hours=False)
+    if too_big:
+        raise UsageError(too_big.removeprefix("simulate: "))
     return SimulateRequest(params, args.engine, dt, seed, u_max, out, plot, bool(args.json), choice.store, choice.reason)
 
 
@@ -273,8 +278,9 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(sys.argv[1:] if argv is None else list(argv))
-        if args.command is None:
-            raise UsageError("choose a command: simulate or params (see frontpile --help)")
+        if args.command is None:  # bare `frontpile`: its help, with the usage status
+            parser.print_help(sys.stdout)
+            return EXIT_USAGE
         if args.command == "params":
             print(params_table(markdown=args.markdown))
             return EXIT_OK
@@ -288,10 +294,6 @@ def main(argv: list[str] | None = None) -> int:
         return _fail("interrupted", EXIT_INTERRUPT)
     except OSError as exc:
         return _fail(f"{exc.strerror or exc}: {exc.filename}" if exc.filename else str(exc), EXIT_FAILURE)
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
 
 
 # ----------------------------------------------------------------------------------- progress bar
@@ -392,3 +394,7 @@ class ProgressBar:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+if __name__ == "__main__":  # pragma: no cover - `python -m frontpile.cli`
+    sys.exit(main())

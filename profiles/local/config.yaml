@@ -1,5 +1,7 @@
-# Default profile of frontpile's workflow: a local run on this machine.
-#   snakemake --profile profiles/default [--configfile config/quick.yaml]
+# Local profile of frontpile's workflow: a run on this machine. The Makefile names it
+# (`--profile profiles/local`); Snakemake never applies it by itself (the workflow has no
+# profiles/default, the one profile Snakemake would apply implicitly to every run).
+#   snakemake --profile profiles/local [--configfile config/quick.yaml]
 # Keys are snakemake's command-line options without the leading "--"; the command line wins.
 # Resources (memory, runtime) are set per rule in workflow/rules/, not here.
 
