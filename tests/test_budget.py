@@ -133,7 +133,7 @@ def test_estimate_is_core_time_over_cores_never_below_the_longest_job():
 
 
 def test_job_seconds_are_the_cost_models():
-    from frontpile.operators import solver
+    from frontpile.operators import cost_model as solver
 
     plan, _ = plan_of({"params": {"L": 1500, "H": 100}, "grid": {"k_on0": [3]}, "trajectories": 10, "batch_size": 5})
     pt = next(iter(plan.points.values()))

@@ -40,7 +40,7 @@ OVERLAY = {"outdir": OUT,
 def snakemake(work: Path, *args):
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "--snakefile", str(work / "Snakefile"), "--directory", str(work),
-           "--profile", str(work / "profiles" / "default"), "--cores", "2", "--configfile", "config/config.yaml",
+           "--profile", str(work / "profiles" / "local"), "--cores", "2", "--configfile", "config/config.yaml",
            "tiny.yaml", *args, "--", FIGURE]
     env = dict(os.environ, PYTHONPATH=str(work / "src"))
     return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=900, env=env)
