@@ -377,6 +377,21 @@ def test_fronts_compare(a, b, n, spread, expected):
     assert verdict("fronts_compare", t, args, 1.0) == expected
 
 
+@pytest.mark.parametrize("growth_a, expected", [(3.0, "holds"), (1.0, "fails")])
+def test_fronts_compare_growth(growth_a, expected):
+    """measure growth: a's count grows growth_a-fold from 1500 to 3000 nm, b's not at all; 'a grows at
+    least twice as much as b' holds for 3-fold, fails for none."""
+    fa, sa = fronts({1500: 1.0, 3000: growth_a}, 20, 0.2, seed=1)
+    fb, sb = fronts({1500: 1.0, 3000: 1.0}, 20, 0.2, seed=2)
+    sa["k_on0"], sb["k_on0"] = 3.0, 0.3
+    fb["point"] = fb["point"] + "_low"
+    sb["point"] = sb["point"] + "_low"
+    t = tables({("fronts", "s"): pd.concat([fa, fb]), ("summary", "s"): pd.concat([sa, sb])})
+    args = {"a": {"scene": "s", "where": {"k_on0": 3}}, "b": {"scene": "s", "where": {"k_on0": 0.3}},
+            "measure": "growth", "u_over_L": [0.8, 1.0]}
+    assert verdict("fronts_compare", t, args, 2.0) == expected
+
+
 def _static_profile(front_d: int, L: float = 5000.0) -> pd.DataFrame:
     """A k_on0 = 0 profile: one exponential front (tail to 0.05 f_b over front_d springs) at x = L / 2."""
     n = int(L / 10)

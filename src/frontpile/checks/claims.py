@@ -65,8 +65,9 @@ RULE_KINDS: dict[str, str] = {
         "constant): grows: measure at the largest L over at the smallest, bootstrap over trajectories and "
         "snapshots, test at_least threshold (e.g. 1.5; equal counts fail); constant: test within threshold"),
     "fronts_compare": (
-        "args a {scene, where}, b {scene, where}, measure (as fronts_trend), u_over_L: measure of a over "
-        "b, bootstrap over snapshots of each; test at_least threshold (or within, with close: true)"),
+        "args a {scene, where}, b {scene, where}, measure (as fronts_trend, or growth: the count at the "
+        "largest L over the smallest), u_over_L: measure of a over b, bootstrap over trajectories of each; "
+        "test at_least threshold (or within, with close: true)"),
     "front_size": (
         "args scene (the size-law scene), window [L0, L1] (d), static {scene, where} (a k_on0 = 0 scene "
         "whose interface is long enough), extent (fraction of f_b where the static front ends, e.g. 0.05), "

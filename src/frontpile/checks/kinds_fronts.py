@@ -18,16 +18,18 @@ from .samples import samples
 from .tables import Group, Tables, boot, deterministic
 
 
-def _fronts_samples(t: Tables, args: Mapping, side: Mapping | None = None) -> pd.DataFrame:
+def _fronts_samples(t: Tables, args: Mapping, side: Mapping | None = None, measure: str | None = None) -> pd.DataFrame:
     side = side or {}
     return samples(t, side.get("scene", _scene(args)), side.get("where", args.get("where")),
-                   args.get("measure", "count"), "fronts", args.get("u_over_L"))
+                   measure or args.get("measure", "count"), "fronts", args.get("u_over_L"))
 
 
 def _label(args) -> str:
     return {"count": "fronts per profile", "density": "fronts per 100 d", "force": "force per front / F_0T",
             "force_density": "front force per 100 d / F_0T", "coverage": "fronts' extent over L",
-            "single": "share of profiles with one front"}.get(args.get("measure", "count"), args.get("measure"))
+            "single": "share of profiles with one front",
+            "growth": "growth of the fronts per profile (largest L over smallest)",
+            }.get(args.get("measure", "count"), args.get("measure"))
 
 
 @rule("fronts_value")
@@ -57,8 +59,25 @@ def fronts_trend(t: Tables, args: Mapping) -> Measure:
                    deterministic(s))
 
 
+def _growth_compare(t: Tables, args: Mapping) -> Measure:
+    """measure growth: (count at the largest L over the smallest) of a, over the same of b."""
+    ends = []
+    for side in ("a", "b"):
+        xs, groups = _point_groups(_fronts_samples(t, args, args[side], "count"), "L")
+        if len(xs) < 2:
+            raise NotRun(f"fronts_compare growth: side {side} needs 2 sizes, the run has {len(xs)}")
+        ends += [groups[0], groups[-1]]
+    v, lo, hi = boot(t, ends, lambda a0, a1, b0, b1: (a1 / a0) / (b1 / b0),
+                     ("fronts_compare", "growth", repr(args["a"]), repr(args["b"])))
+    return Measure(f"{_label(args)}: a over b", v, lo, hi, "at_least",
+                   "a " + ", ".join(f"{g.value():.3g} ({g.n} traj.)" for g in ends[:2])
+                   + "; b " + ", ".join(f"{g.value():.3g} ({g.n} traj.)" for g in ends[2:]))
+
+
 @rule("fronts_compare")
 def fronts_compare(t: Tables, args: Mapping) -> Measure:
+    if args.get("measure") == "growth":
+        return _growth_compare(t, args)
     sa, sb = _fronts_samples(t, args, args["a"]), _fronts_samples(t, args, args["b"])
     ga, gb = Group(sa["num"], sa["den"]), Group(sb["num"], sb["den"])
     v, lo, hi = boot(t, [ga, gb], lambda a, b: a / b, ("fronts_compare", repr(args["a"]), repr(args["b"])))
