@@ -79,13 +79,25 @@ def provenance(results: Path, summary: pd.DataFrame, metas: list[dict]) -> str:
     versions = sorted({m.get("frontpile_version", "unknown") for m in metas})
     when = _dt.datetime.fromtimestamp((Path(results) / "paper_check.csv").stat().st_mtime, _dt.timezone.utc)
     commit = ", ".join(f"`{c[:12]}{'-dirty' if c.endswith('-dirty') else ''}`" for c in commits)
+    simulated = _batch_commits(results)
+    by = ", ".join(f"`{c[:12]}{'-dirty' if c.endswith('-dirty') else ''}`" for c in simulated)
+    sims = (f" Its trajectories were simulated by commit {by} (the metadata of `results/data/stats`)."
+            if simulated and simulated != commits else "")
     return (f"From a paper run (`make paper`) of commit {commit}, frontpile {', '.join(versions)}: the commit "
-            f"and version are read from the Parquet metadata of `results/data/summary`; the date, "
+            f"and version are read from the Parquet metadata of `results/data/summary`.{sims} The date, "
             f"{when:%Y-%m-%d %H:%M} UTC, is the modification time of `results/paper_check.csv` (the tables "
             f"record no date). The run holds {int(summary['n_run'].sum())} trajectories in "
             f"{summary['scene'].nunique()} scenes ({len(summary)} points); their trajectories took "
             f"{summary['wall_s'].sum():.0f} core-seconds (column `wall_s` of `results/data/summary`). "
             f"{_overlays_line(results)}")
+
+
+def _batch_commits(results: Path) -> list[str]:
+    """The commits that simulated the tree's batches (the stats tables' metadata, every batch file)."""
+    from frontpile.io import read_parquet_metadata
+
+    files = sorted((Path(results) / "data" / "stats").glob("scene=*/point=*/trajs=*.parquet"))
+    return sorted({read_parquet_metadata(f).get("git_commit", "unknown") for f in files})
 
 
 def _overlays_line(results: Path) -> str:
