@@ -108,11 +108,24 @@ def test_every_figure_is_written_and_not_trivial(run):
             assert {"frontpile_version", "git_commit", "lock_sha256"} <= set(im.text), (name, im.text)
 
 
-def test_paper_check_covers_every_stated_number(run):
+def test_paper_check_is_the_ledger_and_the_context_rows_stay(run):
+    """paper_check.csv: one row per claims-registry entry with a verdict; paper_context.csv: the
+    config's paper_check entries (the window-rule slopes and the context rows)."""
     import pandas as pd
 
+    from frontpile.checks import ledger
+
     work = run[0]
-    table = pd.read_csv(work / OUT / "paper_check.csv")
+    rows = pd.read_csv(work / OUT / "paper_check.csv", keep_default_na=False)
+    entries = ledger.load_registry(ROOT / "config" / "claims.yaml")
+    assert list(rows["id"]) == [e["id"] for e in entries]
+    assert set(rows["verdict"]) <= set(ledger.VERDICTS) and "holds" in set(rows["verdict"])
+    assert (rows.loc[rows["verdict"] == "not testable", "rule"] == "").all()
+    kendall = rows.set_index("id").loc["kendall"]
+    assert kendall["verdict"] == "holds" and abs(float(kendall["value"]) - 129.1 / 130) < 1e-3
+    md = (work / OUT / "paper_check.md").read_text()
+    assert md.count("\n|") >= len(rows) + 1 and "| id |" in md
+    table = pd.read_csv(work / OUT / "paper_context.csv")
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     assert set(table["check"]) == set(config["paper_check"])
     assert {"paper", "ours", "ours_lo", "ours_hi", "tolerance", "holds", "rule"} <= set(table.columns)
@@ -123,10 +136,6 @@ def test_paper_check_covers_every_stated_number(run):
     assert len(context) == 8 and set(context["holds"]) == {"context"}, context[["check", "holds", "note"]]
     assert context["rule"].str.contains("ours / paper = ").all()
     assert table["ours"].notna().all()
-    row = table.set_index("check").loc["kendall"]
-    assert abs(row["ours"] - 129.1) < 0.1 and row["holds"] == "yes"
-    md = (work / OUT / "paper_check.md").read_text()
-    assert md.count("\n|") >= len(table) + 1 and "| check |" in md
 
 
 def test_tables_are_one_hive_dataset_with_provenance(run):
@@ -254,7 +263,7 @@ def test_sensitivity_figure_fits_the_paper_checks_slopes(run, tmp_path):
     res = snakemake(work, target, *args)
     assert res.returncode == 0, res.stderr[-3000:]
     table = pd.read_csv(work / OUT / "figures" / "sensitivity.csv")
-    check = pd.read_csv(work / OUT / "paper_check.csv", keep_default_na=False).set_index("check")
+    check = pd.read_csv(work / OUT / "paper_context.csv", keep_default_na=False).set_index("check")
     paper = {100: 0.0073, 1000: 0.0037}
     for H, strip in ((100, "thin"), (1000, "thick")):
         for stat, name in (("F_S", f"slope_{strip}"), ("F_s", f"context_slope_F_s_{strip}")):
