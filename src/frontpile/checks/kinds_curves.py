@@ -173,17 +173,21 @@ def _slip_shares(u: np.ndarray, F: np.ndarray, peaks: np.ndarray, small: float) 
     return sticks, n_stick, multi, n_slip
 
 
-@rule("incremental_slips")
-def incremental_slips(t: Tables, args: Mapping) -> Measure:
-    """Small drops within the stick phases and slips of several drops, from the stored (sampled) curves."""
+def _curves_with_peaks(t: Tables, args: Mapping):
+    """Each stored curve (sorted by u) with its trajectory's Phase-4 peak rows and their sorted u."""
     c = _curves(t, args)
     p = t.rows("peaks", _scene(args), args.get("where"))
     p = p[p["phase4"].astype(bool)]
-    rows = []
     for (point, traj), g in c.groupby(["point", "traj"]):
-        g = g.sort_values("u_nm")
         mine = p[(p["point"] == point) & (p["traj"] == traj)]
-        pk = np.sort(mine["u_peak"].to_numpy(float))
+        yield g.sort_values("u_nm"), mine, np.sort(mine["u_peak"].to_numpy(float))
+
+
+@rule("incremental_slips")
+def incremental_slips(t: Tables, args: Mapping) -> Measure:
+    """Small drops within the stick phases and slips of several drops, from the stored (sampled) curves."""
+    rows = []
+    for g, mine, pk in _curves_with_peaks(t, args):
         if pk.size < 2:
             continue
         small = float(args.get("prominence", 0.1)) * float(mine["F0T_pN"].iloc[0])
@@ -216,17 +220,12 @@ def _fall_over_rise(u: np.ndarray, F: np.ndarray, peaks: np.ndarray) -> list[flo
 
 def _abrupt(t: Tables, args: Mapping) -> Measure:
     """Median over the stored curves' Phase-4 peaks of the fall's displacement over the rise's."""
-    c = _curves(t, args)
-    p = t.rows("peaks", _scene(args), args.get("where"))
-    p = p[p["phase4"].astype(bool)]
-    ratios = []
-    for (point, traj), g in c.groupby(["point", "traj"]):
-        g = g.sort_values("u_nm")
-        pk = np.sort(p[(p["point"] == point) & (p["traj"] == traj)]["u_peak"].to_numpy(float))
+    ratios, n_curves = [], 0
+    for g, _, pk in _curves_with_peaks(t, args):
+        n_curves += 1
         ratios += _fall_over_rise(g["u_nm"].to_numpy(float), g["F_pN"].to_numpy(float), pk)
     if not ratios:
         raise NotRun(f"no stored curve of {_scene(args)} with two Phase-4 peaks")
-    n_curves = c.groupby(["point", "traj"]).ngroups
     r = np.asarray(ratios)
     v, lo, hi = float(np.median(r)), np.nan, np.nan
     if r.size >= 5:  # the cycles are the sample (a statement about each cycle), bootstrapped
